@@ -21,6 +21,7 @@ pub mod output;
 pub mod partition;
 pub mod preview;
 pub mod pipeline;
+pub mod refine;
 pub mod report;
 pub mod rig;
 pub mod sh;

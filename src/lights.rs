@@ -2,6 +2,13 @@
 //! angle, irradiance} (Agarwal et al. 2003, §4.3), with the radiometry of REFERENCE.md:
 //! E = Σ L_p·Ω_p per channel, Ω = Σ Ω_p, and the direction the energy-weighted mean of the
 //! texels' mean directions, normalised.
+//!
+//! A light's size, for the writers that give lights one (sphere lights, sun angles, area
+//! lights), is that of its core rather than of its cluster: a cluster that holds the sun and
+//! some sky around it should cast the sun's sharp shadow. The core solid angle is Ω_core = 2 ×
+//! the solid angle of the brightest texels that hold half the light's energy (the last texel
+//! counted in part): for a light of uniform radiance it is Ω itself, for a sun of a few texels
+//! in a wide cluster it is the sun's.
 
 use crate::input::EnvMap;
 use crate::sphere::angular_diameter;
@@ -17,6 +24,8 @@ pub struct Light {
     pub irradiance: [f64; 3],
     /// Ω = Σ Ω_p, steradians.
     pub solid_angle: f64,
+    /// Ω_core ≤ Ω, the solid angle of its core (module notes).
+    pub core_solid_angle: f64,
     /// Index of the bright component the light was cut from.
     pub component: usize,
     /// The texels it stands for, ascending.
@@ -46,7 +55,8 @@ impl Light {
         // A cluster of black texels (possible in ε mode on a near-black map) points at its
         // geometric centre instead.
         let direction = weighted_dir.try_normalize().or(area_dir.try_normalize()).unwrap_or(DVec3::Z);
-        Light { direction, irradiance, solid_angle, component, texels }
+        let core_solid_angle = core_solid_angle(map, &texels).unwrap_or(solid_angle);
+        Light { direction, irradiance, solid_angle, core_solid_angle, component, texels }
     }
 
     /// The rig's order: most power first, ties by first texel (deterministic).
@@ -60,10 +70,10 @@ impl Light {
         luminance(self.irradiance)
     }
 
-    /// Angular diameter of a disk of the light's solid angle, radians.
+    /// Angular diameter of a disk of the light's core solid angle, radians.
     #[must_use]
     pub fn angular_diameter(&self) -> f64 {
-        angular_diameter(self.solid_angle)
+        angular_diameter(self.core_solid_angle)
     }
 
     /// Mean radiance E/Ω, RGB.
@@ -71,4 +81,27 @@ impl Light {
     pub fn radiance(&self) -> [f64; 3] {
         self.irradiance.map(|e| e / self.solid_angle)
     }
+}
+
+/// Ω_core of `texels` (module notes); `None` if they hold no light.
+fn core_solid_angle(map: &EnvMap, texels: &[u32]) -> Option<f64> {
+    let grid = map.grid;
+    let mut by_radiance: Vec<(f64, f64)> = texels
+        .iter()
+        .map(|&t| (luminance(map.pixels[t as usize].map(f64::from)), grid.texel_solid_angle(t as usize / grid.width)))
+        .collect();
+    by_radiance.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let half = 0.5 * by_radiance.iter().map(|(y, omega)| y * omega).sum::<f64>();
+    if half.is_nan() || half <= 0.0 {
+        return None;
+    }
+    let (mut energy, mut omega) = (0.0, 0.0);
+    for (y, o) in by_radiance {
+        if energy + y * o >= half {
+            return Some(2.0 * (omega + (half - energy) / y));
+        }
+        energy += y * o;
+        omega += o;
+    }
+    Some(2.0 * omega)
 }

@@ -12,6 +12,7 @@
 //! - Energy ratio per channel: (lights + residual) / map.
 
 use crate::input::EnvMap;
+use crate::lights::Light;
 use crate::rig::Rig;
 use crate::units::luminance;
 use glam::{DVec3, Vec3};
@@ -24,6 +25,14 @@ pub const NORMALS: usize = 2562;
 pub const OCCLUSION_CASES: usize = 4000;
 /// Seed of the occlusion cases' generator (SplitMix64).
 pub const SEED: u64 = 0x6c69_6768_7472_6967; // "lightrig"
+
+/// The validation measure ([`Reference::validation`]): map width it pools to, normals, cases
+/// and seed.
+const VALIDATION_WIDTH: usize = 256;
+const VALIDATION_NORMALS: usize = 642;
+const VALIDATION_CASES: usize = 1000;
+const UNSHADOWED_WEIGHT: f64 = 4.0;
+const VALIDATION_SEED: u64 = 0x7661_6c69_6461_7465; // "validate"
 
 /// A shading normal with a blocking cap.
 #[derive(Clone, Copy, Debug)]
@@ -64,8 +73,13 @@ impl SplitMix64 {
 
 /// The fixed occlusion cases.
 pub fn occlusion_cases() -> Vec<OcclusionCase> {
-    let mut rng = SplitMix64(SEED);
-    (0..OCCLUSION_CASES)
+    cases_from(SEED, OCCLUSION_CASES)
+}
+
+/// `count` occlusion cases drawn from the stream of `seed`.
+fn cases_from(seed: u64, count: usize) -> Vec<OcclusionCase> {
+    let mut rng = SplitMix64(seed);
+    (0..count)
         .map(|_| {
             let normal = rng.next_dir();
             let mut axis = rng.next_dir();
@@ -110,7 +124,8 @@ pub struct Reference {
 }
 
 impl Reference {
-    /// Measures `map` (every texel with light in it is a source).
+    /// Measures `map` with the metrics' own normals and cases (every texel with light in it is
+    /// a source).
     pub fn new(map: &EnvMap) -> Self {
         let grid = map.grid;
         let (mut dirs, mut energy) = (Vec::new(), Vec::new());
@@ -121,9 +136,34 @@ impl Reference {
                 energy.push(y as f32);
             }
         }
-        let sources = Sources { dirs, energy };
         let normals = crate::exporters::residual::fibonacci_sphere(NORMALS);
-        let cases = occlusion_cases();
+        Self::of(map, Sources { dirs, energy }, normals, occlusion_cases())
+    }
+
+    /// A cheaper, independent measure for choosing between rigs while making one (crate::pipeline):
+    /// other normals and cases (their own seed, so the published metric stays a test the choice
+    /// never saw), against the map pooled into blocks of about 1.4° (a source per block at the
+    /// energy-weighted mean direction of its texels).
+    pub fn validation(map: &EnvMap) -> Self {
+        let grid = map.grid;
+        let block = grid.width.div_ceil(VALIDATION_WIDTH).max(1);
+        let (bw, bh) = (grid.width.div_ceil(block), grid.height.div_ceil(block));
+        let mut sums = vec![(DVec3::ZERO, 0.0f64); bw * bh];
+        for i in 0..grid.len() {
+            let (x, y) = (i % grid.width, i / grid.width);
+            let e = map.texel_energy(i);
+            if e > 0.0 {
+                let s = &mut sums[(y / block) * bw + x / block];
+                s.0 += grid.texel_dir(x, y) * e;
+                s.1 += e;
+            }
+        }
+        let (dirs, energy) = sums.iter().filter(|s| s.1 > 0.0).map(|s| (s.0.normalize().as_vec3(), s.1 as f32)).unzip();
+        let normals = crate::exporters::residual::fibonacci_sphere(VALIDATION_NORMALS);
+        Self::of(map, Sources { dirs, energy }, normals, cases_from(VALIDATION_SEED, VALIDATION_CASES))
+    }
+
+    fn of(map: &EnvMap, sources: Sources, normals: Vec<DVec3>, cases: Vec<OcclusionCase>) -> Self {
         let unshadowed = normals.par_iter().map(|&n| sources.unshadowed(n)).collect();
         let occluded = cases.par_iter().map(|c| sources.occluded(c)).collect();
         Reference { normals, cases, unshadowed, occluded, energy: map.energy() }
@@ -137,14 +177,30 @@ impl Reference {
         };
         let r = &rig.residual;
         let ambient = |n: DVec3| luminance(crate::sh::irradiance(r.sh_order, &r.coefficients, n));
-        let unshadowed: Vec<f64> = self.normals.par_iter().map(|&n| sources.unshadowed(n) + ambient(n)).collect();
-        let occluded: Vec<f64> = self.cases.par_iter().map(|c| sources.occluded(c) + ambient(c.normal)).collect();
+        let (unshadowed, occlusion) = self.errors(&sources, &ambient);
         let total = |c: usize| rig.energy.lights[c] + rig.energy.residual[c];
         Metrics {
-            unshadowed: relative_rmse(&unshadowed, &self.unshadowed),
-            occlusion: relative_rmse(&occluded, &self.occluded),
+            unshadowed,
+            occlusion,
             energy_ratio: std::array::from_fn(|c| if self.energy[c] > 0.0 { total(c) / self.energy[c] } else { 1.0 }),
         }
+    }
+
+    /// Unshadowed plus occlusion error of `lights` alone (what they leave out counts as error).
+    pub fn lights_error(&self, lights: &[Light]) -> f64 {
+        let sources = Sources {
+            dirs: lights.iter().map(|l| l.direction.as_vec3()).collect(),
+            energy: lights.iter().map(|l| l.power() as f32).collect(),
+        };
+        let (unshadowed, occlusion) = self.errors(&sources, &|_| 0.0);
+        UNSHADOWED_WEIGHT * unshadowed + occlusion
+    }
+
+    /// (unshadowed, occlusion) relative RMSE of `sources` plus an unoccludable `ambient`.
+    fn errors(&self, sources: &Sources, ambient: &(dyn Fn(DVec3) -> f64 + Sync)) -> (f64, f64) {
+        let unshadowed: Vec<f64> = self.normals.par_iter().map(|&n| sources.unshadowed(n) + ambient(n)).collect();
+        let occluded: Vec<f64> = self.cases.par_iter().map(|c| sources.occluded(c) + ambient(c.normal)).collect();
+        (relative_rmse(&unshadowed, &self.unshadowed), relative_rmse(&occluded, &self.occluded))
     }
 }
 

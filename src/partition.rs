@@ -6,21 +6,25 @@
 //! (great-circle distance; we compare chord lengths |a − b|, which order texels the same way and
 //! are a true metric in R³); each texel belongs to its nearest centre. In ε mode (the seed's
 //! form) the farthest texel of any cluster whose solid angle is at least ε is inserted, until
-//! every cluster is below ε. In count mode the new centre is the farthest texel of the cluster
-//! with the largest energy × radius, so that bright clusters are cut finer than dim ones of the
-//! same size: a sun of a few texels ends up as a light per texel, where pure area-based
-//! insertion would leave it in one light with the sky around it (../shared/REFERENCE.md). Nearest distances are kept incrementally: a cluster `j`
+//! every cluster is below ε. In count mode the cluster cut next is the one with the largest
+//! E²·r (energy squared × radius: what a shadow edge crossing it costs, crate::metrics), so
+//! that bright clusters are cut finer than dim ones of the same size: a sun of a few texels ends
+//! up as a light per texel, where pure area-based insertion would leave it in one light with
+//! the sky around it (../shared/REFERENCE.md). Its new centre is the member of largest d²·e^w
+//! (d the distance to the centre, e the energy, w the insertion weight): w = 0 is
+//! Hochbaum–Shmoys' farthest point; w > 0 puts centres where the light is rather than on the
+//! darkest edge. Nearest distances are kept incrementally: a cluster `j`
 //! whose centre is at least 2·r_j (r_j its radius) from the new centre cannot lose a texel to it
 //! (triangle inequality), so an insertion only visits the clusters next to the new centre.
 //!
 //! Budget. `--lights N` is shared by one greedy rule across all components: the next light goes
-//! to where it removes the most energy × radius — splitting the cluster with the largest E·r,
-//! or giving a first light to an unlit component of energy E, counted as E × 1 rad since the
-//! residual blurs it over about a radian. The SIS paper shares samples between strata by
+//! to where it removes the most E²·r — splitting the cluster with the largest E²·r, or giving a
+//! first light to an unlit component of energy E, counted as E² × 1 rad since the residual
+//! blurs it over about a radian. The SIS paper shares samples between strata by
 //! Γ = L^a·Δω^b with a = 1, b = ¼ (Agarwal et al. 2003, §4.3); measured on the shared maps, that
 //! rule starves large dim regions (a sky of 73% of the energy got 7 of 64 lights in
-//! blender-data_forest), which energy × radius does not. Components that get no light stay in
-//! the residual.
+//! blender-data_forest), which E²·r does not. Components that get no light stay in the
+//! residual.
 
 use glam::Vec3;
 
@@ -49,28 +53,38 @@ struct Cluster {
     members: Vec<u32>,
     solid_angle: f64,
     energy: f64,
-    /// The member farthest from the centre and its squared chord distance.
-    farthest: (u32, f32),
+    /// Squared chord distance of the member farthest from the centre.
+    radius2: f32,
+    /// The member that becomes the next centre if this cluster is cut.
+    next: u32,
 }
 
 impl Cluster {
-    fn new(centre: u32, members: Vec<u32>, points: &[Point], dist2: &[f32]) -> Self {
-        let mut cluster = Cluster { centre, members, solid_angle: 0.0, energy: 0.0, farthest: (centre, 0.0) };
-        cluster.refresh(points, dist2);
+    fn new(centre: u32, members: Vec<u32>, points: &[Point], dist2: &[f32], weight: f64) -> Self {
+        let mut cluster = Cluster { centre, members, solid_angle: 0.0, energy: 0.0, radius2: 0.0, next: centre };
+        cluster.refresh(points, dist2, weight);
         cluster
     }
 
-    /// How much splitting this cluster is worth in count mode: energy × radius.
+    /// How much splitting this cluster is worth in count mode: E·√r, which orders clusters as
+    /// E²·r does.
     fn split_priority(&self) -> f64 {
-        self.energy * (self.farthest.1 as f64).sqrt()
+        self.energy * (self.radius2 as f64).sqrt().sqrt()
     }
 
-    fn refresh(&mut self, points: &[Point], dist2: &[f32]) {
+    fn refresh(&mut self, points: &[Point], dist2: &[f32], weight: f64) {
         self.solid_angle = self.members.iter().map(|&i| points[i as usize].solid_angle).sum();
         self.energy = self.members.iter().map(|&i| points[i as usize].energy).sum();
-        self.farthest = self.members.iter().fold((self.centre, 0.0), |best, &i| {
-            if dist2[i as usize] > best.1 { (i, dist2[i as usize]) } else { best }
-        });
+        self.radius2 = self.members.iter().fold(0.0, |r, &i| dist2[i as usize].max(r));
+        let score = |i: u32| dist2[i as usize] as f64 * points[i as usize].energy.max(0.0).powf(weight);
+        let (mut next, mut best) = (self.centre, 0.0);
+        for &i in &self.members {
+            let s = if weight == 0.0 { dist2[i as usize] as f64 } else { score(i) };
+            if s > best {
+                (next, best) = (i, s);
+            }
+        }
+        self.next = next;
     }
 }
 
@@ -89,15 +103,18 @@ pub struct Clustering<'a> {
     /// Squared chord distance of every point to its nearest centre.
     dist2: Vec<f32>,
     clusters: Vec<Cluster>,
+    /// Insertion weight w: new centres at the member of largest d²·e^w (module notes).
+    weight: f64,
 }
 
 impl<'a> Clustering<'a> {
-    /// One cluster holding every point, centred on `first`.
-    pub fn new(points: &'a [Point], first: usize) -> Self {
+    /// One cluster holding every point, centred on `first`; new centres go to the member of
+    /// largest d²·e^`weight` (0: the farthest, as Hochbaum–Shmoys).
+    pub fn new(points: &'a [Point], first: usize, weight: f64) -> Self {
         let seed = points[first].dir;
         let dist2: Vec<f32> = points.iter().map(|p| (p.dir - seed).length_squared()).collect();
-        let clusters = vec![Cluster::new(first as u32, (0..points.len() as u32).collect(), points, &dist2)];
-        Clustering { points, dist2, clusters }
+        let clusters = vec![Cluster::new(first as u32, (0..points.len() as u32).collect(), points, &dist2, weight)];
+        Clustering { points, dist2, clusters, weight }
     }
 
     /// Number of clusters so far.
@@ -110,13 +127,13 @@ impl<'a> Clustering<'a> {
         false
     }
 
-    /// The cluster count mode would split next, with its energy × radius; `None` when every
+    /// The cluster count mode would split next, with its priority (E·√r); `None` when every
     /// cluster is a single direction. Ties go to the older cluster.
     pub fn best_split(&self) -> Option<(usize, f64)> {
         self.clusters
             .iter()
             .enumerate()
-            .filter(|(_, c)| c.farthest.1 > 0.0)
+            .filter(|(_, c)| c.radius2 > 0.0 && c.next != c.centre)
             .map(|(i, c)| (i, c.split_priority()))
             .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.cmp(&a.0)))
     }
@@ -127,20 +144,20 @@ impl<'a> Clustering<'a> {
         self.clusters
             .iter()
             .enumerate()
-            .filter(|(_, c)| c.farthest.1 > 0.0 && c.solid_angle >= eps)
-            .max_by(|a, b| a.1.farthest.1.total_cmp(&b.1.farthest.1).then(b.0.cmp(&a.0)))
+            .filter(|(_, c)| c.radius2 > 0.0 && c.solid_angle >= eps)
+            .max_by(|a, b| a.1.radius2.total_cmp(&b.1.radius2).then(b.0.cmp(&a.0)))
             .map(|(i, _)| i)
     }
 
-    /// Inserts a centre at the farthest point of cluster `target` and moves to it every point
+    /// Inserts a centre at the insertion point of cluster `target` and moves to it every point
     /// now nearer to it than to its old centre.
     pub fn split(&mut self, target: usize) {
         let points = self.points;
-        let centre = self.clusters[target].farthest.0;
+        let centre = self.clusters[target].next;
         let c_dir = points[centre as usize].dir;
         let mut moved = Vec::new();
         for cluster in self.clusters.iter_mut() {
-            let radius = cluster.farthest.1.sqrt();
+            let radius = cluster.radius2.sqrt();
             let gap = (points[cluster.centre as usize].dir - c_dir).length();
             if gap >= 2.0 * radius * (1.0 + 1e-5) {
                 continue; // triangle inequality: none of its points is nearer the new centre
@@ -158,10 +175,10 @@ impl<'a> Clustering<'a> {
                 }
             });
             if moved.len() > before {
-                cluster.refresh(points, &self.dist2);
+                cluster.refresh(points, &self.dist2, self.weight);
             }
         }
-        self.clusters.push(Cluster::new(centre, moved, points, &self.dist2));
+        self.clusters.push(Cluster::new(centre, moved, points, &self.dist2, self.weight));
     }
 
     /// The clusters, in insertion order.
@@ -176,12 +193,13 @@ impl<'a> Clustering<'a> {
     }
 }
 
-/// Clusters `points`, seeding at `first`, and returns the clusters in insertion order.
+/// Clusters `points` by farthest-point insertion (Hochbaum–Shmoys), seeding at `first`, and
+/// returns the clusters in insertion order.
 pub fn farthest_point_clusters(points: &[Point], first: usize, stop: Stop) -> Vec<Cell> {
     if points.is_empty() {
         return Vec::new();
     }
-    let mut clustering = Clustering::new(points, first);
+    let mut clustering = Clustering::new(points, first, 0.0);
     loop {
         let target = match stop {
             Stop::Count(n) if clustering.len() >= n => None,
@@ -197,10 +215,10 @@ pub fn farthest_point_clusters(points: &[Point], first: usize, stop: Stop) -> Ve
 }
 
 /// Shares `budget` lights between components and clusters them (module notes): the next light
-/// always goes where it removes the most energy × radius, a component without a light counting
-/// as radius 1 rad (the blur of an order-2 residual). `seeds[i]` is the brightest point of
-/// component `i`. Returns each component's cells; a component may get none.
-pub fn share_lights(budget: usize, components: &[Vec<Point>], seeds: &[usize]) -> Vec<Vec<Cell>> {
+/// always goes where it removes the most E²·r, a component without a light counting as radius
+/// 1 rad (the blur of an order-2 residual). `seeds[i]` is the brightest point of component `i`;
+/// `weight` is the insertion weight. Returns each component's cells; a component may get none.
+pub fn share_lights(budget: usize, components: &[Vec<Point>], seeds: &[usize], weight: f64) -> Vec<Vec<Cell>> {
     use std::cmp::Ordering;
     use std::collections::BinaryHeap;
 
@@ -234,7 +252,7 @@ pub fn share_lights(budget: usize, components: &[Vec<Point>], seeds: &[usize]) -
                 c.split(target);
                 c
             }
-            slot => slot.insert(Clustering::new(&components[i], seeds[i])),
+            slot => slot.insert(Clustering::new(&components[i], seeds[i], weight)),
         };
         if let Some((_, priority)) = clustering.best_split() {
             queue.push(Claim(priority, i));
@@ -312,13 +330,13 @@ mod tests {
         let wide = patch(grid, 100, 30, 40, 40);
         let speck = patch(grid, 200, 64, 1, 1);
         let components = vec![bright, wide, speck];
-        let cells = share_lights(12, &components, &[0, 0, 0]);
+        let cells = share_lights(12, &components, &[0, 0, 0], 1.0);
         let counts: Vec<usize> = cells.iter().map(Vec::len).collect();
         assert_eq!(counts.iter().sum::<usize>(), 12);
         assert_eq!(counts[0], 4, "a very bright spot gets a light per texel");
         assert_eq!(counts[2], 0, "a dim speck stays in the residual");
         // Budgets larger than the texels give one light per texel and no more.
-        let all: usize = share_lights(10_000, &components, &[0, 0, 0]).iter().map(Vec::len).sum();
+        let all: usize = share_lights(10_000, &components, &[0, 0, 0], 1.0).iter().map(Vec::len).sum();
         assert_eq!(all, 4 + 1600 + 1);
     }
 }

@@ -5,11 +5,14 @@ use crate::components;
 use crate::error::{Error, Result};
 use crate::input::Loaded;
 use crate::lights::Light;
+use crate::metrics::Reference;
 use crate::methods::{self, Method};
 use crate::partition::{self, Point, Stop};
+use crate::refine;
 use crate::rig::{Energy, Parameters, Residual, Rig, RigLight, FRAME, SCHEMA, SH_BASIS};
 use crate::sh;
 use crate::threshold::Threshold;
+use glam::DVec3;
 use rayon::prelude::*;
 
 /// How many lights to make.
@@ -42,7 +45,7 @@ impl Default for Params {
 }
 
 /// Default λ (README, "Choosing λ").
-pub const DEFAULT_LAMBDA: f64 = 0.0;
+pub const DEFAULT_LAMBDA: f64 = -1.0;
 /// Default light budget.
 pub const DEFAULT_LIGHTS: usize = 64;
 /// Highest SH order accepted.
@@ -163,33 +166,84 @@ pub fn extract(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&str) + Sync)) 
     })
 }
 
-/// The seed method's lights: components above τ, cut by farthest-point clustering under the
-/// budget. Returns the lights, the number of components and how many got no light.
+/// Lights are found on points of a map at most this wide: the texels of a wider map are pooled
+/// into square blocks first (a 4K map's 4×4 texels, 0.35° across), and each light then sums
+/// its blocks' texels at full resolution, so E stays exact.
+pub const WORKING_WIDTH: usize = 1024;
+
+/// Insertion weights tried in count mode (crate::partition); the refined partition whose
+/// lights score best on the validation measure (crate::metrics::Reference::validation) is kept.
+/// Measured on the shared maps, 0.5 wins at low light counts on sun maps and 1 on interiors.
+pub const INSERTION_WEIGHTS: [f64; 2] = [0.5, 1.0];
+
+/// A component's texels pooled into points (one per block of the working grid).
+struct Pooled {
+    points: Vec<Point>,
+    /// The component's texels, grouped by point.
+    texels: Vec<u32>,
+    /// Point `i` stands for `texels[starts[i]..starts[i + 1]]`.
+    starts: Vec<usize>,
+}
+
+impl Pooled {
+    fn new(map: &crate::input::EnvMap, texels: &[u32], block: usize) -> Self {
+        let grid = map.grid;
+        let key = |t: u32| {
+            let (x, y) = (t as usize % grid.width, t as usize / grid.width);
+            (y / block, x / block)
+        };
+        let mut texels = texels.to_vec();
+        if block > 1 {
+            texels.sort_by_key(|&t| (key(t), t));
+        }
+        let (mut points, mut starts) = (Vec::new(), vec![0]);
+        let mut i = 0;
+        while i < texels.len() {
+            let k = key(texels[i]);
+            let (mut weighted, mut plain, mut solid_angle, mut energy) = (DVec3::ZERO, DVec3::ZERO, 0.0, 0.0);
+            while i < texels.len() && key(texels[i]) == k {
+                let t = texels[i] as usize;
+                let (x, y) = (t % grid.width, t / grid.width);
+                let (dir, e) = (grid.texel_dir(x, y), map.texel_energy(t));
+                weighted += dir * e.max(0.0);
+                plain += dir;
+                solid_angle += grid.texel_solid_angle(y);
+                energy += e;
+                i += 1;
+            }
+            let dir = weighted.try_normalize().unwrap_or(plain.normalize()).as_vec3();
+            points.push(Point { dir, solid_angle, energy });
+            starts.push(i);
+        }
+        Pooled { points, texels, starts }
+    }
+
+    /// The texels of `cell`, ascending.
+    fn texels_of(&self, cell: &partition::Cell) -> Vec<u32> {
+        let mut texels: Vec<u32> =
+            cell.members.iter().flat_map(|&p| self.texels[self.starts[p as usize]..self.starts[p as usize + 1]].iter().copied()).collect();
+        texels.sort_unstable();
+        texels
+    }
+}
+
+/// The seed method's lights: components above τ, cut by farthest-point clustering; in count
+/// mode refined by weighted Lloyd iterations (crate::refine) and chosen between insertion
+/// weights by the validation measure. Returns the lights, the number of components and how
+/// many got no light.
 fn sis_lights(
     map: &crate::input::EnvMap,
     threshold: &Threshold,
     budget: Budget,
     stage: &(dyn Fn(&str) + Sync),
 ) -> Result<(Vec<Light>, usize, usize)> {
-    let grid = map.grid;
     stage("components");
     let found = components::find(map, threshold);
 
     stage("partition");
-    let point_sets: Vec<Vec<Point>> = found
-        .par_iter()
-        .map(|c| {
-            c.texels
-                .iter()
-                .map(|&t| {
-                    let (x, y) = (t as usize % grid.width, t as usize / grid.width);
-                    let solid_angle = grid.texel_solid_angle(y);
-                    let energy = map.texel_energy(t as usize);
-                    Point { dir: grid.texel_dir(x, y).as_vec3(), solid_angle, energy }
-                })
-                .collect()
-        })
-        .collect();
+    let block = map.grid.width.div_ceil(WORKING_WIDTH).max(1);
+    let pooled: Vec<Pooled> = found.par_iter().map(|c| Pooled::new(map, &c.texels, block)).collect();
+    let point_sets: Vec<Vec<Point>> = pooled.iter().map(|p| p.points.clone()).collect();
     let seeds: Vec<usize> = point_sets
         .iter()
         .map(|points| {
@@ -198,30 +252,46 @@ fn sis_lights(
                 .unwrap_or(0)
         })
         .collect();
-    let cells: Vec<Vec<partition::Cell>> = match budget {
+    let lights_of = |cells: &[Vec<partition::Cell>]| -> Vec<Light> {
+        cells
+            .par_iter()
+            .zip(&pooled)
+            .enumerate()
+            .flat_map_iter(|(id, (cells, pooled))| cells.iter().map(move |cell| Light::from_texels(map, pooled.texels_of(cell), id)))
+            .collect()
+    };
+    let (cells, lights) = match budget {
         Budget::Epsilon(eps) => {
             if !(eps.is_finite() && eps > 0.0) {
                 return Err(Error::invalid("--epsilon must be a positive solid angle"));
             }
-            point_sets
+            let cells: Vec<Vec<partition::Cell>> = point_sets
                 .par_iter()
                 .zip(&seeds)
                 .map(|(points, &seed)| partition::farthest_point_clusters(points, seed, Stop::SolidAngle(eps)))
-                .collect()
+                .collect();
+            let lights = lights_of(&cells);
+            (cells, lights)
         }
-        Budget::Lights(n) => partition::share_lights(n, &point_sets, &seeds),
+        Budget::Lights(n) => {
+            stage("refine");
+            let validation = Reference::validation(map);
+            INSERTION_WEIGHTS
+                .iter()
+                .map(|&weight| {
+                    let cells: Vec<Vec<partition::Cell>> = partition::share_lights(n, &point_sets, &seeds, weight)
+                        .into_par_iter()
+                        .zip(&point_sets)
+                        .map(|(cells, points)| refine::refine(points, cells))
+                        .collect();
+                    let lights = lights_of(&cells);
+                    (validation.lights_error(&lights), cells, lights)
+                })
+                .reduce(|best, next| if next.0 < best.0 { next } else { best })
+                .map(|(_, cells, lights)| (cells, lights))
+                .unwrap_or_default()
+        }
     };
-    let lights: Vec<Light> = cells
-        .par_iter()
-        .zip(&found)
-        .enumerate()
-        .flat_map_iter(|(id, (cells, component))| {
-            cells.iter().map(move |cell| {
-                let texels = cell.members.iter().map(|&i| component.texels[i as usize]).collect();
-                Light::from_texels(map, texels, id)
-            })
-        })
-        .collect();
     let in_residual = cells.iter().filter(|c| c.is_empty()).count();
     Ok((lights, found.len(), in_residual))
 }

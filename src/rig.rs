@@ -74,7 +74,7 @@ pub struct RigLight {
     pub irradiance: [f64; 3],
     /// Solid angle Ω, steradians.
     pub solid_angle: f64,
-    /// Angular diameter of a disk of solid angle Ω, radians.
+    /// Angular diameter of a disk of the light's core solid angle (crate::lights), radians.
     pub angular_diameter: f64,
     /// Mean radiance E/Ω, RGB, map units.
     pub radiance: [f64; 3],

@@ -13,8 +13,17 @@ use lightrig::units::luminance;
 use std::path::Path;
 
 fn sample_rig() -> Rig {
+    rig_with_lambda(Params::default().lambda)
+}
+
+/// The seed's threshold τ = μ (λ = 0) leaves a fifth of the sample's energy in the residual.
+fn rig_with_residual() -> Rig {
+    rig_with_lambda(0.0)
+}
+
+fn rig_with_lambda(lambda: f64) -> Rig {
     let loaded = load(&shared_hdri("blender-data_sunrise.exr"), &LoadOptions::default()).unwrap();
-    extract(&loaded, &Params::default(), &|_| {}).unwrap()
+    extract(&loaded, &Params { lambda, ..Params::default() }, &|_| {}).unwrap()
 }
 
 #[test]
@@ -42,7 +51,7 @@ fn the_same_rig_gives_byte_identical_files() {
 
 #[test]
 fn the_residual_image_and_fill_lights_carry_the_residual_energy_exactly() {
-    let rig = sample_rig();
+    let rig = rig_with_residual();
     let (grid, pixels) = residual::image(&rig, 64);
     let mut sum = [0.0f64; 3];
     for (i, p) in pixels.iter().enumerate() {
@@ -90,7 +99,7 @@ fn unshadowed_error(lights: &[(DVec3, f64)]) -> f64 {
 
 #[test]
 fn the_gltf_alone_reproduces_the_diffuse_lighting() {
-    let rig = sample_rig();
+    let rig = rig_with_residual();
     let mut lights: Vec<(DVec3, f64)> =
         rig.lights.iter().map(|l| (DVec3::from_array(l.direction), luminance(l.irradiance))).collect();
     let lights_only = unshadowed_error(&lights);

@@ -57,6 +57,25 @@ fn baselines_improve_with_more_lights_and_match_the_independent_harness() {
 }
 
 #[test]
+fn the_default_beats_every_baseline_on_a_sun_map_and_the_seed_by_far() {
+    // Measured (README, "Fidelity"): at 16 lights on blender-data_sunrise the default is at
+    // 3.81% occlusion / 0.78% unshadowed against the best baseline's 4.24% / 0.94%, and the
+    // seed's form (τ = μ, SH residual) at 7.20% / 0.38%.
+    let loaded = load(&shared_hdri("blender-data_sunrise.exr"), &LoadOptions::default()).unwrap();
+    let reference = Reference::new(&loaded.map);
+    let measure = |params: Params| reference.measure(&extract(&loaded, &params, &|_| {}).unwrap());
+    let at_16 = Params { budget: Budget::Lights(16), ..Params::default() };
+    let ours = measure(at_16);
+    for method in [Method::MedianCut, Method::VarianceMin, Method::Kmeans, Method::Importance] {
+        let theirs = measure(Params { method, ..at_16 });
+        assert!(ours.occlusion < 0.95 * theirs.occlusion, "{method:?}: occlusion {} vs {}", ours.occlusion, theirs.occlusion);
+        assert!(ours.unshadowed < theirs.unshadowed, "{method:?}: unshadowed {} vs {}", ours.unshadowed, theirs.unshadowed);
+    }
+    let seed = measure(Params { lambda: 0.0, ..at_16 });
+    assert!(ours.occlusion < 0.6 * seed.occlusion, "occlusion {} vs the seed's {}", ours.occlusion, seed.occlusion);
+}
+
+#[test]
 fn compare_writes_its_report_plot_and_contact_sheet() {
     let dir = tempfile::tempdir().unwrap();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightrig"))

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::shared_hdri;
+use common::{degrees_between, shared_hdri};
 use lightrig::input::{load_bytes, pfm, LoadOptions};
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
@@ -63,7 +63,10 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
             assert_eq!(rig.clamped.pixels, 3);
             assert_eq!(rig.clamped.non_finite, 3);
             assert!(stderr(&out).contains("clamped 3 pixels"), "{}", stderr(&out));
-            assert_eq!(rig.lights[0].texels, 1, "the 1e30 texel is its own light");
+            // The 1e30 texel outweighs the rest of the map by 1e29: the first light is it.
+            assert!(rig.lights[0].irradiance[0] / rig.energy.map[0] > 1.0 - 1e-12);
+            let texel = lightrig::sphere::LatLong::new(w, h).texel_mean_dir(200 % w, 200 / w);
+            assert!(degrees_between(glam::DVec3::from_array(rig.lights[0].direction), texel) < 1e-6);
         } else {
             assert!(rig.lights.is_empty());
             assert!((rig.energy.map[0] / (2.0 * 4.0 * std::f64::consts::PI) - 1.0).abs() < 1e-6);
@@ -167,7 +170,7 @@ fn a_kill_mid_write_leaves_the_old_file_or_the_new_one() {
     let complete = |bytes: &[u8]| lightrig::rig::Rig::from_json(bytes).is_ok();
     let spawn = || {
         Command::new(env!("CARGO_BIN_EXE_lightrig"))
-            .args([os("-q"), os("extract"), map.as_os_str(), os("--lights"), os("4096"), os("-o"), rig.as_os_str()])
+            .args([os("-q"), os("extract"), map.as_os_str(), os("--lights"), os("64"), os("-o"), rig.as_os_str()])
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .spawn()

@@ -14,6 +14,12 @@ fn run(loaded: &lightrig::input::Loaded, budget: Budget) -> Rig {
     extract(loaded, &params, &|_| {}).expect("extraction succeeds")
 }
 
+/// The seed's form: τ = μ (λ = 0), so that only what is brighter than the mean becomes lights.
+fn seed(loaded: &lightrig::input::Loaded, budget: Budget) -> Rig {
+    let params = Params { budget, lambda: 0.0, ..Params::default() };
+    extract(loaded, &params, &|_| {}).expect("extraction succeeds")
+}
+
 fn light_dir(rig: &Rig, i: usize) -> DVec3 {
     DVec3::from_array(rig.lights[i].direction)
 }
@@ -24,7 +30,7 @@ fn a_disk_sun_on_a_uniform_sky_becomes_one_accurate_light() {
     let radius_deg: f64 = 2.5;
     let (sun, sky) = (1000.0f32, 1.0f32);
     let loaded = loaded(sun_on_sky(1024, centre, radius_deg, sun, sky));
-    let rig = run(&loaded, Budget::Lights(1));
+    let rig = seed(&loaded, Budget::Lights(1));
     assert_eq!(rig.lights.len(), 1);
     let light = &rig.lights[0];
     assert!(degrees_between(light_dir(&rig, 0), centre) < 0.1, "direction off by {}°", degrees_between(light_dir(&rig, 0), centre));
@@ -50,7 +56,7 @@ fn a_disk_sun_on_a_uniform_sky_becomes_one_accurate_light() {
 fn more_lights_on_the_sun_keep_its_energy_and_direction() {
     let centre = dir_az_el(-70.0, 35.0);
     let loaded = loaded(sun_on_sky(512, centre, 4.0, 500.0, 0.5));
-    let rig = run(&loaded, Budget::Lights(16));
+    let rig = seed(&loaded, Budget::Lights(16));
     assert_eq!(rig.lights.len(), 16);
     let total: f64 = rig.lights.iter().map(|l| l.irradiance[1]).sum();
     let mean = rig.lights.iter().fold(DVec3::ZERO, |a, l| a + DVec3::from_array(l.direction) * l.irradiance[1]);
@@ -63,7 +69,7 @@ fn more_lights_on_the_sun_keep_its_energy_and_direction() {
 fn a_sun_on_the_seam_is_one_component() {
     let centre = dir_az_el(180.0, 10.0); // the left/right edge of the image
     let loaded = loaded(sun_on_sky(512, centre, 3.0, 800.0, 1.0));
-    let rig = run(&loaded, Budget::Lights(1));
+    let rig = seed(&loaded, Budget::Lights(1));
     assert_eq!(rig.parameters.components, 1);
     assert!(degrees_between(light_dir(&rig, 0), centre) < 0.1);
 }
@@ -73,7 +79,7 @@ fn a_light_over_the_pole_is_one_component() {
     for el in [88.5, -88.5] {
         let centre = dir_az_el(40.0, el);
         let loaded = loaded(sun_on_sky(512, centre, 3.0, 800.0, 1.0));
-        let rig = run(&loaded, Budget::Lights(1));
+        let rig = seed(&loaded, Budget::Lights(1));
         assert_eq!(rig.parameters.components, 1, "elevation {el}");
         assert!(degrees_between(light_dir(&rig, 0), centre) < 0.1, "elevation {el}");
     }
@@ -116,10 +122,10 @@ fn a_uniform_map_is_all_residual() {
 #[test]
 fn the_budget_is_exact_or_capped_by_the_texels_above_tau() {
     let loaded = loaded(sun_on_sky(256, dir_az_el(10.0, 10.0), 6.0, 100.0, 1.0));
-    let above = run(&loaded, Budget::Lights(100_000)).lights.len();
+    let above = seed(&loaded, Budget::Lights(100_000)).lights.len();
     assert!(above > 40 && above < 400, "{above} texels above τ");
     for n in [1, 7, above] {
-        assert_eq!(run(&loaded, Budget::Lights(n)).lights.len(), n);
+        assert_eq!(seed(&loaded, Budget::Lights(n)).lights.len(), n);
     }
 }
 
@@ -127,7 +133,7 @@ fn the_budget_is_exact_or_capped_by_the_texels_above_tau() {
 fn epsilon_mode_bounds_each_light_solid_angle() {
     let loaded = loaded(sun_on_sky(512, dir_az_el(0.0, 30.0), 6.0, 100.0, 1.0));
     let eps = 2e-3;
-    let rig = run(&loaded, Budget::Epsilon(eps));
+    let rig = seed(&loaded, Budget::Epsilon(eps));
     assert!(rig.lights.len() > 4);
     assert!(rig.lights.iter().all(|l| l.solid_angle < eps));
 }
@@ -143,10 +149,48 @@ fn energy_is_conserved_on_every_shared_map() {
                 assert!((sum / rig.energy.map[c] - 1.0).abs() < 1e-6, "{}: channel {c}", path.display());
                 // The residual's DC term carries its energy: E = √(4π)·L00.
                 let from_sh = (4.0 * PI).sqrt() * rig.residual.coefficients[0][c];
-                assert!((from_sh / rig.residual.energy[c] - 1.0).abs() < 1e-9);
+                assert!((from_sh - rig.residual.energy[c]).abs() < 1e-9 * rig.energy.map[c]);
             }
             rig.validate().unwrap();
         }
+    }
+}
+
+#[test]
+fn by_default_every_texel_of_a_real_map_is_in_a_light() {
+    // τ = μ − σ is below zero on real maps (σ ≫ μ): one component, the whole sphere, and no
+    // residual an occluder could not block.
+    let loaded = load(&shared_hdri("blender-data_sunrise.exr"), &LoadOptions::default()).unwrap();
+    let rig = run(&loaded, Budget::Lights(64));
+    assert_eq!(rig.lights.len(), 64);
+    assert_eq!(rig.parameters.components, 1);
+    assert_eq!(rig.lights.iter().map(|l| l.texels).sum::<usize>(), 1024 * 512);
+    assert_eq!(rig.energy.residual, [0.0; 3]);
+    for c in 0..3 {
+        assert!((rig.energy.lights[c] / rig.energy.map[c] - 1.0).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn by_default_a_disk_sun_gets_its_own_lights() {
+    let centre = dir_az_el(30.0, 20.0);
+    let (sun, sky) = (1000.0f32, 1.0f32);
+    let loaded = loaded(sun_on_sky(1024, centre, 2.5, sun, sky));
+    let rig = run(&loaded, Budget::Lights(16));
+    assert_eq!(rig.lights.len(), 16);
+    let disk = 2.0 * PI * (1.0 - 2.5f64.to_radians().cos());
+    // The sun's lights point at it and carry it (with some sky around it); their size
+    // is the sun's, not their cluster's, so the sun's shadow stays sharp.
+    let on_sun: Vec<_> = rig.lights.iter().filter(|l| degrees_between(DVec3::from_array(l.direction), centre) < 4.0).collect();
+    assert!(!on_sun.is_empty());
+    let e: f64 = on_sun.iter().map(|l| l.irradiance[0]).sum();
+    let sun_e = sun as f64 * disk;
+    assert!(e > sun_e && e < 1.25 * sun_e, "sun lights carry {e}, the sun {sun_e}");
+    let mean = on_sun.iter().fold(DVec3::ZERO, |a, l| a + DVec3::from_array(l.direction) * l.irradiance[0]);
+    assert!(degrees_between(mean, centre) < 0.2, "{}°", degrees_between(mean, centre));
+    for l in &on_sun {
+        assert!(l.angular_diameter < 2.0 * 2.5f64.to_radians(), "{}° wide", l.angular_diameter.to_degrees());
+        assert!(l.solid_angle > 10.0 * disk / on_sun.len() as f64, "the cluster is much wider than its core");
     }
 }
 

@@ -30,6 +30,7 @@ pub fn lights(map: &EnvMap, n: usize) -> Vec<Light> {
                 direction: grid.texel_mean_dir(x, y).normalize(),
                 irradiance: map.pixels[p].map(|c| c as f64 * omega * weight),
                 solid_angle: omega,
+                core_solid_angle: omega,
                 component: 0,
                 texels: vec![p as u32],
             }

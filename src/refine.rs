@@ -1,0 +1,194 @@
+//! Stage 4b, refinement: Lloyd iterations (Lloyd 1982) that move the farthest-point clusters of
+//! a component towards a partition whose lights cast better shadows.
+//!
+//! Farthest-point insertion fixes where centres go but never moves them, so its cells are far
+//! from the best ones a light count allows (README, "Fidelity"). Each iteration here
+//! 1. puts every centre at its cell's weighted mean direction, weighted by e^β
+//!    ([`CENTROID_EXPONENT`]): a little above the energy, so centres lean to the light;
+//! 2. gives every point to the centre c that minimises |p − c|²·(E_c / Ē)^γ
+//!    ([`SIZE_EXPONENT`]), E_c the cell's energy and Ē the mean: a multiplicatively weighted
+//!    Voronoi diagram in which bright cells shrink and dim ones grow. Shadow error goes as
+//!    Σ E²·r (crate::partition) while plain Voronoi cells equalise Σ E·r²; γ = 0 is k-means.
+//!
+//! Candidates for a point are its cell's centre and the [`NEIGHBOURS`] centres nearest to it,
+//! so an iteration costs O(points × NEIGHBOURS) however many lights there are. Iterations stop
+//! when no point moves, or after [`ITERATIONS`]. The output is deterministic: every step is a
+//! pure function of the previous assignment, ties go to the lower cell index.
+//!
+//! The exponents were chosen on the shared maps by the fidelity metrics (README, "Fidelity").
+
+use crate::partition::{Cell, Point};
+use glam::{DVec3, Vec3};
+use rayon::prelude::*;
+
+/// β: centres are the e^β-weighted mean direction of their cells during refinement (a light's
+/// own direction stays the energy-weighted mean, crate::lights).
+pub const CENTROID_EXPONENT: f64 = 1.15;
+/// γ: how much a cell's energy shrinks it.
+pub const SIZE_EXPONENT: f64 = 0.25;
+/// At most this many iterations.
+pub const ITERATIONS: usize = 40;
+/// A point may move to the cells of this many centres nearest to its own cell's centre.
+pub const NEIGHBOURS: usize = 16;
+/// Centres move little from one iteration to the next: their neighbours are found again only
+/// this often (an O(k²) step that would dominate at thousands of lights).
+const NEIGHBOURS_EVERY: usize = 8;
+
+/// Refines `cells`, a partition of `points`, and returns the non-empty cells, each with the
+/// member nearest its centre as `centre`, in the order of the cells given.
+pub fn refine(points: &[Point], cells: Vec<Cell>) -> Vec<Cell> {
+    if cells.len() < 2 {
+        return cells;
+    }
+    let k = cells.len();
+    let mut owner = vec![0u32; points.len()];
+    for (c, cell) in cells.iter().enumerate() {
+        for &i in &cell.members {
+            owner[i as usize] = c as u32;
+        }
+    }
+    let weight: Vec<f64> = points.iter().map(|p| p.energy.max(0.0).powf(CENTROID_EXPONENT)).collect();
+    let mut members = cells.into_iter().map(|c| c.members).collect::<Vec<_>>();
+    let mut centres = centroids(points, &weight, &members);
+    let mut near = Vec::new();
+    for iteration in 0..ITERATIONS {
+        let energy: Vec<f64> = members.iter().map(|m| m.iter().map(|&i| points[i as usize].energy.max(0.0)).sum()).collect();
+        let mean = energy.iter().sum::<f64>() / k as f64;
+        if mean <= 0.0 {
+            break; // a black component: nothing to place
+        }
+        // A floor keeps an empty or black cell from claiming every point near it.
+        let scale: Vec<f32> = energy.iter().map(|&e| ((e + 1e-3 * mean) / mean).powf(SIZE_EXPONENT) as f32).collect();
+        if iteration % NEIGHBOURS_EVERY == 0 {
+            near = nearest_centres(&centres);
+        }
+        let next: Vec<u32> = points
+            .par_iter()
+            .zip(&owner)
+            .map(|(p, &own)| {
+                let cost = |c: u32| (p.dir - centres[c as usize]).length_squared() * scale[c as usize];
+                near[own as usize].iter().fold((own, cost(own)), |best, &c| {
+                    let d = cost(c);
+                    if d < best.1 || (d == best.1 && c < best.0) { (c, d) } else { best }
+                })
+                .0
+            })
+            .collect();
+        if next == owner {
+            break;
+        }
+        owner = next;
+        members = vec![Vec::new(); k];
+        for (i, &c) in owner.iter().enumerate() {
+            members[c as usize].push(i as u32);
+        }
+        centres = centroids(points, &weight, &members);
+    }
+    members
+        .into_iter()
+        .zip(&centres)
+        .filter(|(m, _)| !m.is_empty())
+        .map(|(members, c)| {
+            let centre = *members
+                .iter()
+                .min_by(|&&a, &&b| {
+                    let (da, db) = ((points[a as usize].dir - *c).length_squared(), (points[b as usize].dir - *c).length_squared());
+                    da.total_cmp(&db).then(a.cmp(&b))
+                })
+                .expect("non-empty");
+            Cell { centre, members }
+        })
+        .collect()
+}
+
+/// The weighted mean direction of each cell (the plain mean for a black cell).
+fn centroids(points: &[Point], weight: &[f64], members: &[Vec<u32>]) -> Vec<Vec3> {
+    members
+        .par_iter()
+        .map(|m| {
+            let (mut weighted, mut plain) = (DVec3::ZERO, DVec3::ZERO);
+            for &i in m {
+                let d = points[i as usize].dir.as_dvec3();
+                weighted += d * weight[i as usize];
+                plain += d;
+            }
+            weighted.try_normalize().or(plain.try_normalize()).unwrap_or(DVec3::Z).as_vec3()
+        })
+        .collect()
+}
+
+/// For each centre, the [`NEIGHBOURS`] other centres nearest to it.
+fn nearest_centres(centres: &[Vec3]) -> Vec<Vec<u32>> {
+    centres
+        .par_iter()
+        .enumerate()
+        .map(|(a, ca)| {
+            let mut others: Vec<(f32, u32)> =
+                centres.iter().enumerate().filter(|&(b, _)| b != a).map(|(b, cb)| ((*ca - *cb).length_squared(), b as u32)).collect();
+            let n = NEIGHBOURS.min(others.len());
+            if n < others.len() {
+                others.select_nth_unstable_by(n, |x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+                others.truncate(n);
+            }
+            others.into_iter().map(|(_, b)| b).collect()
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::partition::{share_lights, Point};
+    use crate::sphere::LatLong;
+
+    /// A dim sky with a bright spot: points of a 128×64 map.
+    fn sky_with_spot() -> Vec<Point> {
+        let grid = LatLong::new(128, 64);
+        (0..grid.len())
+            .map(|i| {
+                let (x, y) = (i % grid.width, i / grid.width);
+                let solid_angle = grid.texel_solid_angle(y);
+                let bright = (30..33).contains(&x) && (20..23).contains(&y);
+                let energy = solid_angle * if bright { 5000.0 } else { 1.0 + (x % 9) as f64 * 0.1 };
+                Point { dir: grid.texel_dir(x, y).as_vec3(), solid_angle, energy }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn refinement_keeps_a_partition_and_lowers_the_weighted_cost() {
+        let points = sky_with_spot();
+        let cells = share_lights(24, std::slice::from_ref(&points), &[0], 1.0).remove(0);
+        // Σ over cells of E·Σ e·|p − c|: the E²·r shadow cost, as a sum over members.
+        let cost = |cells: &[Cell]| -> f64 {
+            cells
+                .iter()
+                .map(|c| {
+                    let e: f64 = c.members.iter().map(|&i| points[i as usize].energy).sum();
+                    let mut mean = DVec3::ZERO;
+                    for &i in &c.members {
+                        mean += points[i as usize].dir.as_dvec3() * points[i as usize].energy;
+                    }
+                    let mean = mean.normalize();
+                    e * c.members.iter().map(|&i| points[i as usize].energy * (points[i as usize].dir.as_dvec3() - mean).length()).sum::<f64>()
+                })
+                .sum()
+        };
+        let before = cost(&cells);
+        let refined = refine(&points, cells);
+        assert!(refined.len() <= 24 && refined.len() >= 20);
+        let mut all: Vec<u32> = refined.iter().flat_map(|c| c.members.clone()).collect();
+        all.sort_unstable();
+        assert_eq!(all, (0..points.len() as u32).collect::<Vec<_>>(), "every point in exactly one cell");
+        assert!(refined.iter().all(|c| c.members.contains(&c.centre)));
+        let after = cost(&refined);
+        assert!(after < 0.9 * before, "shadow cost {before} → {after}");
+    }
+
+    #[test]
+    fn refinement_is_deterministic() {
+        let points = sky_with_spot();
+        let cells = share_lights(16, std::slice::from_ref(&points), &[0], 1.0).remove(0);
+        assert_eq!(refine(&points, cells.clone()), refine(&points, cells));
+    }
+}
