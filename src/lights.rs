@@ -90,7 +90,7 @@ fn core_solid_angle(map: &EnvMap, texels: &[u32]) -> Option<f64> {
         .iter()
         .map(|&t| (luminance(map.pixels[t as usize].map(f64::from)), grid.texel_solid_angle(t as usize / grid.width)))
         .collect();
-    by_radiance.sort_by(|a, b| b.0.total_cmp(&a.0));
+    by_radiance.sort_unstable_by(|a, b| b.0.total_cmp(&a.0));
     let half = 0.5 * by_radiance.iter().map(|(y, omega)| y * omega).sum::<f64>();
     if half.is_nan() || half <= 0.0 {
         return None;

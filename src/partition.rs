@@ -60,9 +60,9 @@ struct Cluster {
 }
 
 impl Cluster {
-    fn new(centre: u32, members: Vec<u32>, points: &[Point], dist2: &[f32], weight: f64) -> Self {
+    fn new(centre: u32, members: Vec<u32>, points: &[Point], dist2: &[f32], pull: &[f64]) -> Self {
         let mut cluster = Cluster { centre, members, solid_angle: 0.0, energy: 0.0, radius2: 0.0, next: centre };
-        cluster.refresh(points, dist2, weight);
+        cluster.refresh(points, dist2, pull);
         cluster
     }
 
@@ -72,14 +72,14 @@ impl Cluster {
         self.energy * (self.radius2 as f64).sqrt().sqrt()
     }
 
-    fn refresh(&mut self, points: &[Point], dist2: &[f32], weight: f64) {
+    /// Recomputes the sums, the radius and the next centre: the member of largest d²·pull.
+    fn refresh(&mut self, points: &[Point], dist2: &[f32], pull: &[f64]) {
         self.solid_angle = self.members.iter().map(|&i| points[i as usize].solid_angle).sum();
         self.energy = self.members.iter().map(|&i| points[i as usize].energy).sum();
         self.radius2 = self.members.iter().fold(0.0, |r, &i| dist2[i as usize].max(r));
-        let score = |i: u32| dist2[i as usize] as f64 * points[i as usize].energy.max(0.0).powf(weight);
         let (mut next, mut best) = (self.centre, 0.0);
         for &i in &self.members {
-            let s = if weight == 0.0 { dist2[i as usize] as f64 } else { score(i) };
+            let s = dist2[i as usize] as f64 * pull[i as usize];
             if s > best {
                 (next, best) = (i, s);
             }
@@ -103,8 +103,9 @@ pub struct Clustering<'a> {
     /// Squared chord distance of every point to its nearest centre.
     dist2: Vec<f32>,
     clusters: Vec<Cluster>,
-    /// Insertion weight w: new centres at the member of largest d²·e^w (module notes).
-    weight: f64,
+    /// e^w of every point, w the insertion weight: new centres go to the member of largest
+    /// d²·e^w (module notes).
+    pull: Vec<f64>,
 }
 
 impl<'a> Clustering<'a> {
@@ -113,8 +114,10 @@ impl<'a> Clustering<'a> {
     pub fn new(points: &'a [Point], first: usize, weight: f64) -> Self {
         let seed = points[first].dir;
         let dist2: Vec<f32> = points.iter().map(|p| (p.dir - seed).length_squared()).collect();
-        let clusters = vec![Cluster::new(first as u32, (0..points.len() as u32).collect(), points, &dist2, weight)];
-        Clustering { points, dist2, clusters, weight }
+        let pull: Vec<f64> =
+            points.iter().map(|p| if weight == 0.0 { 1.0 } else { p.energy.max(0.0).powf(weight) }).collect();
+        let clusters = vec![Cluster::new(first as u32, (0..points.len() as u32).collect(), points, &dist2, &pull)];
+        Clustering { points, dist2, clusters, pull }
     }
 
     /// Number of clusters so far.
@@ -175,10 +178,10 @@ impl<'a> Clustering<'a> {
                 }
             });
             if moved.len() > before {
-                cluster.refresh(points, &self.dist2, self.weight);
+                cluster.refresh(points, &self.dist2, &self.pull);
             }
         }
-        self.clusters.push(Cluster::new(centre, moved, points, &self.dist2, self.weight));
+        self.clusters.push(Cluster::new(centre, moved, points, &self.dist2, &self.pull));
     }
 
     /// The clusters, in insertion order.

@@ -176,6 +176,37 @@ pub const WORKING_WIDTH: usize = 1024;
 /// Measured on the shared maps, 0.5 wins at low light counts on sun maps and 1 on interiors.
 pub const INSERTION_WEIGHTS: [f64; 2] = [0.5, 1.0];
 
+/// Index of the block of side `block` texels that holds texel `t`, row-major over the blocks.
+fn block_of(t: u32, grid: crate::sphere::LatLong, block: usize) -> usize {
+    let (x, y) = (t as usize % grid.width, t as usize / grid.width);
+    (y / block) * grid.width.div_ceil(block) + x / block
+}
+
+/// `texels` (ascending) reordered so that each block's texels are together, blocks in order,
+/// ascending within a block: a counting sort, linear in the texels and the blocks.
+fn group_by_block(texels: &[u32], grid: crate::sphere::LatLong, block: usize) -> Vec<u32> {
+    let blocks = grid.width.div_ceil(block) * grid.height.div_ceil(block);
+    if texels.len() < blocks {
+        let mut sorted = texels.to_vec();
+        sorted.sort_by_key(|&t| (block_of(t, grid, block), t));
+        return sorted;
+    }
+    let mut start = vec![0usize; blocks + 1];
+    for &t in texels {
+        start[block_of(t, grid, block) + 1] += 1;
+    }
+    for b in 0..blocks {
+        start[b + 1] += start[b];
+    }
+    let mut grouped = vec![0u32; texels.len()];
+    for &t in texels {
+        let b = block_of(t, grid, block);
+        grouped[start[b]] = t;
+        start[b] += 1;
+    }
+    grouped
+}
+
 /// A component's texels pooled into points (one per block of the working grid).
 struct Pooled {
     points: Vec<Point>,
@@ -188,14 +219,8 @@ struct Pooled {
 impl Pooled {
     fn new(map: &crate::input::EnvMap, texels: &[u32], block: usize) -> Self {
         let grid = map.grid;
-        let key = |t: u32| {
-            let (x, y) = (t as usize % grid.width, t as usize / grid.width);
-            (y / block, x / block)
-        };
-        let mut texels = texels.to_vec();
-        if block > 1 {
-            texels.sort_by_key(|&t| (key(t), t));
-        }
+        let key = |t: u32| block_of(t, grid, block);
+        let texels = if block == 1 { texels.to_vec() } else { group_by_block(texels, grid, block) };
         let (mut points, mut starts) = (Vec::new(), vec![0]);
         let mut i = 0;
         while i < texels.len() {
@@ -276,8 +301,9 @@ fn sis_lights(
         Budget::Lights(n) => {
             stage("refine");
             let validation = Reference::validation(map);
-            INSERTION_WEIGHTS
-                .iter()
+            // The candidates run side by side: clustering is sequential within a component.
+            let candidates: Vec<_> = INSERTION_WEIGHTS
+                .par_iter()
                 .map(|&weight| {
                     let cells: Vec<Vec<partition::Cell>> = partition::share_lights(n, &point_sets, &seeds, weight)
                         .into_par_iter()
@@ -287,6 +313,9 @@ fn sis_lights(
                     let lights = lights_of(&cells);
                     (validation.lights_error(&lights), cells, lights)
                 })
+                .collect();
+            candidates
+                .into_iter()
                 .reduce(|best, next| if next.0 < best.0 { next } else { best })
                 .map(|(_, cells, lights)| (cells, lights))
                 .unwrap_or_default()

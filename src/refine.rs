@@ -33,6 +33,8 @@ pub const NEIGHBOURS: usize = 16;
 /// Centres move little from one iteration to the next: their neighbours are found again only
 /// this often (an O(k²) step that would dominate at thousands of lights).
 const NEIGHBOURS_EVERY: usize = 8;
+/// Allowance for f32 rounding in the skip test of Hamerly's bound, relative to the largest √s.
+const MARGIN_ROUNDING: f32 = 1e-5;
 
 /// Refines `cells`, a partition of `points`, and returns the non-empty cells, each with the
 /// member nearest its centre as `centre`, in the order of the cells given.
@@ -51,6 +53,13 @@ pub fn refine(points: &[Point], cells: Vec<Cell>) -> Vec<Cell> {
     let mut members = cells.into_iter().map(|c| c.members).collect::<Vec<_>>();
     let mut centres = centroids(points, &weight, &members);
     let mut near = Vec::new();
+    // Hamerly's bound (Hamerly 2010), in units of √cost = √s_c·|p − c|: how far the best
+    // candidate of each point was ahead of the second at its last evaluation, minus the most
+    // its own and any other candidate's √cost can have changed since. A point whose margin
+    // stays positive keeps its cell without being looked at; late iterations move a few % of
+    // the points.
+    let mut margin = vec![f32::NEG_INFINITY; points.len()];
+    let (mut previous_centres, mut previous_root) = (centres.clone(), vec![1.0f32; k]);
     for iteration in 0..ITERATIONS {
         let energy: Vec<f64> = members.iter().map(|m| m.iter().map(|&i| points[i as usize].energy.max(0.0)).sum()).collect();
         let mean = energy.iter().sum::<f64>() / k as f64;
@@ -59,21 +68,45 @@ pub fn refine(points: &[Point], cells: Vec<Cell>) -> Vec<Cell> {
         }
         // A floor keeps an empty or black cell from claiming every point near it.
         let scale: Vec<f32> = energy.iter().map(|&e| ((e + 1e-3 * mean) / mean).powf(SIZE_EXPONENT) as f32).collect();
+        let root: Vec<f32> = scale.iter().map(|s| s.sqrt()).collect();
         if iteration % NEIGHBOURS_EVERY == 0 {
             near = nearest_centres(&centres);
+            margin.fill(f32::NEG_INFINITY); // new candidate sets: look at every point
+        } else {
+            // How much √cost towards each centre can have changed: |p − c| ≤ 2 on the sphere.
+            let drift: Vec<f32> = (0..k)
+                .map(|c| root[c] * (centres[c] - previous_centres[c]).length() + 2.0 * (root[c] - previous_root[c]).abs())
+                .collect();
+            let rounding = MARGIN_ROUNDING * root.iter().copied().fold(1.0, f32::max);
+            let slack: Vec<f32> = (0..k)
+                .map(|c| drift[c] + near[c].iter().fold(drift[c], |m, &o| m.max(drift[o as usize])) + rounding)
+                .collect();
+            margin.par_iter_mut().zip(&owner).for_each(|(m, &own)| *m -= slack[own as usize]);
         }
         let next: Vec<u32> = points
             .par_iter()
             .zip(&owner)
-            .map(|(p, &own)| {
+            .zip(margin.par_iter_mut())
+            .map(|((p, &own), margin)| {
+                if *margin > 0.0 {
+                    return own;
+                }
                 let cost = |c: u32| (p.dir - centres[c as usize]).length_squared() * scale[c as usize];
-                near[own as usize].iter().fold((own, cost(own)), |best, &c| {
+                let (mut best, mut second) = ((own, cost(own)), f32::INFINITY);
+                for &c in &near[own as usize] {
                     let d = cost(c);
-                    if d < best.1 || (d == best.1 && c < best.0) { (c, d) } else { best }
-                })
-                .0
+                    if d < best.1 || (d == best.1 && c < best.0) {
+                        second = best.1;
+                        best = (c, d);
+                    } else {
+                        second = second.min(d);
+                    }
+                }
+                *margin = second.sqrt() - best.1.sqrt();
+                best.0
             })
             .collect();
+        (previous_centres, previous_root) = (centres.clone(), root);
         if next == owner {
             break;
         }

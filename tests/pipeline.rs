@@ -195,6 +195,23 @@ fn by_default_a_disk_sun_gets_its_own_lights() {
 }
 
 #[test]
+fn a_map_wider_than_the_working_width_is_clustered_in_blocks_and_summed_exactly() {
+    // 2048 wide: clustered on 2×2 blocks, each light summed over its full-resolution texels.
+    let centre = dir_az_el(-120.0, 40.0);
+    let loaded = loaded(sun_on_sky(2048, centre, 1.0, 5000.0, 1.0));
+    let rig = run(&loaded, Budget::Lights(32));
+    assert_eq!(rig.lights.len(), 32);
+    assert_eq!(rig.lights.iter().map(|l| l.texels).sum::<usize>(), 2048 * 1024);
+    assert!(rig.lights.iter().all(|l| l.texels % 4 == 0), "whole blocks only");
+    for c in 0..3 {
+        assert!((rig.energy.lights[c] / rig.energy.map[c] - 1.0).abs() < 1e-9);
+    }
+    let on_sun: Vec<_> = rig.lights.iter().filter(|l| degrees_between(DVec3::from_array(l.direction), centre) < 2.0).collect();
+    let mean = on_sun.iter().fold(DVec3::ZERO, |a, l| a + DVec3::from_array(l.direction) * l.irradiance[0]);
+    assert!(degrees_between(mean, centre) < 0.1, "{}°", degrees_between(mean, centre));
+}
+
+#[test]
 fn energies_match_the_shared_readme_and_negatives_are_reported() {
     // ../shared/hdri/README.md: Σ max(L, 0)·Ω per channel.
     let expected = [
