@@ -130,7 +130,8 @@ pub struct ExtractArgs {
     #[arg(long, value_name = "E")]
     pub epsilon: Option<f64>,
     /// Threshold τ = μ + λσ: how many standard deviations above the mean luminance a texel must
-    /// be to belong to a light.
+    /// be to belong to a light. The default −1 puts every texel of a real map in a light; 0 is
+    /// the original method's τ = μ, the rest left to the SH residual.
     #[arg(long, value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true)]
     pub lambda: f64,
     /// Order of the spherical-harmonic residual ((K+1)² coefficients per channel).

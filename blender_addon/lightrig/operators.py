@@ -98,7 +98,10 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
 
     lights: bpy.props.IntProperty(name="Lights", description="Number of lights to make", default=64, min=1, max=4096)
     lambda_: bpy.props.FloatProperty(
-        name="λ", description="Threshold τ = μ + λσ of luminance: how far above the mean a light must be", default=0.0
+        name="λ",
+        description="Threshold τ = μ + λσ of luminance. The default, -1, puts every texel of a real map in a light; "
+        "0 is the original method's τ = μ, with the dimmer part of the map left to the world as a residual",
+        default=-1.0,
     )
     world_mode: bpy.props.EnumProperty(name="World", items=WORLD_MODES, default="camera")
 
