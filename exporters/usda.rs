@@ -15,7 +15,8 @@ use super::{FormatInfo, num, residual, Exporter, Options, UsdLights, Written};
 use crate::error::Result;
 use crate::rig::Rig;
 use crate::units::{
-    gltf_from_rig, luminance_and_colour, sphere_light_radiance, sphere_radius_subtending, y_up_orientation_towards,
+    gltf_from_rig, luminance_and_colour, sphere_light_radiance, sphere_radius_subtending, usd_sphere_diameter,
+    y_up_orientation_towards,
 };
 use glam::DVec3;
 use std::fmt::Write;
@@ -55,9 +56,10 @@ impl Exporter for Usda {
             let direction = DVec3::from_array(light.direction);
             match options.usd_lights {
                 UsdLights::Sphere => {
-                    let (y, colour) = luminance_and_colour(sphere_light_radiance(light.irradiance, light.angular_diameter));
+                    let diameter = usd_sphere_diameter(light.angular_diameter);
+                    let (y, colour) = luminance_and_colour(sphere_light_radiance(light.irradiance, diameter));
                     let p = gltf_from_rig(direction) * options.distance;
-                    let radius = sphere_radius_subtending(options.distance, light.angular_diameter);
+                    let radius = sphere_radius_subtending(options.distance, diameter);
                     let _ = writeln!(s, "    def SphereLight \"{name}\"");
                     let _ = writeln!(s, "    {{");
                     let _ = writeln!(s, "        color3f inputs:color = ({}, {}, {})", num(colour[0]), num(colour[1]), num(colour[2]));

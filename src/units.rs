@@ -80,6 +80,19 @@ pub fn sphere_radius_subtending(distance: f64, diameter_rad: f64) -> f64 {
     distance * (0.5 * diameter_rad).sin()
 }
 
+/// Widest USD sphere light written, radians (8°). Blender's USD importer turns a SphereLight
+/// into a point light of that radius, which Cycles shades as a disk facing the shading point:
+/// L·π·r²/(D²+r²) where UsdLux's sphere gives L·π·sin²α, so a light of half-angle α comes out
+/// sin²α too dark (−1.1% in the interior round trip with 30° lights). Capped at 8° the two
+/// renderers agree within sin²4° = 0.5%; wider lights become sharper, not weaker.
+pub const MAX_SPHERE_LIGHT_DIAMETER: f64 = 8.0 * std::f64::consts::PI / 180.0;
+
+/// The angular diameter a USD sphere light is written with ([`MAX_SPHERE_LIGHT_DIAMETER`]).
+#[must_use]
+pub fn usd_sphere_diameter(diameter_rad: f64) -> f64 {
+    diameter_rad.min(MAX_SPHERE_LIGHT_DIAMETER)
+}
+
 /// Radiance of a sphere light of angular diameter θ that gives irradiance E at normal
 /// incidence: a uniform cap of half-angle α = θ/2 delivers L·π·sin²α (its projected solid
 /// angle), which is Ω·(1 + cos α)/2, less than L·Ω by up to 2% for a 30° light. So L = E/(π sin²α).

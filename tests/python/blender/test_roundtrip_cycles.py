@@ -142,13 +142,9 @@ EXPECTED = {
 }
 
 
-# Measured misses, kept visible rather than hidden: each is reported as xfailed (never as passed)
-# and in target/roundtrip/report.md.
-KNOWN = {
-    ("blender-data_sunrise", "usda"): "Cycles lights a point light of radius r as a disk facing the "
-    "point, L·π·r²/(D²+r²), not the sphere of UsdLux, L·π·sin²α: wide dim lights come out up to "
-    "1/(1+sin²α) too dark (measured −1.6% here)",
-}
+# No known misses: USD sphere lights are capped at 8° across (src/units.rs) because Cycles
+# shades a wide sphere light as a disk facing the point (−1.6% on sunrise and −1.1% on the
+# interior before the cap).
 
 _results = {}
 
@@ -181,9 +177,7 @@ def test_blenders_distant_light_deviation_shows(results_of, name):
 
 @pytest.mark.parametrize("variant", ["gltf", "usda", "blender script", "add-on"])
 @pytest.mark.parametrize("name", MAPS)
-def test_rig_renders_like_the_map_in_cycles(results_of, name, variant, request):
-    if (name, variant) in KNOWN:
-        request.applymarker(pytest.mark.xfail(reason=KNOWN[(name, variant)], strict=False))
+def test_rig_renders_like_the_map_in_cycles(results_of, name, variant):
     mean, block = results_of(name)[variant]
     assert abs(mean - 1) < canon.THRESHOLDS["mean"], f"{variant}: mean luminance ratio {mean}"
     assert block < canon.THRESHOLDS["block"], f"{variant}: block error {block}"

@@ -26,10 +26,8 @@ OUT = ROOT / "target" / "roundtrip"
 MAPS = ["blender-data_sunrise", "blender-data_interior", "blender-data_studio", "blender-data_forest"]
 RADIOSITY = """global_settings { radiosity { pretrace_start 0.08 pretrace_end 0.01 count 800 nearest_count 10
   error_bound 0.4 recursion_limit 2 low_error_factor 0.5 gray_threshold 0 brightness 1 } }"""
-KNOWN = {
-    "blender-data_studio": "measured 0.986 mean (1.7% block error) against Cycles direct; the 1.4% "
-    "missing light is not yet explained (the same rig in Cycles, as glTF with the same fills, is at 0.993)",
-}
+# No known misses: studio missed by 1.4% with the seed's rigs (a fifth of the energy in 16 soft
+# fill lights) and passes with every texel in a light.
 
 
 def pov_scene(body):
@@ -60,7 +58,7 @@ def pov_render(folder, name, text):
 
 
 @pytest.mark.parametrize("name", MAPS)
-def test_povray_round_trip(name, tmp_path, request):
+def test_povray_round_trip(name, tmp_path):
     need(shutil.which("povray"), "povray (apt package povray)")
     direct, full = OUT / f"{name}.cycles-reference-direct.exr", OUT / f"{name}.cycles-reference.exr"
     need(direct.exists() and full.exists(), "the Cycles references (run tests/python/blender first)")
@@ -83,8 +81,6 @@ def test_povray_round_trip(name, tmp_path, request):
     expected = {"POV-Ray reference (sky_sphere + radiosity) vs Cycles": "POV-Ray radiosity does not importance-sample the sky"}
     results.update(canon.record(OUT, name, "povray-radiosity", full_images, expected))
     print(name, results)
-    if name in KNOWN:
-        request.applymarker(pytest.mark.xfail(reason=KNOWN[name], strict=False))
     mean, block = results["include (direct) vs Cycles direct"]
     assert abs(mean - 1) < canon.THRESHOLDS["mean"], f"mean luminance ratio {mean}"
     assert block < canon.THRESHOLDS["block"], f"block error {block}"

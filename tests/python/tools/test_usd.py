@@ -45,17 +45,19 @@ def test_sphere_lights_subtend_the_light_and_give_its_irradiance(exported):
         assert light, item["id"]
         assert light.GetNormalizeAttr().Get() is False
         radiance = [light.GetIntensityAttr().Get() * c for c in light.GetColorAttr().Get()]
+        # The light's core, at most 8° across (src/units.rs: Cycles shades wider spheres as disks).
+        diameter = min(item["angular_diameter"], math.radians(8.0))
         # A uniform sphere of half-angle a gives L·π·sin²a at normal incidence: that must be E.
-        projected = math.pi * math.sin(item["angular_diameter"] / 2) ** 2
+        projected = math.pi * math.sin(diameter / 2) ** 2
         for c in range(3):
             assert radiance[c] * projected == pytest.approx(item["irradiance"][c], rel=1e-5)
         position = UsdGeom.Xformable(prim).ComputeLocalToWorldTransform(Usd.TimeCode.Default()).ExtractTranslation()
         assert angle_deg(tuple(position), gltf_from_rig(item["direction"])) < 1e-4
         assert position.GetLength() == pytest.approx(distance, rel=1e-6)
-        # The sphere subtends the light's solid angle: 2π(1 − cos asin(r/D)) = Ω.
+        # The sphere subtends that diameter: 2·asin(r/D) = θ.
         r = light.GetRadiusAttr().Get()
-        subtended = 2 * math.pi * (1 - math.cos(math.asin(r / distance)))
-        assert subtended == pytest.approx(item["solid_angle"], rel=1e-5)
+        assert 2 * math.asin(r / distance) == pytest.approx(diameter, rel=1e-5)
+    assert any(item["angular_diameter"] > math.radians(8.0) for item in rig["lights"]), "the cap is exercised"
 
 
 def test_distant_lights_follow_the_usdlux_spec(exported, tmp_path):
