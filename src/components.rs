@@ -15,6 +15,12 @@ pub struct Component {
 /// Labels the texels above `threshold` and returns the components in order of their first
 /// texel (row-major), each component's texels ascending: a deterministic order.
 pub fn find(map: &EnvMap, threshold: &Threshold) -> Vec<Component> {
+    use rayon::prelude::*;
+    // The default τ lies below every texel of a real map: the sphere itself is the one
+    // component, with no labelling to do.
+    if !map.pixels.is_empty() && map.pixels.par_iter().all(|&p| threshold.is_above(p)) {
+        return vec![Component { texels: (0..map.pixels.len() as u32).collect() }];
+    }
     const UNSEEN: u32 = u32::MAX;
     const BELOW: u32 = u32::MAX - 1;
     let grid: LatLong = map.grid;
@@ -65,6 +71,20 @@ mod tests {
 
     fn components_of(map: &EnvMap) -> Vec<Component> {
         find(map, &Threshold::measure(map, 1.0))
+    }
+
+    #[test]
+    fn when_every_texel_is_above_tau_the_sphere_is_one_component() {
+        let map = map_with(64, &[(3, 4), (40, 20)]);
+        let all = find(&map, &Threshold::measure(&map, -1.0));
+        assert_eq!(all, vec![Component { texels: (0..64 * 32).collect() }]);
+        // One dark texel less above τ: labelling runs, and still finds one component.
+        let mut holed = map.clone();
+        holed.pixels[100] = [0.0; 3];
+        let threshold = Threshold { tau: 0.05, ..Threshold::measure(&holed, 0.0) };
+        let found = find(&holed, &threshold);
+        assert_eq!(found.len(), 1);
+        assert_eq!(found[0].texels.len(), 64 * 32 - 1);
     }
 
     #[test]

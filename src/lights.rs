@@ -35,16 +35,16 @@ pub struct Light {
 impl Light {
     /// The light of `texels` (indices into `map`) of component `component`.
     pub fn from_texels(map: &EnvMap, texels: Vec<u32>, component: usize) -> Self {
-        let grid = map.grid;
+        let (grid, table) = (map.grid, map.table());
         let mut irradiance = [0.0f64; 3];
         let mut solid_angle = 0.0;
         let mut weighted_dir = DVec3::ZERO;
         let mut area_dir = DVec3::ZERO;
         for &t in &texels {
             let (x, y) = (t as usize % grid.width, t as usize / grid.width);
-            let omega = grid.texel_solid_angle(y);
+            let omega = table.solid_angle(y);
             let l = map.pixels[t as usize].map(f64::from);
-            let mean_dir = grid.texel_mean_dir(x, y);
+            let mean_dir = table.mean_dir(x, y);
             for c in 0..3 {
                 irradiance[c] += l[c] * omega;
             }
@@ -88,7 +88,7 @@ fn core_solid_angle(map: &EnvMap, texels: &[u32]) -> Option<f64> {
     let grid = map.grid;
     let mut by_radiance: Vec<(f64, f64)> = texels
         .iter()
-        .map(|&t| (luminance(map.pixels[t as usize].map(f64::from)), grid.texel_solid_angle(t as usize / grid.width)))
+        .map(|&t| (luminance(map.pixels[t as usize].map(f64::from)), map.table().solid_angle(t as usize / grid.width)))
         .collect();
     by_radiance.sort_unstable_by(|a, b| b.0.total_cmp(&a.0));
     let half = 0.5 * by_radiance.iter().map(|(y, omega)| y * omega).sum::<f64>();

@@ -12,7 +12,6 @@
 //! - Energy ratio per channel: (lights + residual) / map.
 
 use crate::input::EnvMap;
-use crate::lights::Light;
 use crate::rig::Rig;
 use crate::units::luminance;
 use glam::{DVec3, Vec3};
@@ -132,7 +131,7 @@ impl Reference {
         for i in 0..grid.len() {
             let y = map.texel_energy(i);
             if y > 0.0 {
-                dirs.push(grid.texel_dir(i % grid.width, i / grid.width).as_vec3());
+                dirs.push(map.table().dir_of(i).as_vec3());
                 energy.push(y as f32);
             }
         }
@@ -154,7 +153,7 @@ impl Reference {
             let e = map.texel_energy(i);
             if e > 0.0 {
                 let s = &mut sums[(y / block) * bw + x / block];
-                s.0 += grid.texel_dir(x, y) * e;
+                s.0 += map.table().dir(x, y) * e;
                 s.1 += e;
             }
         }
@@ -186,12 +185,10 @@ impl Reference {
         }
     }
 
-    /// Unshadowed plus occlusion error of `lights` alone (what they leave out counts as error).
-    pub fn lights_error(&self, lights: &[Light]) -> f64 {
-        let sources = Sources {
-            dirs: lights.iter().map(|l| l.direction.as_vec3()).collect(),
-            energy: lights.iter().map(|l| l.power() as f32).collect(),
-        };
+    /// 4 × unshadowed plus occlusion error of distant `lights` (unit direction, luminance
+    /// energy) alone: what they leave out counts as error.
+    pub fn sources_error(&self, lights: &[(Vec3, f64)]) -> f64 {
+        let sources = Sources { dirs: lights.iter().map(|l| l.0).collect(), energy: lights.iter().map(|l| l.1 as f32).collect() };
         let (unshadowed, occlusion) = self.errors(&sources, &|_| 0.0);
         UNSHADOWED_WEIGHT * unshadowed + occlusion
     }

@@ -196,6 +196,19 @@ impl<'a> Clustering<'a> {
     }
 }
 
+/// The distant light `cell` of `points` stands for: its energy-weighted mean direction (the
+/// plain mean for a black cell) and its luminance energy.
+pub fn source_of(points: &[Point], cell: &Cell) -> (Vec3, f64) {
+    let (mut weighted, mut plain, mut energy) = (glam::DVec3::ZERO, glam::DVec3::ZERO, 0.0);
+    for &i in &cell.members {
+        let p = &points[i as usize];
+        weighted += p.dir.as_dvec3() * p.energy.max(0.0);
+        plain += p.dir.as_dvec3();
+        energy += p.energy;
+    }
+    (weighted.try_normalize().or(plain.try_normalize()).unwrap_or(glam::DVec3::Z).as_vec3(), energy)
+}
+
 /// Clusters `points` by farthest-point insertion (Hochbaum–Shmoys), seeding at `first`, and
 /// returns the clusters in insertion order.
 pub fn farthest_point_clusters(points: &[Point], first: usize, stop: Stop) -> Vec<Cell> {

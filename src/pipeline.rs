@@ -12,7 +12,7 @@ use crate::refine;
 use crate::rig::{Energy, Parameters, Residual, Rig, RigLight, FRAME, SCHEMA, SH_BASIS};
 use crate::sh;
 use crate::threshold::Threshold;
-use glam::DVec3;
+use glam::{DVec3, Vec3};
 use rayon::prelude::*;
 
 /// How many lights to make.
@@ -217,10 +217,10 @@ struct Pooled {
 }
 
 impl Pooled {
-    fn new(map: &crate::input::EnvMap, texels: &[u32], block: usize) -> Self {
+    fn new(map: &crate::input::EnvMap, texels: Vec<u32>, block: usize) -> Self {
         let grid = map.grid;
         let key = |t: u32| block_of(t, grid, block);
-        let texels = if block == 1 { texels.to_vec() } else { group_by_block(texels, grid, block) };
+        let texels = if block == 1 { texels } else { group_by_block(&texels, grid, block) };
         let (mut points, mut starts) = (Vec::new(), vec![0]);
         let mut i = 0;
         while i < texels.len() {
@@ -229,10 +229,10 @@ impl Pooled {
             while i < texels.len() && key(texels[i]) == k {
                 let t = texels[i] as usize;
                 let (x, y) = (t % grid.width, t / grid.width);
-                let (dir, e) = (grid.texel_dir(x, y), map.texel_energy(t));
+                let (dir, e) = (map.table().dir(x, y), map.texel_energy(t));
                 weighted += dir * e.max(0.0);
                 plain += dir;
-                solid_angle += grid.texel_solid_angle(y);
+                solid_angle += map.table().solid_angle(y);
                 energy += e;
                 i += 1;
             }
@@ -267,7 +267,9 @@ fn sis_lights(
 
     stage("partition");
     let block = map.grid.width.div_ceil(WORKING_WIDTH).max(1);
-    let pooled: Vec<Pooled> = found.par_iter().map(|c| Pooled::new(map, &c.texels, block)).collect();
+    let components = found.len();
+    // Consumed: the texel lists live on in the pooled points only.
+    let pooled: Vec<Pooled> = found.into_par_iter().map(|c| Pooled::new(map, c.texels, block)).collect();
     let point_sets: Vec<Vec<Point>> = pooled.iter().map(|p| p.points.clone()).collect();
     let seeds: Vec<usize> = point_sets
         .iter()
@@ -285,18 +287,16 @@ fn sis_lights(
             .flat_map_iter(|(id, (cells, pooled))| cells.iter().map(move |cell| Light::from_texels(map, pooled.texels_of(cell), id)))
             .collect()
     };
-    let (cells, lights) = match budget {
+    let cells = match budget {
         Budget::Epsilon(eps) => {
             if !(eps.is_finite() && eps > 0.0) {
                 return Err(Error::invalid("--epsilon must be a positive solid angle"));
             }
-            let cells: Vec<Vec<partition::Cell>> = point_sets
+            point_sets
                 .par_iter()
                 .zip(&seeds)
                 .map(|(points, &seed)| partition::farthest_point_clusters(points, seed, Stop::SolidAngle(eps)))
-                .collect();
-            let lights = lights_of(&cells);
-            (cells, lights)
+                .collect()
         }
         Budget::Lights(n) => {
             stage("refine");
@@ -310,17 +310,24 @@ fn sis_lights(
                         .zip(&point_sets)
                         .map(|(cells, points)| refine::refine(points, cells))
                         .collect();
-                    let lights = lights_of(&cells);
-                    (validation.lights_error(&lights), cells, lights)
+                    // Scored on the points' sums: the full-resolution lights are made once, for
+                    // the winner.
+                    let sources: Vec<(Vec3, f64)> = cells
+                        .iter()
+                        .zip(&point_sets)
+                        .flat_map(|(cells, points)| cells.iter().map(|cell| partition::source_of(points, cell)))
+                        .collect();
+                    (validation.sources_error(&sources), cells)
                 })
                 .collect();
             candidates
                 .into_iter()
                 .reduce(|best, next| if next.0 < best.0 { next } else { best })
-                .map(|(_, cells, lights)| (cells, lights))
+                .map(|(_, cells)| cells)
                 .unwrap_or_default()
         }
     };
+    let lights = lights_of(&cells);
     let in_residual = cells.iter().filter(|c| c.is_empty()).count();
-    Ok((lights, found.len(), in_residual))
+    Ok((lights, components, in_residual))
 }

@@ -62,6 +62,70 @@ pub struct LatLong {
     pub height: usize,
 }
 
+/// A texel's direction and solid angle separate into a row part (elevation) and a column part
+/// (azimuth): this table holds the W + H factors, so that [`TexelTable::dir`],
+/// [`TexelTable::mean_dir`] and [`TexelTable::solid_angle`] need no trigonometry per texel and
+/// give exactly [`LatLong::texel_dir`], [`LatLong::texel_mean_dir`] and
+/// [`LatLong::texel_solid_angle`] (the same products in the same order).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexelTable {
+    width: usize,
+    columns: Vec<Column>,
+    rows: Vec<Row>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+struct Column {
+    cos: f64,
+    sin: f64,
+    /// cos φ_c · 2 sin(Δφ/2), and likewise sin: ∫ cos φ dφ over the texel's span.
+    cos_span: f64,
+    sin_span: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+struct Row {
+    cos_e: f64,
+    sin_e: f64,
+    /// ∫ sin²θ dθ over the row's polar band.
+    sin2: f64,
+    /// ∫ cos θ sin θ dθ · Δφ.
+    z: f64,
+    solid_angle: f64,
+}
+
+impl TexelTable {
+    /// [`LatLong::texel_dir`] of `(x, y)`.
+    #[must_use]
+    #[inline]
+    pub fn dir(&self, x: usize, y: usize) -> DVec3 {
+        let (c, r) = (&self.columns[x], &self.rows[y]);
+        DVec3::new(r.cos_e * c.cos, r.cos_e * c.sin, r.sin_e)
+    }
+
+    /// [`LatLong::texel_mean_dir`] of `(x, y)`.
+    #[must_use]
+    #[inline]
+    pub fn mean_dir(&self, x: usize, y: usize) -> DVec3 {
+        let (c, r) = (&self.columns[x], &self.rows[y]);
+        DVec3::new(c.cos_span * r.sin2, c.sin_span * r.sin2, r.z) / r.solid_angle
+    }
+
+    /// [`LatLong::texel_solid_angle`] of row `y`.
+    #[must_use]
+    #[inline]
+    pub fn solid_angle(&self, y: usize) -> f64 {
+        self.rows[y].solid_angle
+    }
+
+    /// Direction of texel index `t` (row-major).
+    #[must_use]
+    #[inline]
+    pub fn dir_of(&self, t: usize) -> DVec3 {
+        self.dir(t % self.width, t / self.width)
+    }
+}
+
 impl LatLong {
     /// A grid of `width × height` texels.
     #[must_use]
@@ -113,6 +177,31 @@ impl LatLong {
         let phi_c = (0.5 - (x as f64 + 0.5) / w) * TAU;
         let span = 2.0 * (dphi * 0.5).sin();
         DVec3::new(phi_c.cos() * span * sin2, phi_c.sin() * span * sin2, sincos * dphi) / omega
+    }
+
+    /// The row and column factors of every texel's directions and solid angle ([`TexelTable`]).
+    #[must_use]
+    pub fn table(&self) -> TexelTable {
+        let (w, h) = (self.width as f64, self.height as f64);
+        let dphi = TAU / w;
+        let span = 2.0 * (dphi * 0.5).sin();
+        let columns = (0..self.width)
+            .map(|x| {
+                let phi = (0.5 - (x as f64 + 0.5) / w) * TAU;
+                let (sin_p, cos_p) = phi.sin_cos();
+                Column { cos: cos_p, sin: sin_p, cos_span: cos_p * span, sin_span: sin_p * span }
+            })
+            .collect();
+        let rows = (0..self.height)
+            .map(|y| {
+                let (sin_e, cos_e) = ((0.5 - (y as f64 + 0.5) / h) * PI).sin_cos();
+                let (polar0, polar1) = (PI * y as f64 / h, PI * (y + 1) as f64 / h);
+                let sin2 = (polar1 - polar0) * 0.5 - ((2.0 * polar1).sin() - (2.0 * polar0).sin()) * 0.25;
+                let sincos = ((polar1.sin()).powi(2) - (polar0.sin()).powi(2)) * 0.5;
+                Row { cos_e, sin_e, sin2, z: sincos * dphi, solid_angle: self.texel_solid_angle(y) }
+            })
+            .collect();
+        TexelTable { width: self.width, columns, rows }
     }
 
     /// Texel index of `(x, y)`, row-major from the top row.
@@ -222,6 +311,18 @@ mod tests {
         assert!(out[..n].contains(&grid.index(5, 0)), "column 1 meets column 5 over the pole");
         let n = grid.neighbours(2, 3, &mut out);
         assert!(out[..n].contains(&grid.index(6, 3)), "and under the south pole");
+    }
+
+    #[test]
+    fn the_texel_table_gives_exactly_the_grid_s_values() {
+        for grid in [LatLong::new(64, 32), LatLong::new(1000, 500)] {
+            let table = grid.table();
+            for (x, y) in [(0, 0), (7, 3), (grid.width - 1, grid.height - 1), (grid.width / 2, grid.height / 2)] {
+                assert_eq!(table.dir(x, y), grid.texel_dir(x, y));
+                assert_eq!(table.mean_dir(x, y), grid.texel_mean_dir(x, y));
+                assert_eq!(table.solid_angle(y), grid.texel_solid_angle(y));
+            }
+        }
     }
 
     #[test]

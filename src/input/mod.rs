@@ -12,7 +12,7 @@ pub mod pfm;
 pub mod probe;
 
 use crate::error::{Error, Result};
-use crate::sphere::LatLong;
+use crate::sphere::{LatLong, TexelTable};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::path::Path;
@@ -118,19 +118,27 @@ pub struct EnvMap {
     pub grid: LatLong,
     /// Linear RGB radiance, row-major from the top row; finite and non-negative.
     pub pixels: Vec<[f32; 3]>,
+    /// The grid's texel directions and solid angles, computed once.
+    table: TexelTable,
 }
 
 impl EnvMap {
     /// A map of `width × height` texels from row-major pixels.
     pub fn new(width: usize, height: usize, pixels: Vec<[f32; 3]>) -> Self {
         assert_eq!(pixels.len(), width * height, "pixel count must match the grid");
-        EnvMap { grid: LatLong::new(width, height), pixels }
+        let grid = LatLong::new(width, height);
+        EnvMap { grid, pixels, table: grid.table() }
+    }
+
+    /// Texel directions and solid angles without per-texel trigonometry.
+    pub fn table(&self) -> &TexelTable {
+        &self.table
     }
 
     /// Luminance energy Y·Ω of texel `i` (row-major), the weight every clustering and metric uses.
     #[inline]
     pub fn texel_energy(&self, i: usize) -> f64 {
-        crate::units::luminance(self.pixels[i].map(f64::from)) * self.grid.texel_solid_angle(i / self.grid.width)
+        crate::units::luminance(self.pixels[i].map(f64::from)) * self.table.solid_angle(i / self.grid.width)
     }
 
     /// Σ L·Ω per channel: the map's energy (irradiance units, as in REFERENCE.md).

@@ -13,7 +13,7 @@ pub const ITERATIONS: usize = 12;
 /// N clusters of the map, as texel lists (empty clusters dropped).
 pub fn clusters(map: &EnvMap, n: usize) -> Vec<Vec<u32>> {
     let grid = map.grid;
-    let dirs: Vec<Vec3> = (0..grid.len()).map(|i| grid.texel_dir(i % grid.width, i / grid.width).as_vec3()).collect();
+    let dirs: Vec<Vec3> = (0..grid.len()).map(|i| map.table().dir_of(i).as_vec3()).collect();
     let energy: Vec<f64> = (0..grid.len()).map(|i| map.texel_energy(i)).collect();
     let centroid = |members: &mut dyn Iterator<Item = usize>| {
         let (mut weighted, mut plain) = (DVec3::ZERO, DVec3::ZERO);
