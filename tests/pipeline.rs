@@ -6,7 +6,7 @@ use common::*;
 use glam::DVec3;
 use lightrig::input::{load, EnvMap, LoadOptions};
 use lightrig::pipeline::{extract, Budget, Params};
-use lightrig::rig::Rig;
+use lightrig::rig::{Rig, RigLight};
 use std::f64::consts::PI;
 
 fn run(loaded: &lightrig::input::Loaded, budget: Budget) -> Rig {
@@ -22,6 +22,16 @@ fn seed(loaded: &lightrig::input::Loaded, budget: Budget) -> Rig {
 
 fn light_dir(rig: &Rig, i: usize) -> DVec3 {
     DVec3::from_array(rig.lights[i].direction)
+}
+
+/// The lights pointing within `degrees` of `centre`.
+fn lights_near(rig: &Rig, centre: DVec3, degrees: f64) -> Vec<&RigLight> {
+    rig.lights.iter().filter(|l| degrees_between(DVec3::from_array(l.direction), centre) < degrees).collect()
+}
+
+/// Their direction weighted by irradiance in `channel`.
+fn mean_direction(lights: &[&RigLight], channel: usize) -> DVec3 {
+    lights.iter().fold(DVec3::ZERO, |a, l| a + DVec3::from_array(l.direction) * l.irradiance[channel])
 }
 
 #[test]
@@ -59,7 +69,7 @@ fn more_lights_on_the_sun_keep_its_energy_and_direction() {
     let rig = seed(&loaded, Budget::Lights(16));
     assert_eq!(rig.lights.len(), 16);
     let total: f64 = rig.lights.iter().map(|l| l.irradiance[1]).sum();
-    let mean = rig.lights.iter().fold(DVec3::ZERO, |a, l| a + DVec3::from_array(l.direction) * l.irradiance[1]);
+    let mean = mean_direction(&rig.lights.iter().collect::<Vec<_>>(), 1);
     assert!(degrees_between(mean, centre) < 0.1);
     let disk = 2.0 * PI * (1.0 - 4f64.to_radians().cos());
     assert!((total / ((0.9 * 500.0 + 0.5) * disk) - 1.0).abs() < 0.01);
@@ -181,12 +191,12 @@ fn by_default_a_disk_sun_gets_its_own_lights() {
     let disk = 2.0 * PI * (1.0 - 2.5f64.to_radians().cos());
     // The sun's lights point at it and carry it (with some sky around it); their size
     // is the sun's, not their cluster's, so the sun's shadow stays sharp.
-    let on_sun: Vec<_> = rig.lights.iter().filter(|l| degrees_between(DVec3::from_array(l.direction), centre) < 4.0).collect();
+    let on_sun = lights_near(&rig, centre, 4.0);
     assert!(!on_sun.is_empty());
     let e: f64 = on_sun.iter().map(|l| l.irradiance[0]).sum();
     let sun_e = sun as f64 * disk;
     assert!(e > sun_e && e < 1.25 * sun_e, "sun lights carry {e}, the sun {sun_e}");
-    let mean = on_sun.iter().fold(DVec3::ZERO, |a, l| a + DVec3::from_array(l.direction) * l.irradiance[0]);
+    let mean = mean_direction(&on_sun, 0);
     assert!(degrees_between(mean, centre) < 0.2, "{}°", degrees_between(mean, centre));
     for l in &on_sun {
         assert!(l.angular_diameter < 2.0 * 2.5f64.to_radians(), "{}° wide", l.angular_diameter.to_degrees());
@@ -206,8 +216,7 @@ fn a_map_wider_than_the_working_width_is_clustered_in_blocks_and_summed_exactly(
     for c in 0..3 {
         assert!((rig.energy.lights[c] / rig.energy.map[c] - 1.0).abs() < 1e-9);
     }
-    let on_sun: Vec<_> = rig.lights.iter().filter(|l| degrees_between(DVec3::from_array(l.direction), centre) < 2.0).collect();
-    let mean = on_sun.iter().fold(DVec3::ZERO, |a, l| a + DVec3::from_array(l.direction) * l.irradiance[0]);
+    let mean = mean_direction(&lights_near(&rig, centre, 2.0), 0);
     assert!(degrees_between(mean, centre) < 0.1, "{}°", degrees_between(mean, centre));
 }
 
