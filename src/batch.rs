@@ -13,12 +13,18 @@ use std::time::Instant;
 /// labels (4), the light mask (1) and clustering state for texels above τ (up to 40), rounded up.
 pub const BYTES_PER_TEXEL: u64 = 64;
 
+/// Bytes of the clustering's working set, whatever the map's size: two candidate partitions
+/// of at most a 1024 × 512 grid of points (crate::pipeline::WORKING_WIDTH), each point with its
+/// direction, weights, distances and cell (measured peak: 109 MiB for a 1K map in all).
+pub const WORKING_SET: u64 = 96 << 20;
+
 /// Estimated peak memory of converting the map at `path`: its texels times
-/// [`BYTES_PER_TEXEL`], plus the file's bytes (held while decoding).
+/// [`BYTES_PER_TEXEL`], plus the clustering's [`WORKING_SET`] and the file's bytes (held while
+/// decoding).
 pub fn estimate(path: &Path) -> u64 {
     let file = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
     let texels = crate::input::dimensions(path).map(|(w, h)| w as u64 * h as u64).unwrap_or(0);
-    file + texels * BYTES_PER_TEXEL
+    file + texels * BYTES_PER_TEXEL + WORKING_SET
 }
 
 /// A counting semaphore of bytes.

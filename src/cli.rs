@@ -112,12 +112,13 @@ pub struct ExtractArgs {
     #[command(flatten)]
     #[allow(missing_docs)]
     pub export: WriterArgs,
-    /// How to find the lights: sis (the seed method, with an SH residual), median-cut,
-    /// variance-min, kmeans or importance (the published alternatives, lights only).
+    /// How to find the lights: sis (the default: the seed method, refined so the rig casts the
+    /// map's shadows), median-cut, variance-min, kmeans or importance (the published
+    /// alternatives, lights only).
     #[arg(long, value_enum, value_name = "M", default_value = "sis")]
     pub method: crate::methods::Method,
     /// Make exactly N lights (fewer when fewer texels are above the threshold): each next light
-    /// goes where it removes the most energy × radius.
+    /// goes where it removes the most energy² × radius, and the clusters are then refined.
     #[arg(long, value_name = "N", default_value_t = DEFAULT_LIGHTS as u64, conflicts_with = "epsilon",
           value_parser = clap::value_parser!(u64).range(1..=100_000))]
     pub lights: u64,

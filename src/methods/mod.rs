@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
-    /// The seed method: threshold, components, farthest-point clustering, SH residual.
+    /// The seed method, refined: threshold, components, farthest points, Lloyd iterations.
     #[default]
     Sis,
     /// Debevec 2005: recursive equal-energy splits of image rectangles.
