@@ -4,7 +4,7 @@
 //!
 //! One module per stage of the pipeline, in order:
 //! [`input`] (load) → [`sphere`] (geometry) → [`threshold`] → [`components`] → [`partition`]
-//! → [`lights`] and [`sh`] (residual) → [`rig`]; [`pipeline`] runs them all. Every unit and axis
+//! → [`refine`] → [`lights`] and [`sh`] (residual) → [`rig`]; [`pipeline`] runs them all. Every unit and axis
 //! conversion lives in [`units`].
 #![warn(missing_docs)]
 
