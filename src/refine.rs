@@ -2,7 +2,8 @@
 //! a component towards a partition whose lights cast better shadows.
 //!
 //! Farthest-point insertion fixes where centres go but never moves them, so its cells are far
-//! from the best ones a light count allows (README, "Fidelity"). Each iteration here
+//! from the best ones a light count allows (README, "The method, stage by stage"). Each
+//! iteration here
 //! 1. puts every centre at its cell's weighted mean direction, weighted by e^β
 //!    ([`CENTROID_EXPONENT`]): a little above the energy, so centres lean to the light;
 //! 2. gives every point to the centre c that minimises |p − c|²·(E_c / Ē)^γ
@@ -10,12 +11,13 @@
 //!    Voronoi diagram in which bright cells shrink and dim ones grow. Shadow error goes as
 //!    Σ E²·r (crate::partition) while plain Voronoi cells equalise Σ E·r²; γ = 0 is k-means.
 //!
-//! Candidates for a point are its cell's centre and the [`NEIGHBOURS`] centres nearest to it,
-//! so an iteration costs O(points × NEIGHBOURS) however many lights there are. Iterations stop
+//! Candidates for a point are its cell's centre and the [`NEIGHBOURS`] centres nearest that
+//! centre, so an iteration costs O(points × NEIGHBOURS) however many lights there are. Iterations stop
 //! when no point moves, or after [`ITERATIONS`]. The output is deterministic: every step is a
 //! pure function of the previous assignment, ties go to the lower cell index.
 //!
-//! The exponents were chosen on the shared maps by the fidelity metrics (README, "Fidelity").
+//! The exponents were chosen on the shared maps by the fidelity metrics (README, "Measuring
+//! fidelity").
 
 use crate::partition::{Cell, Point};
 use glam::{DVec3, Vec3};
