@@ -19,3 +19,16 @@ fn size_check_refuses_products_that_wrap() {
     assert!(Limits::default().check(1 << 32, 1 << 32).is_err());
     assert!(Limits::default().check(usize::MAX, 3).is_err());
 }
+
+/// Found by the exr fuzz target on a clean-clone CI run: a 16 × 8 DWAB file whose chunk claims
+/// a DC count of 2⁴⁵. exr 1.74's DWA decoder allocated that many bytes up front, which aborts
+/// the process (no panic to catch); the loader now checks DWA counters before decoding.
+#[test]
+fn fuzz_exr_dwa_counter_beyond_its_block() {
+    let bytes = include_bytes!("fuzz/regressions/exr_dwa_dc_count.exr");
+    let err = load_bytes(bytes, "crash.exr", &LoadOptions::default()).unwrap_err();
+    assert!(err.to_string().contains("DWA chunk declares more data"), "{err}");
+    // The same file under the fuzz target's own limit, as it was found.
+    let fuzz = LoadOptions { limits: Limits { max_pixels: 1 << 16 }, ..LoadOptions::default() };
+    assert!(load_bytes(bytes, "crash.exr", &fuzz).is_err());
+}

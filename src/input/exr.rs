@@ -54,6 +54,7 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
         })?;
     let (width, height) = (header.layer_size.width(), header.layer_size.height());
     limits.check(width, height)?;
+    check_dwa_chunks(bytes)?;
 
     let reader = read().no_deep_data().largest_resolution_level();
     let create = |size: exr::math::Vec2<usize>| vec![[0.0f32; 3]; size.area()];
@@ -94,6 +95,45 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
         }
     };
     Ok(RawImage { width, height, pixels })
+}
+
+/// exr 1.74's DWAA/DWAB decoder sizes its zlib buffers from counters in each chunk without
+/// checking them, so a crafted chunk claiming 2⁴⁶ bytes aborts the process on allocation (found
+/// by fuzzing, tests/fuzz). Before decoding, the uncompressed sizes and counts among each
+/// compressed DWA chunk's 11 counters must fit in its part's largest uncompressed block.
+fn check_dwa_chunks(bytes: &[u8]) -> Result<()> {
+    use exr::block::chunk::CompressedBlock;
+    use exr::compression::Compression;
+    let reader = exr::block::reader::Reader::read_from_buffered(Cursor::new(bytes), false).map_err(from_exr)?;
+    let headers = reader.meta_data().headers.clone();
+    let is_dwa = |h: &exr::meta::header::Header| matches!(h.compression, Compression::DWAA(_) | Compression::DWAB(_));
+    if !headers.iter().any(is_dwa) {
+        return Ok(());
+    }
+    for chunk in reader.all_chunks(false).map_err(from_exr)? {
+        let chunk = chunk.map_err(from_exr)?;
+        let Some(header) = headers.get(chunk.layer_index).filter(|h| is_dwa(h)) else { continue };
+        let data = match &chunk.compressed_block {
+            CompressedBlock::ScanLine(b) => &b.compressed_pixels_le,
+            CompressedBlock::Tile(b) => &b.compressed_pixels_le,
+            _ => continue,
+        };
+        // A chunk stored raw (compression did not help) holds pixels, not counters.
+        let block = header
+            .get_block_data_indices(&chunk.compressed_block)
+            .and_then(|tile| header.get_absolute_block_pixel_coordinates(tile))
+            .map_err(from_exr)?;
+        if data.len() == block.size.area() * header.channels.bytes_per_pixel {
+            continue;
+        }
+        let limit = header.max_block_byte_size() as u64;
+        let counter = |k: usize| data.get(8 * k..8 * k + 8).map(|c| u64::from_le_bytes(c.try_into().expect("8 bytes")));
+        // unknown_uncompressed_size, rle_uncompressed_size, rle_raw_size, ac_count, dc_count
+        if [1, 6, 7, 8, 9].into_iter().filter_map(counter).any(|c| c > limit) {
+            return Err(Error::invalid("broken OpenEXR file: a DWA chunk declares more data than its block can hold"));
+        }
+    }
+    Ok(())
 }
 
 fn from_exr(e: exr::error::Error) -> Error {
