@@ -64,9 +64,9 @@ pub struct LatLong {
 
 /// A texel's direction and solid angle separate into a row part (elevation) and a column part
 /// (azimuth): this table holds the W + H factors, so that [`TexelTable::dir`],
-/// [`TexelTable::mean_dir`] and [`TexelTable::solid_angle`] need no trigonometry per texel and
-/// give exactly [`LatLong::texel_dir`], [`LatLong::texel_mean_dir`] and
-/// [`LatLong::texel_solid_angle`] (the same products in the same order).
+/// [`TexelTable::mean_dir`] and [`TexelTable::solid_angle`] need no trigonometry per texel.
+/// [`LatLong::texel_dir`] and [`LatLong::texel_mean_dir`] compute one row's and one column's
+/// factors and combine them the same way, so both give the same bits.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TexelTable {
     width: usize,
@@ -94,21 +94,33 @@ struct Row {
     solid_angle: f64,
 }
 
+impl Row {
+    /// The centre direction of this row's texel in column `c`.
+    #[inline]
+    fn dir(&self, c: &Column) -> DVec3 {
+        DVec3::new(self.cos_e * c.cos, self.cos_e * c.sin, self.sin_e)
+    }
+
+    /// The mean direction ∫ d dΩ / Ω of this row's texel in column `c`.
+    #[inline]
+    fn mean_dir(&self, c: &Column) -> DVec3 {
+        DVec3::new(c.cos_span * self.sin2, c.sin_span * self.sin2, self.z) / self.solid_angle
+    }
+}
+
 impl TexelTable {
     /// [`LatLong::texel_dir`] of `(x, y)`.
     #[must_use]
     #[inline]
     pub fn dir(&self, x: usize, y: usize) -> DVec3 {
-        let (c, r) = (&self.columns[x], &self.rows[y]);
-        DVec3::new(r.cos_e * c.cos, r.cos_e * c.sin, r.sin_e)
+        self.rows[y].dir(&self.columns[x])
     }
 
     /// [`LatLong::texel_mean_dir`] of `(x, y)`.
     #[must_use]
     #[inline]
     pub fn mean_dir(&self, x: usize, y: usize) -> DVec3 {
-        let (c, r) = (&self.columns[x], &self.rows[y]);
-        DVec3::new(c.cos_span * r.sin2, c.sin_span * r.sin2, r.z) / r.solid_angle
+        self.rows[y].mean_dir(&self.columns[x])
     }
 
     /// [`LatLong::texel_solid_angle`] of row `y`.
@@ -152,13 +164,10 @@ impl LatLong {
         patch_solid_angle(PI * y as f64 / h, PI * (y + 1) as f64 / h, TAU / self.width as f64)
     }
 
-    /// Direction of the centre of texel `(x, y)`.
+    /// Direction of the centre of texel `(x, y)`: [`dir_from_uv`] of its centre.
     #[must_use]
     pub fn texel_dir(&self, x: usize, y: usize) -> DVec3 {
-        dir_from_uv(
-            (x as f64 + 0.5) / self.width as f64,
-            (y as f64 + 0.5) / self.height as f64,
-        )
+        self.row(y).dir(&self.column(x))
     }
 
     /// The mean direction over texel `(x, y)`, ∫ d dΩ / Ω, not normalised (its length is
@@ -166,42 +175,38 @@ impl LatLong {
     /// piecewise-constant region, where texel centres would be biased towards the equator.
     #[must_use]
     pub fn texel_mean_dir(&self, x: usize, y: usize) -> DVec3 {
-        let (w, h) = (self.width as f64, self.height as f64);
-        let (polar0, polar1) = (PI * y as f64 / h, PI * (y + 1) as f64 / h);
-        let omega = self.texel_solid_angle(y);
-        let dphi = TAU / w;
-        // ∫ sin²θ dθ and ∫ cosθ sinθ dθ over the row's polar band.
-        let sin2 = (polar1 - polar0) * 0.5 - ((2.0 * polar1).sin() - (2.0 * polar0).sin()) * 0.25;
-        let sincos = ((polar1.sin()).powi(2) - (polar0.sin()).powi(2)) * 0.5;
-        // ∫ cosφ dφ over the texel's longitude span = 2 cos(φc) sin(Δφ/2), likewise sin.
-        let phi_c = (0.5 - (x as f64 + 0.5) / w) * TAU;
-        let span = 2.0 * (dphi * 0.5).sin();
-        DVec3::new(phi_c.cos() * span * sin2, phi_c.sin() * span * sin2, sincos * dphi) / omega
+        self.row(y).mean_dir(&self.column(x))
     }
 
     /// The row and column factors of every texel's directions and solid angle ([`TexelTable`]).
     #[must_use]
     pub fn table(&self) -> TexelTable {
-        let (w, h) = (self.width as f64, self.height as f64);
-        let dphi = TAU / w;
-        let span = 2.0 * (dphi * 0.5).sin();
-        let columns = (0..self.width)
-            .map(|x| {
-                let phi = (0.5 - (x as f64 + 0.5) / w) * TAU;
-                let (sin_p, cos_p) = phi.sin_cos();
-                Column { cos: cos_p, sin: sin_p, cos_span: cos_p * span, sin_span: sin_p * span }
-            })
-            .collect();
-        let rows = (0..self.height)
-            .map(|y| {
-                let (sin_e, cos_e) = ((0.5 - (y as f64 + 0.5) / h) * PI).sin_cos();
-                let (polar0, polar1) = (PI * y as f64 / h, PI * (y + 1) as f64 / h);
-                let sin2 = (polar1 - polar0) * 0.5 - ((2.0 * polar1).sin() - (2.0 * polar0).sin()) * 0.25;
-                let sincos = ((polar1.sin()).powi(2) - (polar0.sin()).powi(2)) * 0.5;
-                Row { cos_e, sin_e, sin2, z: sincos * dphi, solid_angle: self.texel_solid_angle(y) }
-            })
-            .collect();
-        TexelTable { width: self.width, columns, rows }
+        TexelTable {
+            width: self.width,
+            columns: (0..self.width).map(|x| self.column(x)).collect(),
+            rows: (0..self.height).map(|y| self.row(y)).collect(),
+        }
+    }
+
+    /// The azimuth factors of column `x`.
+    fn column(&self, x: usize) -> Column {
+        let w = self.width as f64;
+        let phi = (0.5 - (x as f64 + 0.5) / w) * TAU;
+        let (sin, cos) = phi.sin_cos();
+        // ∫ cos φ dφ over the texel's longitude span = 2 cos(φc) sin(Δφ/2), likewise sin.
+        let span = 2.0 * (TAU / w * 0.5).sin();
+        Column { cos, sin, cos_span: cos * span, sin_span: sin * span }
+    }
+
+    /// The elevation factors of row `y`.
+    fn row(&self, y: usize) -> Row {
+        let h = self.height as f64;
+        let (sin_e, cos_e) = ((0.5 - (y as f64 + 0.5) / h) * PI).sin_cos();
+        let (polar0, polar1) = (PI * y as f64 / h, PI * (y + 1) as f64 / h);
+        // ∫ sin²θ dθ and ∫ cosθ sinθ dθ over the row's polar band.
+        let sin2 = (polar1 - polar0) * 0.5 - ((2.0 * polar1).sin() - (2.0 * polar0).sin()) * 0.25;
+        let sincos = ((polar1.sin()).powi(2) - (polar0.sin()).powi(2)) * 0.5;
+        Row { cos_e, sin_e, sin2, z: sincos * (TAU / self.width as f64), solid_angle: self.texel_solid_angle(y) }
     }
 
     /// Texel index of `(x, y)`, row-major from the top row.
@@ -319,6 +324,8 @@ mod tests {
             let table = grid.table();
             for (x, y) in [(0, 0), (7, 3), (grid.width - 1, grid.height - 1), (grid.width / 2, grid.height / 2)] {
                 assert_eq!(table.dir(x, y), grid.texel_dir(x, y));
+                let centre = dir_from_uv((x as f64 + 0.5) / grid.width as f64, (y as f64 + 0.5) / grid.height as f64);
+                assert!((grid.texel_dir(x, y) - centre).length() < 1e-15);
                 assert_eq!(table.mean_dir(x, y), grid.texel_mean_dir(x, y));
                 assert_eq!(table.solid_angle(y), grid.texel_solid_angle(y));
             }
