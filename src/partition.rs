@@ -196,17 +196,23 @@ impl<'a> Clustering<'a> {
     }
 }
 
-/// The distant light `cell` of `points` stands for: its energy-weighted mean direction (the
-/// plain mean for a black cell) and its luminance energy.
-pub fn source_of(points: &[Point], cell: &Cell) -> (Vec3, f64) {
-    let (mut weighted, mut plain, mut energy) = (glam::DVec3::ZERO, glam::DVec3::ZERO, 0.0);
-    for &i in &cell.members {
-        let p = &points[i as usize];
-        weighted += p.dir.as_dvec3() * p.energy.max(0.0);
-        plain += p.dir.as_dvec3();
-        energy += p.energy;
+/// The `weight`-weighted mean direction of `points[members]`, normalised (their plain mean
+/// where the weights are all zero).
+pub fn mean_direction(points: &[Point], members: &[u32], weight: impl Fn(usize) -> f64) -> Vec3 {
+    let (mut weighted, mut plain) = (glam::DVec3::ZERO, glam::DVec3::ZERO);
+    for &i in members {
+        let d = points[i as usize].dir.as_dvec3();
+        weighted += d * weight(i as usize);
+        plain += d;
     }
-    (weighted.try_normalize().or(plain.try_normalize()).unwrap_or(glam::DVec3::Z).as_vec3(), energy)
+    weighted.try_normalize().or(plain.try_normalize()).unwrap_or(glam::DVec3::Z).as_vec3()
+}
+
+/// The distant light `cell` of `points` stands for: its energy-weighted mean direction and its
+/// luminance energy.
+pub fn source_of(points: &[Point], cell: &Cell) -> (Vec3, f64) {
+    let energy = cell.members.iter().map(|&i| points[i as usize].energy).sum();
+    (mean_direction(points, &cell.members, |i| points[i].energy.max(0.0)), energy)
 }
 
 /// Clusters `points` by farthest-point insertion (Hochbaum–Shmoys), seeding at `first`, and

@@ -207,9 +207,9 @@ fn group_by_block(texels: &[u32], grid: crate::sphere::LatLong, block: usize) ->
     grouped
 }
 
-/// A component's texels pooled into points (one per block of the working grid).
+/// Which texels of a component each of its pooled points (one per block of the working grid)
+/// stands for.
 struct Pooled {
-    points: Vec<Point>,
     /// The component's texels, grouped by point.
     texels: Vec<u32>,
     /// Point `i` stands for `texels[starts[i]..starts[i + 1]]`.
@@ -217,7 +217,8 @@ struct Pooled {
 }
 
 impl Pooled {
-    fn new(map: &crate::input::EnvMap, texels: Vec<u32>, block: usize) -> Self {
+    /// Pools a component's texels: the points, and which texels each stands for.
+    fn new(map: &crate::input::EnvMap, texels: Vec<u32>, block: usize) -> (Vec<Point>, Self) {
         let grid = map.grid;
         let key = |t: u32| block_of(t, grid, block);
         let texels = if block == 1 { texels } else { group_by_block(&texels, grid, block) };
@@ -240,7 +241,7 @@ impl Pooled {
             points.push(Point { dir, solid_angle, energy });
             starts.push(i);
         }
-        Pooled { points, texels, starts }
+        (points, Pooled { texels, starts })
     }
 
     /// The texels of `cell`, ascending.
@@ -269,8 +270,8 @@ fn sis_lights(
     let block = map.grid.width.div_ceil(WORKING_WIDTH).max(1);
     let components = found.len();
     // Consumed: the texel lists live on in the pooled points only.
-    let pooled: Vec<Pooled> = found.into_par_iter().map(|c| Pooled::new(map, c.texels, block)).collect();
-    let point_sets: Vec<Vec<Point>> = pooled.iter().map(|p| p.points.clone()).collect();
+    let (point_sets, pooled): (Vec<Vec<Point>>, Vec<Pooled>) =
+        found.into_par_iter().map(|c| Pooled::new(map, c.texels, block)).unzip();
     let seeds: Vec<usize> = point_sets
         .iter()
         .map(|points| {
@@ -279,14 +280,6 @@ fn sis_lights(
                 .unwrap_or(0)
         })
         .collect();
-    let lights_of = |cells: &[Vec<partition::Cell>]| -> Vec<Light> {
-        cells
-            .par_iter()
-            .zip(&pooled)
-            .enumerate()
-            .flat_map_iter(|(id, (cells, pooled))| cells.iter().map(move |cell| Light::from_texels(map, pooled.texels_of(cell), id)))
-            .collect()
-    };
     let cells = match budget {
         Budget::Epsilon(eps) => {
             if !(eps.is_finite() && eps > 0.0) {
@@ -327,7 +320,12 @@ fn sis_lights(
                 .unwrap_or_default()
         }
     };
-    let lights = lights_of(&cells);
+    let lights: Vec<Light> = cells
+        .par_iter()
+        .zip(&pooled)
+        .enumerate()
+        .flat_map_iter(|(id, (cells, pooled))| cells.iter().map(move |cell| Light::from_texels(map, pooled.texels_of(cell), id)))
+        .collect();
     let in_residual = cells.iter().filter(|c| c.is_empty()).count();
     Ok((lights, components, in_residual))
 }

@@ -19,8 +19,8 @@
 //! The exponents were chosen on the shared maps by the fidelity metrics (README, "Measuring
 //! fidelity").
 
-use crate::partition::{Cell, Point};
-use glam::{DVec3, Vec3};
+use crate::partition::{mean_direction, Cell, Point};
+use glam::Vec3;
 use rayon::prelude::*;
 
 /// β: centres are the e^β-weighted mean direction of their cells during refinement (a light's
@@ -138,18 +138,7 @@ pub fn refine(points: &[Point], cells: Vec<Cell>) -> Vec<Cell> {
 
 /// The weighted mean direction of each cell (the plain mean for a black cell).
 fn centroids(points: &[Point], weight: &[f64], members: &[Vec<u32>]) -> Vec<Vec3> {
-    members
-        .par_iter()
-        .map(|m| {
-            let (mut weighted, mut plain) = (DVec3::ZERO, DVec3::ZERO);
-            for &i in m {
-                let d = points[i as usize].dir.as_dvec3();
-                weighted += d * weight[i as usize];
-                plain += d;
-            }
-            weighted.try_normalize().or(plain.try_normalize()).unwrap_or(DVec3::Z).as_vec3()
-        })
-        .collect()
+    members.par_iter().map(|m| mean_direction(points, m, |i| weight[i])).collect()
 }
 
 /// For each centre, the [`NEIGHBOURS`] other centres nearest to it.
@@ -175,6 +164,7 @@ mod tests {
     use super::*;
     use crate::partition::{share_lights, Point};
     use crate::sphere::LatLong;
+    use glam::DVec3;
 
     /// A dim sky with a bright spot: points of a 128×64 map.
     fn sky_with_spot() -> Vec<Point> {
