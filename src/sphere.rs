@@ -65,8 +65,9 @@ pub struct LatLong {
 /// A texel's direction and solid angle separate into a row part (elevation) and a column part
 /// (azimuth): this table holds the W + H factors, so that [`TexelTable::dir`],
 /// [`TexelTable::mean_dir`] and [`TexelTable::solid_angle`] need no trigonometry per texel.
-/// [`LatLong::texel_dir`] and [`LatLong::texel_mean_dir`] compute one row's and one column's
-/// factors and combine them the same way, so both give the same bits.
+/// [`LatLong::texel_mean_dir`] computes one row's and one column's factors and combines them
+/// the same way, and the centre direction uses [`dir_from_uv`]'s products, so both give the
+/// same bits as the grid's own functions (tested).
 #[derive(Clone, Debug, PartialEq)]
 pub struct TexelTable {
     width: usize,
@@ -164,10 +165,13 @@ impl LatLong {
         patch_solid_angle(PI * y as f64 / h, PI * (y + 1) as f64 / h, TAU / self.width as f64)
     }
 
-    /// Direction of the centre of texel `(x, y)`: [`dir_from_uv`] of its centre.
+    /// Direction of the centre of texel `(x, y)`.
     #[must_use]
     pub fn texel_dir(&self, x: usize, y: usize) -> DVec3 {
-        self.row(y).dir(&self.column(x))
+        dir_from_uv(
+            (x as f64 + 0.5) / self.width as f64,
+            (y as f64 + 0.5) / self.height as f64,
+        )
     }
 
     /// The mean direction over texel `(x, y)`, ∫ d dΩ / Ω, not normalised (its length is
@@ -324,8 +328,6 @@ mod tests {
             let table = grid.table();
             for (x, y) in [(0, 0), (7, 3), (grid.width - 1, grid.height - 1), (grid.width / 2, grid.height / 2)] {
                 assert_eq!(table.dir(x, y), grid.texel_dir(x, y));
-                let centre = dir_from_uv((x as f64 + 0.5) / grid.width as f64, (y as f64 + 0.5) / grid.height as f64);
-                assert!((grid.texel_dir(x, y) - centre).length() < 1e-15);
                 assert_eq!(table.mean_dir(x, y), grid.texel_mean_dir(x, y));
                 assert_eq!(table.solid_angle(y), grid.texel_solid_angle(y));
             }
