@@ -25,13 +25,18 @@ pub const OCCLUSION_CASES: usize = 4000;
 /// Seed of the occlusion cases' generator (SplitMix64).
 pub const SEED: u64 = 0x6c69_6768_7472_6967; // "lightrig"
 
-/// The validation measure ([`Reference::validation`]): map width it pools to, normals, cases
-/// and seed.
+/// The validation measure ([`Validation`]): the map width it pools to, its normals, and the
+/// weight of unshadowed error against occlusion error.
 const VALIDATION_WIDTH: usize = 256;
 const VALIDATION_NORMALS: usize = 642;
-const VALIDATION_CASES: usize = 1000;
 const UNSHADOWED_WEIGHT: f64 = 4.0;
-const VALIDATION_SEED: u64 = 0x7661_6c69_6461_7465; // "validate"
+/// The occlusion kernel ([`OcclusionKernel`]): table entries over the chord 0..2, the (normal,
+/// axis) pairs it averages, and their seed.
+const KERNEL_ENTRIES: usize = 257;
+const KERNEL_SAMPLES: usize = 1 << 15;
+const KERNEL_SEED: u64 = 0x6b65_726e_656c; // "kernel"
+/// The occlusion cases' cap radii: uniform in 5°..60°.
+const CAP_RADII_DEGREES: (f64, f64) = (5.0, 60.0);
 
 /// A shading normal with a blocking cap.
 #[derive(Clone, Copy, Debug)]
@@ -85,7 +90,8 @@ fn cases_from(seed: u64, count: usize) -> Vec<OcclusionCase> {
             if axis.dot(normal) < 0.0 {
                 axis = -axis;
             }
-            let radius = (5.0 + 55.0 * rng.next_f64()).to_radians();
+            let (lo, hi) = CAP_RADII_DEGREES;
+            let radius = (lo + (hi - lo) * rng.next_f64()).to_radians();
             OcclusionCase { normal, axis, cos_radius: radius.cos() }
         })
         .collect()
@@ -135,34 +141,8 @@ impl Reference {
                 energy.push(y as f32);
             }
         }
-        let normals = crate::exporters::residual::fibonacci_sphere(NORMALS);
-        Self::of(map, Sources { dirs, energy }, normals, occlusion_cases())
-    }
-
-    /// A cheaper, independent measure for choosing between rigs while making one (crate::pipeline):
-    /// other normals and cases (their own seed, so the published metric stays a test the choice
-    /// never saw), against the map pooled into blocks of about 1.4° (a source per block at the
-    /// energy-weighted mean direction of its texels).
-    pub fn validation(map: &EnvMap) -> Self {
-        let grid = map.grid;
-        let block = grid.width.div_ceil(VALIDATION_WIDTH).max(1);
-        let (bw, bh) = (grid.width.div_ceil(block), grid.height.div_ceil(block));
-        let mut sums = vec![(DVec3::ZERO, 0.0f64); bw * bh];
-        for i in 0..grid.len() {
-            let (x, y) = (i % grid.width, i / grid.width);
-            let e = map.texel_energy(i);
-            if e > 0.0 {
-                let s = &mut sums[(y / block) * bw + x / block];
-                s.0 += map.table().dir(x, y) * e;
-                s.1 += e;
-            }
-        }
-        let (dirs, energy) = sums.iter().filter(|s| s.1 > 0.0).map(|s| (s.0.normalize().as_vec3(), s.1 as f32)).unzip();
-        let normals = crate::exporters::residual::fibonacci_sphere(VALIDATION_NORMALS);
-        Self::of(map, Sources { dirs, energy }, normals, cases_from(VALIDATION_SEED, VALIDATION_CASES))
-    }
-
-    fn of(map: &EnvMap, sources: Sources, normals: Vec<DVec3>, cases: Vec<OcclusionCase>) -> Self {
+        let sources = Sources { dirs, energy };
+        let (normals, cases) = (crate::exporters::residual::fibonacci_sphere(NORMALS), occlusion_cases());
         let unshadowed = normals.par_iter().map(|&n| sources.unshadowed(n)).collect();
         let occluded = cases.par_iter().map(|c| sources.occluded(c)).collect();
         Reference { normals, cases, unshadowed, occluded, energy: map.energy() }
@@ -185,19 +165,131 @@ impl Reference {
         }
     }
 
-    /// 4 × unshadowed plus occlusion error of distant `lights` (unit direction, luminance
-    /// energy) alone: what they leave out counts as error.
-    pub fn sources_error(&self, lights: &[(Vec3, f64)]) -> f64 {
-        let sources = Sources { dirs: lights.iter().map(|l| l.0).collect(), energy: lights.iter().map(|l| l.1 as f32).collect() };
-        let (unshadowed, occlusion) = self.errors(&sources, &|_| 0.0);
-        UNSHADOWED_WEIGHT * unshadowed + occlusion
-    }
-
     /// (unshadowed, occlusion) relative RMSE of `sources` plus an unoccludable `ambient`.
     fn errors(&self, sources: &Sources, ambient: &(dyn Fn(DVec3) -> f64 + Sync)) -> (f64, f64) {
         let unshadowed: Vec<f64> = self.normals.par_iter().map(|&n| sources.unshadowed(n) + ambient(n)).collect();
         let occluded: Vec<f64> = self.cases.par_iter().map(|c| sources.occluded(c) + ambient(c.normal)).collect();
         (relative_rmse(&unshadowed, &self.unshadowed), relative_rmse(&occluded, &self.occluded))
+    }
+}
+
+/// The occlusion metric's expectation over its case distribution, as a function of the chord
+/// between two directions: K(|u − v|) = E_cases[g(u)·g(v)] with g(d) = max(0, n·d) for d outside
+/// the cap and 0 inside (the distribution is invariant under rotations, so K depends on the
+/// chord alone). The expected squared error of a rig of lights Eᵢ at dᵢ against sources eₜ at pₜ
+/// is then an MMD (Gretton et al. 2012) with this kernel,
+/// E[(R − M)²] = Σᵢⱼ EᵢEⱼK(dᵢ, dⱼ) − 2 Σᵢₜ Eᵢeₜ K(dᵢ, pₜ) + Σₜₛ eₜeₛ K(pₜ, pₛ),
+/// which a choice can use without the noise of a finite set of cases: 4000 of them rarely meet
+/// a small sun.
+///
+/// The cap radius ρ is integrated in closed form (d is outside a cap of axis a iff ρ < ∠(a, d),
+/// so P = clamp((∠ − 5°) / 55°, 0, 1)); the normal and the axis by Monte Carlo, with the same
+/// samples for every entry so that the table is smooth in the chord.
+struct OcclusionKernel {
+    /// K at chords 0, s, 2s, … 2 (s = 2 / (KERNEL_ENTRIES − 1)), divided by m², where
+    /// m = E_cases[g(d)], the same for every d, makes the mean of the metric's map side m·E: so
+    /// that MMD² / E² is the expected squared *relative* error.
+    values: Vec<f64>,
+}
+
+impl OcclusionKernel {
+    fn get() -> &'static Self {
+        static KERNEL: std::sync::OnceLock<OcclusionKernel> = std::sync::OnceLock::new();
+        KERNEL.get_or_init(Self::compute)
+    }
+
+    fn compute() -> Self {
+        let mut rng = SplitMix64(KERNEL_SEED);
+        let samples: Vec<(DVec3, DVec3)> = (0..KERNEL_SAMPLES)
+            .map(|_| {
+                let normal = rng.next_dir();
+                let axis = rng.next_dir();
+                (normal, if axis.dot(normal) < 0.0 { -axis } else { axis })
+            })
+            .collect();
+        let (lo, hi) = (CAP_RADII_DEGREES.0.to_radians(), CAP_RADII_DEGREES.1.to_radians());
+        let outside = |cos_to_axis: f64| ((cos_to_axis.clamp(-1.0, 1.0).acos() - lo) / (hi - lo)).clamp(0.0, 1.0);
+        let u = DVec3::Z;
+        let mean = samples.iter().map(|(n, a)| n.dot(u).max(0.0) * outside(a.dot(u))).sum::<f64>() / KERNEL_SAMPLES as f64;
+        let values = (0..KERNEL_ENTRIES)
+            .into_par_iter()
+            .map(|i| {
+                let chord = 2.0 * i as f64 / (KERNEL_ENTRIES - 1) as f64;
+                let angle = 2.0 * (chord / 2.0).min(1.0).asin();
+                let v = DVec3::new(angle.sin(), 0.0, angle.cos());
+                let sum: f64 = samples
+                    .iter()
+                    .map(|(n, a)| n.dot(u).max(0.0) * n.dot(v).max(0.0) * outside(a.dot(u).max(a.dot(v))))
+                    .sum();
+                sum / KERNEL_SAMPLES as f64 / (mean * mean)
+            })
+            .collect();
+        OcclusionKernel { values }
+    }
+
+    /// K(|u − v|) / m², linear between entries.
+    fn at(&self, u: Vec3, v: Vec3) -> f64 {
+        let x = ((u - v).length() * 0.5 * (KERNEL_ENTRIES - 1) as f32).clamp(0.0, (KERNEL_ENTRIES - 1) as f32);
+        let i = (x as usize).min(KERNEL_ENTRIES - 2);
+        let f = (x - i as f32) as f64;
+        self.values[i] * (1.0 - f) + self.values[i + 1] * f
+    }
+}
+
+/// A cheaper, independent measure for choosing between rigs while making one (crate::pipeline),
+/// against the map pooled into blocks of about 1.4° (a source per block at the energy-weighted
+/// mean direction of its texels): unshadowed error over its own normals, and the *expected*
+/// occlusion error over the metric's case distribution ([`OcclusionKernel`]) rather than over a
+/// sample of cases, so the published cases stay a test the choice never saw.
+pub struct Validation {
+    sources: Sources,
+    normals: Vec<DVec3>,
+    unshadowed: Vec<f64>,
+    /// Luminance energy of the sources.
+    energy: f64,
+}
+
+impl Validation {
+    /// The map's side of the measure.
+    pub fn new(map: &EnvMap) -> Self {
+        let grid = map.grid;
+        let block = grid.width.div_ceil(VALIDATION_WIDTH).max(1);
+        let (bw, bh) = (grid.width.div_ceil(block), grid.height.div_ceil(block));
+        let mut sums = vec![(DVec3::ZERO, 0.0f64); bw * bh];
+        for i in 0..grid.len() {
+            let (x, y) = (i % grid.width, i / grid.width);
+            let e = map.texel_energy(i);
+            if e > 0.0 {
+                let s = &mut sums[(y / block) * bw + x / block];
+                s.0 += map.table().dir(x, y) * e;
+                s.1 += e;
+            }
+        }
+        let (dirs, energy) = sums.iter().filter(|s| s.1 > 0.0).map(|s| (s.0.normalize().as_vec3(), s.1 as f32)).unzip();
+        let sources = Sources { dirs, energy };
+        let normals = crate::exporters::residual::fibonacci_sphere(VALIDATION_NORMALS);
+        let unshadowed = normals.par_iter().map(|&n| sources.unshadowed(n)).collect();
+        let energy = sources.energy.iter().map(|&e| e as f64).sum();
+        Validation { sources, normals, unshadowed, energy }
+    }
+
+    /// The score of distant `lights` (unit direction, luminance energy) alone, lower is better:
+    /// (4 × relative unshadowed RMSE)² plus the expected squared relative occlusion error, less
+    /// the map's own term Σₜₛ eₜeₛK (the same for every rig of this map, so left out).
+    pub fn score(&self, lights: &[(Vec3, f64)]) -> f64 {
+        let rig = Sources { dirs: lights.iter().map(|l| l.0).collect(), energy: lights.iter().map(|l| l.1 as f32).collect() };
+        let unshadowed: Vec<f64> = self.normals.par_iter().map(|&n| rig.unshadowed(n)).collect();
+        let unshadowed = relative_rmse(&unshadowed, &self.unshadowed);
+        let kernel = OcclusionKernel::get();
+        let occlusion: f64 = lights
+            .par_iter()
+            .map(|&(d, e)| {
+                let with_rig: f64 = lights.iter().map(|&(o, f)| f * kernel.at(d, o)).sum();
+                let with_map: f64 = self.sources.dirs.iter().zip(&self.sources.energy).map(|(&p, &f)| f as f64 * kernel.at(d, p)).sum();
+                e * (with_rig - 2.0 * with_map)
+            })
+            .sum();
+        (UNSHADOWED_WEIGHT * unshadowed).powi(2) + occlusion / (self.energy * self.energy)
     }
 }
 
@@ -236,6 +328,30 @@ mod tests {
         assert!(mean.length() < 0.05);
         // Fixed forever: the first case does not move.
         assert_eq!(occlusion_cases()[0].normal, cases[0].normal);
+    }
+
+    #[test]
+    fn the_occlusion_kernel_gives_the_metrics_expected_error() {
+        // A rig that misses its sources: the kernel's squared relative error against the mean
+        // over 100000 sampled cases.
+        let mut rng = SplitMix64(7);
+        let mut points = |n: usize, scale: f64| -> Sources {
+            let (dirs, energy) = (0..n).map(|_| (rng.next_dir().as_vec3(), (scale * (0.5 + rng.next_f64())) as f32)).unzip();
+            Sources { dirs, energy }
+        };
+        let (map, rig) = (points(300, 1.0), points(12, 25.0));
+        let kernel = OcclusionKernel::get();
+        let cross = |a: &Sources, b: &Sources| -> f64 {
+            let terms = a.dirs.iter().zip(&a.energy).flat_map(|(&u, &e)| b.dirs.iter().zip(&b.energy).map(move |(&v, &f)| (u, v, e as f64 * f as f64)));
+            terms.map(|(u, v, ef)| ef * kernel.at(u, v)).sum()
+        };
+        let energy: f64 = map.energy.iter().map(|&e| e as f64).sum();
+        let expected = (cross(&rig, &rig) - 2.0 * cross(&rig, &map) + cross(&map, &map)) / (energy * energy);
+
+        let cases = cases_from(SEED ^ 1, 100_000);
+        let (rig_side, map_side): (Vec<f64>, Vec<f64>) = cases.par_iter().map(|c| (rig.occluded(c), map.occluded(c))).unzip();
+        let sampled = relative_rmse(&rig_side, &map_side).powi(2);
+        assert!((expected / sampled - 1.0).abs() < 0.02, "kernel {expected} vs cases {sampled}");
     }
 
     #[test]

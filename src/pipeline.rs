@@ -5,7 +5,7 @@ use crate::components;
 use crate::error::{Error, Result};
 use crate::input::Loaded;
 use crate::lights::Light;
-use crate::metrics::Reference;
+use crate::metrics::Validation;
 use crate::methods::{self, Method};
 use crate::partition::{self, Point, Stop};
 use crate::refine;
@@ -171,10 +171,15 @@ pub fn extract(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&str) + Sync)) 
 /// its blocks' texels at full resolution, so E stays exact.
 pub const WORKING_WIDTH: usize = 1024;
 
-/// Insertion weights tried in count mode (crate::partition); the refined partition whose
-/// lights score best on the validation measure (crate::metrics::Reference::validation) is kept.
-/// Measured on the shared maps, 0.5 wins at low light counts on sun maps and 1 on interiors.
-pub const INSERTION_WEIGHTS: [f64; 2] = [0.5, 1.0];
+/// Insertion weights tried in count mode (crate::partition); the partition whose lights score
+/// best on the validation measure (crate::metrics::Validation) after [`CANDIDATE_ITERATIONS`]
+/// of refinement is refined to the end and kept. Measured on the shared maps, each wins
+/// somewhere: 0 and 0.5 at low light counts on sun maps, 1 on interiors and at high counts.
+pub const INSERTION_WEIGHTS: [f64; 3] = [0.0, 0.5, 1.0];
+/// Refinement iterations a candidate gets before the choice. Rankings at 16 of the 40 agree with
+/// those at 40 on the shared maps, and 16 take half the time of 40 (late iterations look at
+/// few points).
+pub const CANDIDATE_ITERATIONS: usize = 2 * refine::RESUME_EVERY;
 
 /// Index of the block of side `block` texels that holds texel `t`, row-major over the blocks.
 fn block_of(t: u32, grid: crate::sphere::LatLong, block: usize) -> usize {
@@ -293,16 +298,15 @@ fn sis_lights(
         }
         Budget::Lights(n) => {
             stage("refine");
-            let validation = Reference::validation(map);
+            let validation = Validation::new(map);
+            let refine_all = |cells: Vec<Vec<partition::Cell>>, iterations: usize| -> Vec<Vec<partition::Cell>> {
+                cells.into_par_iter().zip(&point_sets).map(|(cells, points)| refine::refine(points, cells, iterations)).collect()
+            };
             // The candidates run side by side: clustering is sequential within a component.
             let candidates: Vec<_> = INSERTION_WEIGHTS
                 .par_iter()
                 .map(|&weight| {
-                    let cells: Vec<Vec<partition::Cell>> = partition::share_lights(n, &point_sets, &seeds, weight)
-                        .into_par_iter()
-                        .zip(&point_sets)
-                        .map(|(cells, points)| refine::refine(points, cells))
-                        .collect();
+                    let cells = refine_all(partition::share_lights(n, &point_sets, &seeds, weight), CANDIDATE_ITERATIONS);
                     // Scored on the points' sums: the full-resolution lights are made once, for
                     // the winner.
                     let sources: Vec<(Vec3, f64)> = cells
@@ -310,14 +314,11 @@ fn sis_lights(
                         .zip(&point_sets)
                         .flat_map(|(cells, points)| cells.iter().map(|cell| partition::source_of(points, cell)))
                         .collect();
-                    (validation.sources_error(&sources), cells)
+                    (validation.score(&sources), cells)
                 })
                 .collect();
-            candidates
-                .into_iter()
-                .reduce(|best, next| if next.0 < best.0 { next } else { best })
-                .map(|(_, cells)| cells)
-                .unwrap_or_default()
+            let best = candidates.into_iter().reduce(|best, next| if next.0 < best.0 { next } else { best });
+            refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS)
         }
     };
     let lights: Vec<Light> = cells

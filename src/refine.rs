@@ -30,6 +30,10 @@ pub const CENTROID_EXPONENT: f64 = 1.15;
 pub const SIZE_EXPONENT: f64 = 0.25;
 /// At most this many iterations.
 pub const ITERATIONS: usize = 40;
+/// Refinement may be stopped after a multiple of this many iterations and resumed by another
+/// call (crate::pipeline does, to choose between candidates half-way): the resumed run finds
+/// neighbours and looks at every point where an unbroken run would.
+pub const RESUME_EVERY: usize = NEIGHBOURS_EVERY;
 /// A point may move to the cells of this many centres nearest to its own cell's centre.
 pub const NEIGHBOURS: usize = 16;
 /// Centres move little from one iteration to the next: their neighbours are found again only
@@ -38,9 +42,10 @@ const NEIGHBOURS_EVERY: usize = 8;
 /// Allowance for f32 rounding in the skip test of Hamerly's bound, relative to the largest √s.
 const MARGIN_ROUNDING: f32 = 1e-5;
 
-/// Refines `cells`, a partition of `points`, and returns the non-empty cells, each with the
-/// member nearest its centre as `centre`, in the order of the cells given.
-pub fn refine(points: &[Point], cells: Vec<Cell>) -> Vec<Cell> {
+/// Refines `cells`, a partition of `points`, for at most `iterations` iterations, and returns the
+/// non-empty cells, each with the member nearest its centre as `centre`, in the order of the
+/// cells given.
+pub fn refine(points: &[Point], cells: Vec<Cell>, iterations: usize) -> Vec<Cell> {
     if cells.len() < 2 {
         return cells;
     }
@@ -62,7 +67,7 @@ pub fn refine(points: &[Point], cells: Vec<Cell>) -> Vec<Cell> {
     // the points.
     let mut margin = vec![f32::NEG_INFINITY; points.len()];
     let (mut previous_centres, mut previous_root) = (centres.clone(), vec![1.0f32; k]);
-    for iteration in 0..ITERATIONS {
+    for iteration in 0..iterations {
         let energy: Vec<f64> = members.iter().map(|m| m.iter().map(|&i| points[i as usize].energy.max(0.0)).sum()).collect();
         let mean = energy.iter().sum::<f64>() / k as f64;
         if mean <= 0.0 {
@@ -200,7 +205,7 @@ mod tests {
                 .sum()
         };
         let before = cost(&cells);
-        let refined = refine(&points, cells);
+        let refined = refine(&points, cells, ITERATIONS);
         assert!(refined.len() <= 24 && refined.len() >= 20);
         let mut all: Vec<u32> = refined.iter().flat_map(|c| c.members.clone()).collect();
         all.sort_unstable();
@@ -211,9 +216,20 @@ mod tests {
     }
 
     #[test]
+    fn refinement_resumes_where_it_stopped() {
+        let points = sky_with_spot();
+        let cells = share_lights(16, std::slice::from_ref(&points), &[0], 1.0).remove(0);
+        let unbroken = refine(&points, cells.clone(), ITERATIONS);
+        let paused = refine(&points, cells, 2 * RESUME_EVERY);
+        assert_eq!(paused.len(), 16, "no cell emptied, so no cell was dropped");
+        assert_ne!(paused, unbroken, "still moving when paused");
+        assert_eq!(refine(&points, paused, ITERATIONS - 2 * RESUME_EVERY), unbroken);
+    }
+
+    #[test]
     fn refinement_is_deterministic() {
         let points = sky_with_spot();
         let cells = share_lights(16, std::slice::from_ref(&points), &[0], 1.0).remove(0);
-        assert_eq!(refine(&points, cells.clone()), refine(&points, cells));
+        assert_eq!(refine(&points, cells.clone(), ITERATIONS), refine(&points, cells, ITERATIONS));
     }
 }
