@@ -193,33 +193,50 @@ struct OcclusionKernel {
 }
 
 impl OcclusionKernel {
+    /// The table, made on first use. Made on one thread: a rayon task that blocked here while
+    /// the maker's own parallel loop stole it would wait on itself.
     fn get() -> &'static Self {
         static KERNEL: std::sync::OnceLock<OcclusionKernel> = std::sync::OnceLock::new();
         KERNEL.get_or_init(Self::compute)
     }
 
     fn compute() -> Self {
+        let (lo, hi) = (CAP_RADII_DEGREES.0.to_radians(), CAP_RADII_DEGREES.1.to_radians());
+        // P(d outside the cap | axis): 1 beyond the largest radius, 0 within the smallest.
+        let outside = |cos_to_axis: f64| {
+            if cos_to_axis <= hi.cos() {
+                1.0
+            } else if cos_to_axis >= lo.cos() {
+                0.0
+            } else {
+                (cos_to_axis.acos() - lo) / (hi - lo)
+            }
+        };
+        // u = +z. A sample adds to no entry unless its normal faces u and its cap can miss u:
+        // the others are dropped, and the kept ones carry max(0, n·u) and P(u outside).
         let mut rng = SplitMix64(KERNEL_SEED);
-        let samples: Vec<(DVec3, DVec3)> = (0..KERNEL_SAMPLES)
-            .map(|_| {
+        let samples: Vec<(DVec3, DVec3, f64, f64)> = (0..KERNEL_SAMPLES)
+            .filter_map(|_| {
                 let normal = rng.next_dir();
                 let axis = rng.next_dir();
-                (normal, if axis.dot(normal) < 0.0 { -axis } else { axis })
+                let axis = if axis.dot(normal) < 0.0 { -axis } else { axis };
+                let at_u = outside(axis.z);
+                (normal.z > 0.0 && at_u > 0.0).then_some((normal, axis, normal.z, at_u))
             })
             .collect();
-        let (lo, hi) = (CAP_RADII_DEGREES.0.to_radians(), CAP_RADII_DEGREES.1.to_radians());
-        let outside = |cos_to_axis: f64| ((cos_to_axis.clamp(-1.0, 1.0).acos() - lo) / (hi - lo)).clamp(0.0, 1.0);
-        let u = DVec3::Z;
-        let mean = samples.iter().map(|(n, a)| n.dot(u).max(0.0) * outside(a.dot(u))).sum::<f64>() / KERNEL_SAMPLES as f64;
+        let mean = samples.iter().map(|&(_, _, facing, at_u)| facing * at_u).sum::<f64>() / KERNEL_SAMPLES as f64;
         let values = (0..KERNEL_ENTRIES)
-            .into_par_iter()
             .map(|i| {
                 let chord = 2.0 * i as f64 / (KERNEL_ENTRIES - 1) as f64;
                 let angle = 2.0 * (chord / 2.0).min(1.0).asin();
                 let v = DVec3::new(angle.sin(), 0.0, angle.cos());
+                // Outside both caps is outside the nearer one: P(max(a·u, a·v)) = min of the two.
                 let sum: f64 = samples
                     .iter()
-                    .map(|(n, a)| n.dot(u).max(0.0) * n.dot(v).max(0.0) * outside(a.dot(u).max(a.dot(v))))
+                    .map(|&(n, a, facing, at_u)| {
+                        let facing_v = n.dot(v);
+                        if facing_v > 0.0 { facing * facing_v * at_u.min(outside(a.dot(v))) } else { 0.0 }
+                    })
                     .sum();
                 sum / KERNEL_SAMPLES as f64 / (mean * mean)
             })
@@ -247,6 +264,7 @@ pub struct Validation {
     unshadowed: Vec<f64>,
     /// Luminance energy of the sources.
     energy: f64,
+    kernel: &'static OcclusionKernel,
 }
 
 impl Validation {
@@ -270,7 +288,7 @@ impl Validation {
         let normals = crate::exporters::residual::fibonacci_sphere(VALIDATION_NORMALS);
         let unshadowed = normals.par_iter().map(|&n| sources.unshadowed(n)).collect();
         let energy = sources.energy.iter().map(|&e| e as f64).sum();
-        Validation { sources, normals, unshadowed, energy }
+        Validation { sources, normals, unshadowed, energy, kernel: OcclusionKernel::get() }
     }
 
     /// The score of distant `lights` (unit direction, luminance energy) alone, lower is better:
@@ -280,7 +298,7 @@ impl Validation {
         let rig = Sources { dirs: lights.iter().map(|l| l.0).collect(), energy: lights.iter().map(|l| l.1 as f32).collect() };
         let unshadowed: Vec<f64> = self.normals.par_iter().map(|&n| rig.unshadowed(n)).collect();
         let unshadowed = relative_rmse(&unshadowed, &self.unshadowed);
-        let kernel = OcclusionKernel::get();
+        let kernel = self.kernel;
         let occlusion: f64 = lights
             .par_iter()
             .map(|&(d, e)| {

@@ -298,25 +298,29 @@ fn sis_lights(
         }
         Budget::Lights(n) => {
             stage("refine");
-            let validation = Validation::new(map);
             let refine_all = |cells: Vec<Vec<partition::Cell>>, iterations: usize| -> Vec<Vec<partition::Cell>> {
                 cells.into_par_iter().zip(&point_sets).map(|(cells, points)| refine::refine(points, cells, iterations)).collect()
             };
-            // The candidates run side by side: clustering is sequential within a component.
-            let candidates: Vec<_> = INSERTION_WEIGHTS
-                .par_iter()
-                .map(|&weight| {
-                    let cells = refine_all(partition::share_lights(n, &point_sets, &seeds, weight), CANDIDATE_ITERATIONS);
-                    // Scored on the points' sums: the full-resolution lights are made once, for
-                    // the winner.
-                    let sources: Vec<(Vec3, f64)> = cells
-                        .iter()
-                        .zip(&point_sets)
-                        .flat_map(|(cells, points)| cells.iter().map(|cell| partition::source_of(points, cell)))
-                        .collect();
-                    (validation.score(&sources), cells)
-                })
-                .collect();
+            // The candidates run side by side (clustering is sequential within a component), and
+            // beside them the validation measure is made.
+            let (validation, candidates) = rayon::join(
+                || Validation::new(map),
+                || -> Vec<_> {
+                    INSERTION_WEIGHTS
+                        .par_iter()
+                        .map(|&weight| refine_all(partition::share_lights(n, &point_sets, &seeds, weight), CANDIDATE_ITERATIONS))
+                        .collect()
+                },
+            );
+            // Scored on the points' sums: the full-resolution lights are made once, for the winner.
+            let candidates = candidates.into_iter().map(|cells| {
+                let sources: Vec<(Vec3, f64)> = cells
+                    .iter()
+                    .zip(&point_sets)
+                    .flat_map(|(cells, points)| cells.iter().map(|cell| partition::source_of(points, cell)))
+                    .collect();
+                (validation.score(&sources), cells)
+            });
             let best = candidates.into_iter().reduce(|best, next| if next.0 < best.0 { next } else { best });
             refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS)
         }
