@@ -13,9 +13,10 @@ use std::time::Instant;
 /// labels (4), the light mask (1) and clustering state for texels above τ (up to 40), rounded up.
 pub const BYTES_PER_TEXEL: u64 = 64;
 
-/// Bytes of the clustering's working set, whatever the map's size: two candidate partitions
+/// Bytes of the clustering's working set, whatever the map's size: three candidate partitions
 /// of at most a 1024 × 512 grid of points (crate::pipeline::WORKING_WIDTH), each point with its
-/// direction, weights, distances and cell (measured peak: 109 MiB for a 1K map in all).
+/// direction, weights, distances and cell (measured peak: 114 MiB for a 1K map in all, against
+/// an estimate of about 130 MiB).
 pub const WORKING_SET: u64 = 96 << 20;
 
 /// Estimated peak memory of converting the map at `path`: its texels times
