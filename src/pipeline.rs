@@ -174,11 +174,11 @@ pub const WORKING_WIDTH: usize = 1024;
 /// Insertion weights tried in count mode (crate::partition); the partition whose lights score
 /// best on the validation measure (crate::metrics::Validation) after [`CANDIDATE_ITERATIONS`]
 /// of refinement is refined to the end and kept. Measured on the shared maps, each wins
-/// somewhere: 0 and 0.5 at low light counts on sun maps, 1 on interiors and at high counts.
+/// somewhere: 0 or 0.5 at 16 lights, 0.5 on the studio map, 1 on interiors at 64 and at 256.
 pub const INSERTION_WEIGHTS: [f64; 3] = [0.0, 0.5, 1.0];
-/// Refinement iterations a candidate gets before the choice. Rankings at 16 of the 40 agree with
-/// those at 40 on the shared maps, and 16 take half the time of 40 (late iterations look at
-/// few points).
+/// Refinement iterations a candidate gets before the choice: the choice at 16 of the 40 is the
+/// choice at 40 in 18 of the 24 cells of the shared maps (README), and 16 take half the time of
+/// 40 (late iterations look at few points).
 pub const CANDIDATE_ITERATIONS: usize = 2 * refine::RESUME_EVERY;
 
 /// Index of the block of side `block` texels that holds texel `t`, row-major over the blocks.
