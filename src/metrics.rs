@@ -359,9 +359,10 @@ mod tests {
         };
         let (map, rig) = (points(300, 1.0), points(12, 25.0));
         let kernel = OcclusionKernel::get();
+        // Σ over pairs of a's and b's sources of their energies' product times K.
         let cross = |a: &Sources, b: &Sources| -> f64 {
-            let terms = a.dirs.iter().zip(&a.energy).flat_map(|(&u, &e)| b.dirs.iter().zip(&b.energy).map(move |(&v, &f)| (u, v, e as f64 * f as f64)));
-            terms.map(|(u, v, ef)| ef * kernel.at(u, v)).sum()
+            let with_b = |u: Vec3| -> f64 { b.dirs.iter().zip(&b.energy).map(|(&v, &f)| f as f64 * kernel.at(u, v)).sum() };
+            a.dirs.iter().zip(&a.energy).map(|(&u, &e)| e as f64 * with_b(u)).sum()
         };
         let energy: f64 = map.energy.iter().map(|&e| e as f64).sum();
         let expected = (cross(&rig, &rig) - 2.0 * cross(&rig, &map) + cross(&map, &map)) / (energy * energy);

@@ -313,15 +313,17 @@ fn sis_lights(
                 },
             );
             // Scored on the points' sums: the full-resolution lights are made once, for the winner.
-            let candidates = candidates.into_iter().map(|cells| {
-                let sources: Vec<(Vec3, f64)> = cells
-                    .iter()
-                    .zip(&point_sets)
-                    .flat_map(|(cells, points)| cells.iter().map(|cell| partition::source_of(points, cell)))
-                    .collect();
-                (validation.score(&sources), cells)
-            });
-            let best = candidates.into_iter().reduce(|best, next| if next.0 < best.0 { next } else { best });
+            let best = candidates
+                .into_iter()
+                .map(|cells| {
+                    let sources: Vec<(Vec3, f64)> = cells
+                        .iter()
+                        .zip(&point_sets)
+                        .flat_map(|(cells, points)| cells.iter().map(|cell| partition::source_of(points, cell)))
+                        .collect();
+                    (validation.score(&sources), cells)
+                })
+                .reduce(|best, next| if next.0 < best.0 { next } else { best });
             refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS)
         }
     };
