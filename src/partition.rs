@@ -59,10 +59,37 @@ struct Cluster {
     next: u32,
 }
 
+/// Running sums over a cluster's members, taken in member order so that a cluster summed while
+/// it is split equals one summed afresh.
+struct Sums {
+    solid_angle: f64,
+    energy: f64,
+    radius2: f32,
+    next: u32,
+    /// d²·pull of `next`.
+    best: f64,
+}
+
+impl Sums {
+    fn new(centre: u32) -> Self {
+        Sums { solid_angle: 0.0, energy: 0.0, radius2: 0.0, next: centre, best: 0.0 }
+    }
+
+    fn add(&mut self, i: u32, point: &Point, dist2: f32, pull: f64) {
+        self.solid_angle += point.solid_angle;
+        self.energy += point.energy;
+        self.radius2 = self.radius2.max(dist2);
+        let s = dist2 as f64 * pull;
+        if s > self.best {
+            (self.next, self.best) = (i, s);
+        }
+    }
+}
+
 impl Cluster {
-    fn new(centre: u32, members: Vec<u32>, points: &[Point], dist2: &[f32], pull: &[f64]) -> Self {
+    fn new(centre: u32, members: Vec<u32>, sums: Sums) -> Self {
         let mut cluster = Cluster { centre, members, solid_angle: 0.0, energy: 0.0, radius2: 0.0, next: centre };
-        cluster.refresh(points, dist2, pull);
+        cluster.set(sums);
         cluster
     }
 
@@ -72,19 +99,9 @@ impl Cluster {
         self.energy * (self.radius2 as f64).sqrt().sqrt()
     }
 
-    /// Recomputes the sums, the radius and the next centre: the member of largest d²·pull.
-    fn refresh(&mut self, points: &[Point], dist2: &[f32], pull: &[f64]) {
-        self.solid_angle = self.members.iter().map(|&i| points[i as usize].solid_angle).sum();
-        self.energy = self.members.iter().map(|&i| points[i as usize].energy).sum();
-        self.radius2 = self.members.iter().fold(0.0, |r, &i| dist2[i as usize].max(r));
-        let (mut next, mut best) = (self.centre, 0.0);
-        for &i in &self.members {
-            let s = dist2[i as usize] as f64 * pull[i as usize];
-            if s > best {
-                (next, best) = (i, s);
-            }
-        }
-        self.next = next;
+    /// Takes the sums, the radius and the next centre (the member of largest d²·pull).
+    fn set(&mut self, sums: Sums) {
+        (self.solid_angle, self.energy, self.radius2, self.next) = (sums.solid_angle, sums.energy, sums.radius2, sums.next);
     }
 }
 
@@ -116,7 +133,11 @@ impl<'a> Clustering<'a> {
         let dist2: Vec<f32> = points.iter().map(|p| (p.dir - seed).length_squared()).collect();
         let pull: Vec<f64> =
             points.iter().map(|p| if weight == 0.0 { 1.0 } else { p.energy.max(0.0).powf(weight) }).collect();
-        let clusters = vec![Cluster::new(first as u32, (0..points.len() as u32).collect(), points, &dist2, &pull)];
+        let mut sums = Sums::new(first as u32);
+        for (i, p) in points.iter().enumerate() {
+            sums.add(i as u32, p, dist2[i], pull[i]);
+        }
+        let clusters = vec![Cluster::new(first as u32, (0..points.len() as u32).collect(), sums)];
         Clustering { points, dist2, clusters, pull }
     }
 
@@ -155,33 +176,36 @@ impl<'a> Clustering<'a> {
     /// Inserts a centre at the insertion point of cluster `target` and moves to it every point
     /// now nearer to it than to its old centre.
     pub fn split(&mut self, target: usize) {
-        let points = self.points;
+        let (points, pull) = (self.points, &self.pull);
         let centre = self.clusters[target].next;
         let c_dir = points[centre as usize].dir;
-        let mut moved = Vec::new();
+        let (mut moved, mut moved_sums) = (Vec::new(), Sums::new(centre));
         for cluster in self.clusters.iter_mut() {
             let radius = cluster.radius2.sqrt();
             let gap = (points[cluster.centre as usize].dir - c_dir).length();
             if gap >= 2.0 * radius * (1.0 + 1e-5) {
                 continue; // triangle inequality: none of its points is nearer the new centre
             }
-            let before = moved.len();
+            // One pass sorts out the movers and sums the members that stay.
+            let (before, mut kept) = (moved.len(), Sums::new(cluster.centre));
             let dist2 = &mut self.dist2;
             cluster.members.retain(|&i| {
-                let d = (points[i as usize].dir - c_dir).length_squared();
+                let (point, d) = (&points[i as usize], (points[i as usize].dir - c_dir).length_squared());
                 if d < dist2[i as usize] || i == centre {
                     dist2[i as usize] = d;
                     moved.push(i);
+                    moved_sums.add(i, point, d, pull[i as usize]);
                     false
                 } else {
+                    kept.add(i, point, dist2[i as usize], pull[i as usize]);
                     true
                 }
             });
             if moved.len() > before {
-                cluster.refresh(points, &self.dist2, &self.pull);
+                cluster.set(kept);
             }
         }
-        self.clusters.push(Cluster::new(centre, moved, points, &self.dist2, &self.pull));
+        self.clusters.push(Cluster::new(centre, moved, moved_sums));
     }
 
     /// The clusters, in insertion order.
