@@ -27,7 +27,7 @@ impl Exporter for BlenderScript {
     }
 
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
-        let image_name = options.residual_image_name();
+        let image = if options.blender_world { residual::image_file(rig, options)? } else { None };
         let rig_json = String::from_utf8(rig.to_json()).expect("rig JSON is UTF-8");
         let literal = |s: &str| serde_json::to_string(s).expect("strings serialise");
         let world_mode = if options.blender_world { "residual" } else { "keep" };
@@ -37,14 +37,15 @@ impl Exporter for BlenderScript {
         s.push_str(BUILDER);
         s.push_str("\n\n# The rig, as data.\n");
         s.push_str(&format!("RIG_JSON = {}\n", literal(&rig_json)));
-        s.push_str(&format!("RESIDUAL_IMAGE = {}\n", literal(&image_name)));
+        // None for an empty residual: the world is then black (build_rig).
+        let image_literal = image.as_ref().map_or("None".to_owned(), |(name, _)| literal(name));
+        s.push_str(&format!("RESIDUAL_IMAGE = {image_literal}\n"));
         s.push_str(&format!("WORLD_MODE = {}\n", literal(world_mode)));
         s.push_str(
             "\n\nif __name__ == \"__main__\":\n    import json\n    import os\n\n    \
              _here = os.path.dirname(os.path.abspath(__file__)) if \"__file__\" in globals() else bpy.path.abspath(\"//\")\n    \
-             build_rig(json.loads(RIG_JSON), residual_image=os.path.join(_here, RESIDUAL_IMAGE), world_mode=WORLD_MODE)\n",
+             build_rig(json.loads(RIG_JSON), residual_image=RESIDUAL_IMAGE and os.path.join(_here, RESIDUAL_IMAGE), world_mode=WORLD_MODE)\n",
         );
-        let sidecars = if options.blender_world { vec![residual::image_file(rig, options)?] } else { Vec::new() };
-        Ok(Written { main: s.into_bytes(), sidecars })
+        Ok(Written { main: s.into_bytes(), sidecars: image.into_iter().collect() })
     }
 }

@@ -28,13 +28,15 @@ impl Exporter for Mitsuba {
     }
 
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
-        let (image_name, image) = residual::image_file(rig, options)?;
-        let xml = scene(rig, &image_name).map_err(|e| Error::invalid(format!("could not write XML: {e}")))?;
-        Ok(Written { main: xml, sidecars: vec![(image_name, image)] })
+        let image = residual::image_file(rig, options)?;
+        let image_name = image.as_ref().map(|(name, _)| name.as_str());
+        let xml = scene(rig, image_name).map_err(|e| Error::invalid(format!("could not write XML: {e}")))?;
+        Ok(Written { main: xml, sidecars: image.into_iter().collect() })
     }
 }
 
-fn scene(rig: &Rig, image_name: &str) -> std::io::Result<Vec<u8>> {
+/// The scene: a directional emitter per light, and the residual's envmap if it has one.
+fn scene(rig: &Rig, residual_image: Option<&str>) -> std::io::Result<Vec<u8>> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 4);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("utf-8"), None)))?;
     w.write_event(Event::Comment(BytesText::from_escaped(comment_safe(&format!(
@@ -61,14 +63,16 @@ fn scene(rig: &Rig, image_name: &str) -> std::io::Result<Vec<u8>> {
         ))?;
         w.write_event(Event::End(BytesEnd::new("emitter")))?;
     }
-    w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "envmap"), ("id", "residual")])))?;
-    w.write_event(Event::Empty(
-        BytesStart::new("string").with_attributes([("name", "filename"), ("value", image_name)]),
-    ))?;
-    w.write_event(Event::Start(BytesStart::new("transform").with_attributes([("name", "to_world")])))?;
-    w.write_event(Event::Empty(BytesStart::new("rotate").with_attributes([("y", "1"), ("angle", "90")])))?;
-    w.write_event(Event::End(BytesEnd::new("transform")))?;
-    w.write_event(Event::End(BytesEnd::new("emitter")))?;
+    if let Some(image_name) = residual_image {
+        w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "envmap"), ("id", "residual")])))?;
+        w.write_event(Event::Empty(
+            BytesStart::new("string").with_attributes([("name", "filename"), ("value", image_name)]),
+        ))?;
+        w.write_event(Event::Start(BytesStart::new("transform").with_attributes([("name", "to_world")])))?;
+        w.write_event(Event::Empty(BytesStart::new("rotate").with_attributes([("y", "1"), ("angle", "90")])))?;
+        w.write_event(Event::End(BytesEnd::new("transform")))?;
+        w.write_event(Event::End(BytesEnd::new("emitter")))?;
+    }
     w.write_event(Event::End(BytesEnd::new("scene")))?;
     let mut out = w.into_inner();
     out.push(b'\n');

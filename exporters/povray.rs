@@ -29,6 +29,7 @@ impl Exporter for PovRay {
     }
 
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
+        let sky = if options.pov_residual == PovResidual::Sky { residual::image_file(rig, options)? } else { None };
         let mut s = String::new();
         let _ = writeln!(s, "// Light rig for POV-Ray 3.7, written by {}.", ascii_only(&rig.generator));
         let _ = writeln!(s, "// Use with finish {{ diffuse 1 ambient 0 }}: light colours are E/pi.");
@@ -57,23 +58,26 @@ impl Exporter for PovRay {
                     light_source(&mut s, fill.direction, fill.irradiance, Some(size));
                 }
             }
-            PovResidual::Sky => {
-                let _ = writeln!(s, "// The residual as an HDR sky for radiosity.");
-                let _ = writeln!(s, "sky_sphere {{");
-                let _ = writeln!(s, "  pigment {{");
-                let _ = writeln!(s, "    image_map {{ exr {} map_type 1 interpolate 2 }}", pov_string(&options.residual_image_name()));
-                let _ = writeln!(s, "    scale <-1, 1, 1>");
-                let _ = writeln!(s, "  }}");
-                let _ = writeln!(s, "}}");
-            }
+            PovResidual::Sky => match &sky {
+                Some((image_name, _)) => {
+                    let _ = writeln!(s, "// The residual as an HDR sky for radiosity.");
+                    let _ = writeln!(s, "sky_sphere {{");
+                    let _ = writeln!(s, "  pigment {{");
+                    let _ = writeln!(s, "    image_map {{ exr {} map_type 1 interpolate 2 }}", pov_string(image_name));
+                    let _ = writeln!(s, "    scale <-1, 1, 1>");
+                    let _ = writeln!(s, "  }}");
+                    let _ = writeln!(s, "}}");
+                }
+                None => {
+                    let _ = writeln!(s, "// The residual is empty: every texel is in a light, so there is no sky.");
+                }
+            },
             PovResidual::None => {}
         }
         let _ = writeln!(s);
         let _ = writeln!(s, "#version LightRig_Inc_Temp;");
         let _ = writeln!(s, "#end");
-        let sidecars =
-            if options.pov_residual == PovResidual::Sky { vec![residual::image_file(rig, options)?] } else { Vec::new() };
-        Ok(Written { main: s.into_bytes(), sidecars })
+        Ok(Written { main: s.into_bytes(), sidecars: sky.into_iter().collect() })
     }
 }
 

@@ -21,10 +21,14 @@ pub fn image(rig: &Rig, width: usize) -> (LatLong, Vec<[f32; 3]>) {
     (grid, pixels)
 }
 
-/// The residual image as the side file a writer ships: `(file name, OpenEXR bytes)`.
-pub fn image_file(rig: &Rig, options: &super::Options) -> crate::Result<(String, Vec<u8>)> {
+/// The residual image as the side file a writer ships: `(file name, OpenEXR bytes)`; `None`
+/// for an empty residual, which writers leave out altogether.
+pub fn image_file(rig: &Rig, options: &super::Options) -> crate::Result<Option<(String, Vec<u8>)>> {
+    if rig.residual.is_empty() {
+        return Ok(None);
+    }
     let (grid, pixels) = image(rig, options.residual_width);
-    Ok((options.residual_image_name(), crate::output::encode_exr(grid.width, grid.height, &pixels)?))
+    Ok(Some((options.residual_image_name(), crate::output::encode_exr(grid.width, grid.height, &pixels)?)))
 }
 
 /// Rounds of [`evaluate`]'s alternating projections.
@@ -85,7 +89,7 @@ pub struct Fill {
 /// `count` Fibonacci-sphere points, each cell's residual energy becomes one light at the cell's
 /// energy-weighted mean direction. Cells without energy give no light.
 pub fn fill_lights(rig: &Rig, count: usize) -> Vec<Fill> {
-    if count == 0 || rig.residual.energy.iter().all(|&e| e <= 0.0) {
+    if count == 0 || rig.residual.is_empty() {
         return Vec::new();
     }
     let grid = LatLong::new(128, 64);

@@ -34,7 +34,7 @@ impl Exporter for Usda {
     }
 
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
-        let (image_name, image) = residual::image_file(rig, options)?;
+        let image = residual::image_file(rig, options)?;
         let mut s = String::new();
         let _ = writeln!(s, "#usda 1.0");
         let _ = writeln!(s, "(");
@@ -86,16 +86,18 @@ impl Exporter for Usda {
             }
             let _ = writeln!(s);
         }
-        let _ = writeln!(s, "    def DomeLight \"Residual\"");
-        let _ = writeln!(s, "    {{");
-        let _ = writeln!(s, "        float inputs:intensity = 1");
-        let _ = writeln!(s, "        asset inputs:texture:file = @./{image_name}@");
-        let _ = writeln!(s, "        token inputs:texture:format = \"latlong\"");
-        let _ = writeln!(s, "        float3 xformOp:rotateXYZ = (0, 90, 0)");
-        let _ = writeln!(s, "        uniform token[] xformOpOrder = [\"xformOp:rotateXYZ\"]");
-        let _ = writeln!(s, "    }}");
+        if let Some((image_name, _)) = &image {
+            let _ = writeln!(s, "    def DomeLight \"Residual\"");
+            let _ = writeln!(s, "    {{");
+            let _ = writeln!(s, "        float inputs:intensity = 1");
+            let _ = writeln!(s, "        asset inputs:texture:file = @./{image_name}@");
+            let _ = writeln!(s, "        token inputs:texture:format = \"latlong\"");
+            let _ = writeln!(s, "        float3 xformOp:rotateXYZ = (0, 90, 0)");
+            let _ = writeln!(s, "        uniform token[] xformOpOrder = [\"xformOp:rotateXYZ\"]");
+            let _ = writeln!(s, "    }}");
+        }
         let _ = writeln!(s, "}}");
-        Ok(Written { main: s.into_bytes(), sidecars: vec![(image_name, image)] })
+        Ok(Written { main: s.into_bytes(), sidecars: image.into_iter().collect() })
     }
 }
 

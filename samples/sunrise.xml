@@ -257,10 +257,4 @@
         <vector name="direction" x="0.3778884784292462" y="0.7708066090760253" z="-0.5128912840701708"/>
         <rgb name="irradiance" value="0.02472790158230108, 0.025812456910635925, 0.004308725375682071"/>
     </emitter>
-    <emitter type="envmap" id="residual">
-        <string name="filename" value="sunrise.residual.exr"/>
-        <transform name="to_world">
-            <rotate y="1" angle="90"/>
-        </transform>
-    </emitter>
 </scene>

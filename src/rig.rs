@@ -97,6 +97,14 @@ pub struct Residual {
     pub energy: [f64; 3],
 }
 
+impl Residual {
+    /// True when the residual holds no light (the default puts every texel in a light): writers
+    /// then leave out its environment light and image rather than ship a black one.
+    pub fn is_empty(&self) -> bool {
+        self.energy.iter().all(|&e| e <= 0.0)
+    }
+}
+
 /// Energy per channel, Σ L·Ω.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Energy {

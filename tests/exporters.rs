@@ -5,7 +5,7 @@ mod common;
 
 use common::shared_hdri;
 use glam::DVec3;
-use lightrig::exporters::{self, residual, Options, REGISTRY};
+use lightrig::exporters::{self, residual, Options, PovResidual, REGISTRY};
 use lightrig::input::{load, LoadOptions};
 use lightrig::pipeline::{extract, Params};
 use lightrig::rig::Rig;
@@ -65,6 +65,26 @@ fn the_residual_image_and_fill_lights_carry_the_residual_energy_exactly() {
         assert!((sum[c] / rig.residual.energy[c] - 1.0).abs() < 1e-5, "image channel {c}");
         let fill: f64 = fills.iter().map(|f| f.irradiance[c]).sum();
         assert!((fill / rig.residual.energy[c] - 1.0).abs() < 1e-9, "fill channel {c}");
+    }
+}
+
+#[test]
+fn an_empty_residual_gets_no_environment_light_and_no_image() {
+    let options = Options { stem: "s".into(), pov_residual: PovResidual::Sky, ..Options::default() };
+    // What each writer says when it lights with the residual image.
+    let environment = [("usda", "DomeLight"), ("mitsuba", "envmap"), ("povray", "sky_sphere"), ("blender", "RESIDUAL_IMAGE = \"s.residual.exr\"")];
+    let (empty, full) = (sample_rig(), rig_with_residual());
+    assert!(empty.residual.is_empty() && !full.residual.is_empty());
+    for (name, marker) in environment {
+        let writer = exporters::by_name(name).unwrap();
+        let with = writer.write(&full, &options).unwrap();
+        let text = String::from_utf8(with.main).unwrap();
+        assert!(text.contains(marker), "{name} with a residual");
+        assert_eq!(with.sidecars.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>(), ["s.residual.exr"], "{name}");
+        let without = writer.write(&empty, &options).unwrap();
+        let text = String::from_utf8(without.main).unwrap();
+        assert!(!text.contains(marker), "{name} without a residual");
+        assert!(without.sidecars.is_empty(), "{name} wrote a black residual image");
     }
 }
 

@@ -156,7 +156,7 @@ fn every_output_is_identical_across_runs_and_thread_counts() {
         files.iter().map(|p| (p.file_name().unwrap().to_owned(), std::fs::read(p).unwrap())).collect::<Vec<_>>()
     };
     let one = run("1", &dir.path().join("one"));
-    assert_eq!(one.len(), 8, "seven outputs and the residual image");
+    assert_eq!(one.len(), 7, "seven outputs, and no residual image: the default's residual is empty");
     assert_eq!(one, run("2", &dir.path().join("two")));
     assert_eq!(one, run("3", &dir.path().join("three")));
 }

@@ -18,10 +18,19 @@ fn samples_are_up_to_date() {
     }
     let out = command.output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    for name in OUTPUTS.iter().copied().chain(["sunrise.residual.exr"]) {
-        let fresh = std::fs::read(dir.path().join(name)).unwrap();
-        let committed = std::fs::read(root.join("samples").join(name))
-            .unwrap_or_else(|_| panic!("samples/{name} is missing: regenerate the samples (README.md)"));
-        assert!(fresh == committed, "samples/{name} is stale: regenerate the samples (README.md)");
+    // Whatever the command writes (the outputs, and the residual image if the residual holds
+    // light) is in samples/, byte for byte, and samples/ holds no output it no longer writes.
+    let names = |dir: &std::path::Path| -> Vec<String> {
+        let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+        names.sort();
+        names
+    };
+    let fresh = names(dir.path());
+    let inputs = ["scene.pov", "sunrise.LICENSE.txt", "sunrise.exr"];
+    let committed: Vec<String> = names(&root.join("samples")).into_iter().filter(|n| !inputs.contains(&n.as_str())).collect();
+    assert_eq!(fresh, committed, "samples/ is stale: regenerate the samples (README.md)");
+    for name in &fresh {
+        let same = std::fs::read(dir.path().join(name)).unwrap() == std::fs::read(root.join("samples").join(name)).unwrap();
+        assert!(same, "samples/{name} is stale: regenerate the samples (README.md)");
     }
 }

@@ -82,7 +82,8 @@ def image_file(image, folder):
 
 
 def scaled_rig(rig, strength):
-    """The rig with every irradiance and the residual scaled by the world's strength."""
+    """The rig with every light's irradiance and radiance scaled by the world's strength (the
+    residual's world gets that strength as its own, build_rig)."""
     for light in rig["lights"]:
         light["irradiance"] = [e * strength for e in light["irradiance"]]
         light["radiance"] = [e * strength for e in light["radiance"]]
@@ -122,14 +123,14 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
                 strength = background.inputs["Strength"].default_value
                 rig = scaled_rig(rig, strength)
                 name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
-                residual = os.path.join(folder, "rig.residual.exr")
+                residual = None if rig_builder.residual_is_empty(rig) else os.path.join(folder, "rig.residual.exr")
                 root = rig_builder.build_rig(
                     rig, residual_image=residual, world_mode=self.world_mode, name=name,
                     rotation=mapping_rotation(mapping), scene=scene, original_world=original,
                     world_strength=strength,
                 )
-                residual_image = bpy.data.images.get(os.path.basename(residual))
-                if residual_image is not None and residual_image.packed_file is None:
+                residual_image = residual and bpy.data.images.get(os.path.basename(residual))
+                if residual_image and residual_image.packed_file is None:
                     residual_image.pack()  # the temporary folder goes away
                     residual_image.name = name + " residual"
         except (ValueError, binary.BinaryError) as e:

@@ -27,6 +27,12 @@ def luminance(rgb):
     return sum(w * c for w, c in zip(REC709, rgb))
 
 
+def residual_is_empty(rig):
+    """True when the rig's residual holds no light: lightrig then writes no residual image, and
+    the world the builder makes is black."""
+    return all(e <= 0.0 for e in rig["residual"]["energy"])
+
+
 def sun_strength_and_colour(irradiance):
     """(strength in W/m^2, colour) of a Sun light with irradiance E at normal incidence."""
     y = luminance(irradiance)
@@ -49,7 +55,7 @@ def _remove_previous(name):
 
 
 def _rig_world(name, residual_image, original=None, camera_sees_original=False, strength=1.0):
-    """A world lit by the residual image.
+    """A world lit by the residual image (black for `residual_image` None: an empty residual).
 
     With an `original` world that has an Environment Texture, the world is a copy of it in which
     a second Environment Texture shows the residual through the same texture coordinates (the
@@ -76,13 +82,16 @@ def _rig_world(name, residual_image, original=None, camera_sees_original=False, 
         source = _environment_texture(world)
         output = next(n for n in nodes if n.type == "OUTPUT_WORLD")
         original_background = output.inputs["Surface"].links[0].from_node if output.inputs["Surface"].is_linked else None
-    texture = nodes.new("ShaderNodeTexEnvironment")
-    texture.image = bpy.data.images.load(residual_image, check_existing=True)
-    if source is not None and source.inputs["Vector"].is_linked:
-        links.new(source.inputs["Vector"].links[0].from_socket, texture.inputs["Vector"])
     background = nodes.new("ShaderNodeBackground")
     background.inputs["Strength"].default_value = strength
-    links.new(texture.outputs["Color"], background.inputs["Color"])
+    if residual_image is None:
+        background.inputs["Color"].default_value = (0.0, 0.0, 0.0, 1.0)
+    else:
+        texture = nodes.new("ShaderNodeTexEnvironment")
+        texture.image = bpy.data.images.load(residual_image, check_existing=True)
+        if source is not None and source.inputs["Vector"].is_linked:
+            links.new(source.inputs["Vector"].links[0].from_socket, texture.inputs["Vector"])
+        links.new(texture.outputs["Color"], background.inputs["Color"])
     if camera_sees_original and original_background is not None:
         path = nodes.new("ShaderNodeLightPath")
         mix = nodes.new("ShaderNodeMixShader")
@@ -121,7 +130,8 @@ def build_rig(
     empty.
 
     rig: the parsed rig file (schema lightrig/1).
-    residual_image: path of the residual's lat-long EXR, for the world modes that use it.
+    residual_image: path of the residual's lat-long EXR, for the world modes that use it (None
+        for an empty residual, which lightrig writes no image for).
     world_mode: "residual" (the world becomes the residual), "camera" (camera rays see the
         current world, every other ray the residual) or "keep" (the world is left alone).
     rotation: a 3x3 rotation matrix applied to the whole rig (the world's Mapping rotation).
@@ -163,7 +173,7 @@ def build_rig(
         obj.parent = root
 
     if world_mode in ("residual", "camera"):
-        if residual_image is None:
+        if residual_image is None and not residual_is_empty(rig):
             raise ValueError("world mode %r needs the residual image" % world_mode)
         scene.world = _rig_world(
             name + " world", residual_image, original=original_world,

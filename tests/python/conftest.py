@@ -66,6 +66,16 @@ def exported(tmp_path_factory):
     return outputs
 
 
+@pytest.fixture(scope="session")
+def with_residual(tmp_path_factory):
+    """Every format from the seed's threshold (λ = 0), which leaves a fifth of the sample's energy
+    in the residual: the default puts every texel in a light and writes no residual image."""
+    folder = tmp_path_factory.mktemp("with_residual")
+    outputs = export_all(SAMPLE, folder, extra=("--lambda", "0"))
+    outputs["rig"] = json.loads(outputs["json"].read_text())
+    return outputs
+
+
 @pytest.fixture(scope="session", params=range(len(HOSTILE_NAMES)), ids=lambda i: "name%d" % i)
 def hostile(tmp_path_factory, request):
     """Every format made from a map whose file name tries to inject code or break quoting."""

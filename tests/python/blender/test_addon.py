@@ -84,7 +84,7 @@ def test_button_builds_the_rig_the_binary_finds(addon, tmp_path):
 
 def test_default_world_shows_the_hdri_to_the_camera_and_the_residual_to_the_rest(addon):
     scene = world_with_hdri()
-    bpy.ops.lightrig.extract_lights(lights=16)
+    bpy.ops.lightrig.extract_lights(lights=16, lambda_=0.0)  # λ = 0 leaves a residual
     tree = scene.world.node_tree
     kinds = {n.type for n in tree.nodes}
     assert {"LIGHT_PATH", "MIX_SHADER"} <= kinds
@@ -92,6 +92,19 @@ def test_default_world_shows_the_hdri_to_the_camera_and_the_residual_to_the_rest
     assert len(images) == 2 and any("residual" in name for name in images)
     residual = next(n.image for n in tree.nodes if n.type == "TEX_ENVIRONMENT" and "residual" in n.image.name)
     assert residual.packed_file is not None, "the residual image must survive the temporary folder"
+
+
+def test_an_empty_residual_leaves_only_the_camera_seeing_the_hdri(addon):
+    scene = world_with_hdri()
+    bpy.ops.lightrig.extract_lights(lights=16)  # the default: every texel in a light
+    tree = scene.world.node_tree
+    assert {"LIGHT_PATH", "MIX_SHADER"} <= {n.type for n in tree.nodes}
+    assert [n.image.name for n in tree.nodes if n.type == "TEX_ENVIRONMENT"] == ["sunrise.exr"]
+    mix = next(n for n in tree.nodes if n.type == "MIX_SHADER")
+    # Every ray but the camera's sees the black background that stands for the empty residual.
+    lit = mix.inputs[1].links[0].from_node
+    assert lit.type == "BACKGROUND" and tuple(lit.inputs["Color"].default_value)[:3] == (0.0, 0.0, 0.0)
+    assert not lit.inputs["Color"].is_linked and len(bpy.data.images) == 1
 
 
 def test_world_strength_scales_the_lights(addon, tmp_path):

@@ -52,6 +52,16 @@ def test_script_builds_every_light_with_the_rig_values(exported):
         assert obj.parent is not None and obj.parent.type == "EMPTY"
     for c in range(3):
         assert total[c] == pytest.approx(rig["energy"]["lights"][c], rel=1e-5)
+    # The default's residual is empty: the world is black, with no image to load.
+    world = bpy.context.scene.world
+    assert not [n for n in world.node_tree.nodes if n.type == "TEX_ENVIRONMENT"] and not bpy.data.images
+    background = next(n for n in world.node_tree.nodes if n.type == "BACKGROUND")
+    assert tuple(background.inputs["Color"].default_value)[:3] == (0.0, 0.0, 0.0)
+
+
+def test_script_makes_a_residual_the_world(with_residual):
+    fresh_scene()
+    runpy.run_path(str(with_residual["py"]), run_name="__main__")
     world = bpy.context.scene.world
     textures = [n for n in world.node_tree.nodes if n.type == "TEX_ENVIRONMENT"]
     assert textures and textures[0].image.filepath.endswith("sunrise.residual.exr")

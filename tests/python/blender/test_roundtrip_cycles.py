@@ -121,7 +121,10 @@ def rig_renders(name, stem, folder):
 
     for variant, usd in (("usda", f"{stem}.usda"), ("usda distant", f"{stem}.distant.usda")):
         scene = build_scene()
-        scene.world = bpy.data.worlds.new("for the DomeLight")  # Blender drops a dome without a world
+        # Blender drops a dome without a world; black, so that a stage without one (the default's
+        # residual is empty) is lit by its lights alone, not by a new world's grey.
+        scene.world = bpy.data.worlds.new("for the DomeLight")
+        next(n for n in scene.world.node_tree.nodes if n.type == "BACKGROUND").inputs["Color"].default_value = (0, 0, 0, 1)
         bpy.ops.wm.usd_import(filepath=usd)
         images[variant] = render(scene, folder / f"{name}.{variant.replace(' ', '-')}.exr")
 

@@ -25,12 +25,21 @@ def check(path, expected_rig_path):
             assert ast.unparse(node.test) == "__name__ == '__main__'"
         else:
             raise AssertionError("unexpected top-level statement: " + ast.dump(node)[:200])
-    assert json.loads(constants["RIG_JSON"]) == json.loads(expected_rig_path.read_text(encoding="utf-8"))
-    assert constants["RESIDUAL_IMAGE"].replace(".", "").replace("_", "").replace("-", "").isalnum()
+    rig = json.loads(expected_rig_path.read_text(encoding="utf-8"))
+    assert json.loads(constants["RIG_JSON"]) == rig
+    image = constants["RESIDUAL_IMAGE"]
+    if all(e <= 0 for e in rig["residual"]["energy"]):
+        assert image is None, "an empty residual has no image"
+    else:
+        assert image.replace(".", "").replace("_", "").replace("-", "").isalnum()
 
 
 def test_the_sample_script_is_code_plus_data(exported):
     check(exported["py"], exported["json"])
+
+
+def test_a_script_with_a_residual_is_code_plus_data(with_residual):
+    check(with_residual["py"], with_residual["json"])
 
 
 def test_a_hostile_name_stays_data(hostile):

@@ -61,10 +61,7 @@ def test_mitsuba_plane_under_one_light(exported, tmp_path):
     rig = one_light_rig(exported, tmp_path)
     lightrig("-q", "export", rig, "-o", tmp_path / "one.xml")
     body = (tmp_path / "one.xml").read_text().split('<scene version="3.0.0">', 1)[1].rsplit("</scene>", 1)[0]
-    # The residual is black here; leave its envmap out, or emitter selection adds noise.
-    import re
-
-    body = re.sub(r'<emitter type="envmap".*?</emitter>', "", body, flags=re.S)
+    assert "envmap" not in body, "an empty residual has no envmap (it would only add noise)"
     scene_xml = f"""<scene version="3.0.0"><integrator type="direct"/>
         <sensor type="orthographic"><transform name="to_world"><lookat origin="0, 5, 0" target="0, 0, 0" up="0, 0, 1"/></transform>
             <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/></film>

@@ -78,8 +78,8 @@ def test_distant_lights_follow_the_usdlux_spec(exported, tmp_path):
         assert angle_deg([-s for s in shines], gltf_from_rig(item["direction"])) < 1e-3
 
 
-def test_dome_light_points_at_the_residual_image(exported):
-    stage = open_stage(exported["usda"])
+def test_dome_light_points_at_the_residual_image(with_residual):
+    stage = open_stage(with_residual["usda"])
     dome = UsdLux.DomeLight(stage.GetPrimAtPath("/LightRig/Residual"))
     assert dome.GetTextureFormatAttr().Get() == "latlong"
     asset = dome.GetTextureFileAttr().Get()
@@ -88,6 +88,14 @@ def test_dome_light_points_at_the_residual_image(exported):
     # The dome's image centre (+Z unrotated) must face the rig's +X, which is USD's +X.
     centre = xf.TransformDir(Gf.Vec3d(0, 0, 1))
     assert angle_deg(tuple(centre), (1, 0, 0)) < 1e-6
+
+
+def test_an_empty_residual_gets_no_dome_light(exported):
+    assert all(e == 0 for e in exported["rig"]["residual"]["energy"])
+    stage = open_stage(exported["usda"])
+    assert not [p for p in stage.Traverse() if p.IsA(UsdLux.DomeLight)]
+    assert not validation_errors(stage)
+    assert not exported["usda"].with_name("sunrise.residual.exr").exists()
 
 
 def test_hostile_source_name_is_kept_as_data(hostile):
