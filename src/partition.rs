@@ -48,9 +48,17 @@ pub struct Point {
     pub energy: f64,
 }
 
+/// A point of a cluster, with its squared chord distance to the cluster's centre beside it: the
+/// insertion reads the two together, in order.
+#[derive(Clone, Copy)]
+struct Member {
+    index: u32,
+    dist2: f32,
+}
+
 struct Cluster {
     centre: u32,
-    members: Vec<u32>,
+    members: Vec<Member>,
     solid_angle: f64,
     energy: f64,
     /// Squared chord distance of the member farthest from the centre.
@@ -59,37 +67,12 @@ struct Cluster {
     next: u32,
 }
 
-/// Running sums over a cluster's members, taken in member order so that a cluster summed while
-/// it is split equals one summed afresh.
-struct Sums {
-    solid_angle: f64,
-    energy: f64,
-    radius2: f32,
-    next: u32,
-    /// d²·pull of `next`.
-    best: f64,
-}
-
-impl Sums {
-    fn new(centre: u32) -> Self {
-        Sums { solid_angle: 0.0, energy: 0.0, radius2: 0.0, next: centre, best: 0.0 }
-    }
-
-    fn add(&mut self, i: u32, point: &Point, dist2: f32, pull: f64) {
-        self.solid_angle += point.solid_angle;
-        self.energy += point.energy;
-        self.radius2 = self.radius2.max(dist2);
-        let s = dist2 as f64 * pull;
-        if s > self.best {
-            (self.next, self.best) = (i, s);
-        }
-    }
-}
-
 impl Cluster {
-    fn new(centre: u32, members: Vec<u32>, sums: Sums) -> Self {
-        let mut cluster = Cluster { centre, members, solid_angle: 0.0, energy: 0.0, radius2: 0.0, next: centre };
-        cluster.set(sums);
+    fn new(centre: u32, members: Vec<Member>, points: &[Point], pull: &[f64]) -> Self {
+        let solid_angle = members.iter().map(|m| points[m.index as usize].solid_angle).sum();
+        let energy = members.iter().map(|m| points[m.index as usize].energy).sum();
+        let mut cluster = Cluster { centre, members, solid_angle, energy, radius2: 0.0, next: centre };
+        cluster.find_next(pull);
         cluster
     }
 
@@ -99,9 +82,17 @@ impl Cluster {
         self.energy * (self.radius2 as f64).sqrt().sqrt()
     }
 
-    /// Takes the sums, the radius and the next centre (the member of largest d²·pull).
-    fn set(&mut self, sums: Sums) {
-        (self.solid_angle, self.energy, self.radius2, self.next) = (sums.solid_angle, sums.energy, sums.radius2, sums.next);
+    /// Recomputes the radius and the next centre: the member of largest d²·pull.
+    fn find_next(&mut self, pull: &[f64]) {
+        self.radius2 = self.members.iter().fold(0.0, |r, m| m.dist2.max(r));
+        let (mut next, mut best) = (self.centre, 0.0);
+        for m in &self.members {
+            let s = m.dist2 as f64 * pull[m.index as usize];
+            if s > best {
+                (next, best) = (m.index, s);
+            }
+        }
+        self.next = next;
     }
 }
 
@@ -117,8 +108,6 @@ pub struct Cell {
 /// The farthest-point clustering of one component, grown one centre at a time.
 pub struct Clustering<'a> {
     points: &'a [Point],
-    /// Squared chord distance of every point to its nearest centre.
-    dist2: Vec<f32>,
     clusters: Vec<Cluster>,
     /// e^w of every point, w the insertion weight: new centres go to the member of largest
     /// d²·e^w (module notes).
@@ -130,15 +119,11 @@ impl<'a> Clustering<'a> {
     /// largest d²·e^`weight` (0: the farthest, as Hochbaum–Shmoys).
     pub fn new(points: &'a [Point], first: usize, weight: f64) -> Self {
         let seed = points[first].dir;
-        let dist2: Vec<f32> = points.iter().map(|p| (p.dir - seed).length_squared()).collect();
+        let members = (0..points.len() as u32).map(|i| Member { index: i, dist2: (points[i as usize].dir - seed).length_squared() }).collect();
         let pull: Vec<f64> =
             points.iter().map(|p| if weight == 0.0 { 1.0 } else { p.energy.max(0.0).powf(weight) }).collect();
-        let mut sums = Sums::new(first as u32);
-        for (i, p) in points.iter().enumerate() {
-            sums.add(i as u32, p, dist2[i], pull[i]);
-        }
-        let clusters = vec![Cluster::new(first as u32, (0..points.len() as u32).collect(), sums)];
-        Clustering { points, dist2, clusters, pull }
+        let clusters = vec![Cluster::new(first as u32, members, points, &pull)];
+        Clustering { points, clusters, pull }
     }
 
     /// Number of clusters so far.
@@ -179,42 +164,50 @@ impl<'a> Clustering<'a> {
         let (points, pull) = (self.points, &self.pull);
         let centre = self.clusters[target].next;
         let c_dir = points[centre as usize].dir;
-        let (mut moved, mut moved_sums) = (Vec::new(), Sums::new(centre));
+        let mut moved = Vec::new();
         for cluster in self.clusters.iter_mut() {
-            let radius = cluster.radius2.sqrt();
             let gap = (points[cluster.centre as usize].dir - c_dir).length();
-            if gap >= 2.0 * radius * (1.0 + 1e-5) {
+            if gap >= 2.0 * cluster.radius2.sqrt() * (1.0 + 1e-5) {
                 continue; // triangle inequality: none of its points is nearer the new centre
             }
-            // One pass sorts out the movers and sums the members that stay.
-            let (before, mut kept) = (moved.len(), Sums::new(cluster.centre));
-            let dist2 = &mut self.dist2;
-            cluster.members.retain(|&i| {
-                let (point, d) = (&points[i as usize], (points[i as usize].dir - c_dir).length_squared());
-                if d < dist2[i as usize] || i == centre {
-                    dist2[i as usize] = d;
-                    moved.push(i);
-                    moved_sums.add(i, point, d, pull[i as usize]);
+            // The same for each member within gap/2 of its centre: two thirds of those looked at
+            // on the shared maps, which then need no distance.
+            let stays = (0.5 * gap * (1.0 - 1e-5)).powi(2);
+            let (radius2, next) = (cluster.radius2, cluster.next);
+            let (before, mut energy, mut solid_angle, mut farthest_left) = (moved.len(), 0.0, 0.0, false);
+            cluster.members.retain(|&Member { index: i, dist2: old }| {
+                if old <= stays && i != centre {
+                    return true;
+                }
+                let point = &points[i as usize];
+                let d = (point.dir - c_dir).length_squared();
+                if d < old || i == centre {
+                    moved.push(Member { index: i, dist2: d });
+                    (energy, solid_angle) = (energy + point.energy, solid_angle + point.solid_angle);
+                    farthest_left |= i == next || old >= radius2;
                     false
                 } else {
-                    kept.add(i, point, dist2[i as usize], pull[i as usize]);
                     true
                 }
             });
             if moved.len() > before {
-                cluster.set(kept);
+                (cluster.energy, cluster.solid_angle) = (cluster.energy - energy, cluster.solid_angle - solid_angle);
+                if farthest_left {
+                    cluster.find_next(pull);
+                }
             }
         }
-        self.clusters.push(Cluster::new(centre, moved, moved_sums));
+        self.clusters.push(Cluster::new(centre, moved, points, pull));
     }
 
     /// The clusters, in insertion order.
     pub fn into_cells(self) -> Vec<Cell> {
         self.clusters
             .into_iter()
-            .map(|mut c| {
-                c.members.sort_unstable();
-                Cell { centre: c.centre, members: c.members }
+            .map(|c| {
+                let mut members: Vec<u32> = c.members.iter().map(|m| m.index).collect();
+                members.sort_unstable();
+                Cell { centre: c.centre, members }
             })
             .collect()
     }
@@ -229,6 +222,12 @@ pub fn mean_direction(points: &[Point], members: &[u32], weight: impl Fn(usize) 
         weighted += d * weight(i as usize);
         plain += d;
     }
+    direction_of(weighted, plain)
+}
+
+/// The direction of a weighted sum of unit vectors, or of their plain sum where the weights
+/// are all zero (+Z for nothing at all).
+pub fn direction_of(weighted: glam::DVec3, plain: glam::DVec3) -> Vec3 {
     weighted.try_normalize().or(plain.try_normalize()).unwrap_or(glam::DVec3::Z).as_vec3()
 }
 
