@@ -19,8 +19,8 @@
 //! The exponents were chosen on the shared maps by the fidelity metrics (README, "Measuring
 //! fidelity").
 
-use crate::partition::{mean_direction, Cell, Point};
-use glam::Vec3;
+use crate::partition::{direction_of, Cell, Point};
+use glam::{DVec3, Vec3};
 use rayon::prelude::*;
 
 /// β: centres are the e^β-weighted mean direction of their cells during refinement (a light's
@@ -57,8 +57,8 @@ pub fn refine(points: &[Point], cells: Vec<Cell>, iterations: usize) -> Vec<Cell
         }
     }
     let weight: Vec<f64> = points.iter().map(|p| p.energy.max(0.0).powf(CENTROID_EXPONENT)).collect();
-    let mut members = cells.into_iter().map(|c| c.members).collect::<Vec<_>>();
-    let mut centres = centroids(points, &weight, &members);
+    let mut sums = CellSums::new(points, &weight, &owner, k);
+    let mut centres: Vec<Vec3> = (0..k).map(|c| sums.centre(c)).collect();
     let mut near = Vec::new();
     // Hamerly's bound (Hamerly 2010), in units of √cost = √s_c·|p − c|: how far the best
     // candidate of each point was ahead of the second at its last evaluation, minus the most
@@ -68,13 +68,12 @@ pub fn refine(points: &[Point], cells: Vec<Cell>, iterations: usize) -> Vec<Cell
     let mut margin = vec![f32::NEG_INFINITY; points.len()];
     let (mut previous_centres, mut previous_root) = (centres.clone(), vec![1.0f32; k]);
     for iteration in 0..iterations {
-        let energy: Vec<f64> = members.iter().map(|m| m.iter().map(|&i| points[i as usize].energy.max(0.0)).sum()).collect();
-        let mean = energy.iter().sum::<f64>() / k as f64;
+        let mean = sums.energy.iter().sum::<f64>() / k as f64;
         if mean <= 0.0 {
             break; // a black component: nothing to place
         }
         // A floor keeps an empty or black cell from claiming every point near it.
-        let scale: Vec<f32> = energy.iter().map(|&e| ((e + 1e-3 * mean) / mean).powf(SIZE_EXPONENT) as f32).collect();
+        let scale: Vec<f32> = sums.energy.iter().map(|&e| ((e.max(0.0) + 1e-3 * mean) / mean).powf(SIZE_EXPONENT) as f32).collect();
         let root: Vec<f32> = scale.iter().map(|s| s.sqrt()).collect();
         if iteration % NEIGHBOURS_EVERY == 0 {
             near = nearest_centres(&centres);
@@ -114,15 +113,24 @@ pub fn refine(points: &[Point], cells: Vec<Cell>, iterations: usize) -> Vec<Cell
             })
             .collect();
         (previous_centres, previous_root) = (centres.clone(), root);
-        if next == owner {
+        // Only the cells that gained or lost a point move their centres.
+        let mut changed = vec![false; k];
+        for (i, (from, &to)) in owner.iter_mut().zip(&next).enumerate() {
+            if *from != to {
+                sums.shift(points, &weight, i, *from as usize, to as usize);
+                (changed[*from as usize], changed[to as usize], *from) = (true, true, to);
+            }
+        }
+        if !changed.contains(&true) {
             break;
         }
-        owner = next;
-        members = vec![Vec::new(); k];
-        for (i, &c) in owner.iter().enumerate() {
-            members[c as usize].push(i as u32);
+        for c in (0..k).filter(|&c| changed[c]) {
+            centres[c] = sums.centre(c);
         }
-        centres = centroids(points, &weight, &members);
+    }
+    let mut members = vec![Vec::new(); k];
+    for (i, &c) in owner.iter().enumerate() {
+        members[c as usize].push(i as u32);
     }
     members
         .into_iter()
@@ -141,9 +149,49 @@ pub fn refine(points: &[Point], cells: Vec<Cell>, iterations: usize) -> Vec<Cell
         .collect()
 }
 
-/// The weighted mean direction of each cell (the plain mean for a black cell).
-fn centroids(points: &[Point], weight: &[f64], members: &[Vec<u32>]) -> Vec<Vec3> {
-    members.par_iter().map(|m| mean_direction(points, m, |i| weight[i])).collect()
+/// What each cell's centre and size are made from, kept up to date as points move between
+/// cells (a late iteration moves a few % of the points; summing every cell afresh each
+/// iteration cost more than the moves).
+struct CellSums {
+    count: Vec<u32>,
+    /// Σ max(e, 0): the cell's energy.
+    energy: Vec<f64>,
+    /// Σ e^β·d: the centre's direction.
+    weighted: Vec<DVec3>,
+    /// Σ d: the direction of a black cell.
+    plain: Vec<DVec3>,
+}
+
+impl CellSums {
+    fn new(points: &[Point], weight: &[f64], owner: &[u32], k: usize) -> Self {
+        let mut sums = CellSums { count: vec![0; k], energy: vec![0.0; k], weighted: vec![DVec3::ZERO; k], plain: vec![DVec3::ZERO; k] };
+        for (i, &c) in owner.iter().enumerate() {
+            sums.add(points, weight, i, c as usize, 1.0);
+        }
+        sums
+    }
+
+    /// Adds point `i` to cell `c` (`sign` 1) or takes it out (−1).
+    fn add(&mut self, points: &[Point], weight: &[f64], i: usize, c: usize, sign: f64) {
+        let d = points[i].dir.as_dvec3();
+        self.count[c] = if sign > 0.0 { self.count[c] + 1 } else { self.count[c] - 1 };
+        self.energy[c] += sign * points[i].energy.max(0.0);
+        self.weighted[c] += sign * weight[i] * d;
+        self.plain[c] += sign * d;
+    }
+
+    fn shift(&mut self, points: &[Point], weight: &[f64], i: usize, from: usize, to: usize) {
+        self.add(points, weight, i, from, -1.0);
+        self.add(points, weight, i, to, 1.0);
+    }
+
+    /// The cell's weighted mean direction (+Z for an empty cell).
+    fn centre(&self, c: usize) -> Vec3 {
+        if self.count[c] == 0 {
+            return Vec3::Z;
+        }
+        direction_of(self.weighted[c], self.plain[c])
+    }
 }
 
 /// For each centre, the [`NEIGHBOURS`] other centres nearest to it.
