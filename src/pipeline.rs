@@ -249,13 +249,34 @@ impl Pooled {
         (points, Pooled { texels, starts })
     }
 
-    /// The texels of `cell`, ascending.
-    fn texels_of(&self, cell: &partition::Cell) -> Vec<u32> {
-        let mut texels: Vec<u32> =
-            cell.members.iter().flat_map(|&p| self.texels[self.starts[p as usize]..self.starts[p as usize + 1]].iter().copied()).collect();
-        texels.sort_unstable();
-        texels
+    /// The texels point `p` stands for.
+    fn texels_of(&self, p: u32) -> &[u32] {
+        &self.texels[self.starts[p as usize]..self.starts[p as usize + 1]]
     }
+}
+
+/// Every cell's texels, ascending, with the index of its component: the grid is labelled with
+/// cell numbers and read once in order (sorting each cell's texels instead took a tenth of a
+/// 4K map's extraction).
+fn texels_of_cells(grid_len: usize, cells: &[Vec<partition::Cell>], pooled: &[Pooled]) -> Vec<(usize, Vec<u32>)> {
+    let mut label = vec![u32::MAX; grid_len];
+    let mut out = Vec::new();
+    for (component, (cells, pooled)) in cells.iter().zip(pooled).enumerate() {
+        for cell in cells {
+            let mut count = 0;
+            for &p in &cell.members {
+                for &t in pooled.texels_of(p) {
+                    label[t as usize] = out.len() as u32;
+                    count += 1;
+                }
+            }
+            out.push((component, Vec::with_capacity(count)));
+        }
+    }
+    for (t, &l) in label.iter().enumerate().filter(|(_, &l)| l != u32::MAX) {
+        out[l as usize].1.push(t as u32);
+    }
+    out
 }
 
 /// The seed method's lights: components above τ, cut by farthest-point clustering; in count
@@ -327,11 +348,9 @@ fn sis_lights(
             refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS)
         }
     };
-    let lights: Vec<Light> = cells
-        .par_iter()
-        .zip(&pooled)
-        .enumerate()
-        .flat_map_iter(|(id, (cells, pooled))| cells.iter().map(move |cell| Light::from_texels(map, pooled.texels_of(cell), id)))
+    let lights: Vec<Light> = texels_of_cells(map.grid.len(), &cells, &pooled)
+        .into_par_iter()
+        .map(|(component, texels)| Light::from_texels(map, texels, component))
         .collect();
     let in_residual = cells.iter().filter(|c| c.is_empty()).count();
     Ok((lights, components, in_residual))
