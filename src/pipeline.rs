@@ -257,22 +257,25 @@ impl Pooled {
 
 /// Every cell's texels, ascending, with the index of its component: the grid is labelled with
 /// cell numbers and read once in order (sorting each cell's texels instead took a tenth of a
-/// 4K map's extraction).
-fn texels_of_cells(grid_len: usize, cells: &[Vec<partition::Cell>], pooled: &[Pooled]) -> Vec<(usize, Vec<u32>)> {
+/// 4K map's extraction). `pooled` is consumed: its texel lists are dropped before the cells'
+/// are filled, so that the two are never held at once (4K: 294 → 264 MiB peak).
+fn texels_of_cells(grid_len: usize, cells: &[Vec<partition::Cell>], pooled: Vec<Pooled>) -> Vec<(usize, Vec<u32>)> {
     let mut label = vec![u32::MAX; grid_len];
-    let mut out = Vec::new();
-    for (component, (cells, pooled)) in cells.iter().zip(pooled).enumerate() {
+    let mut sizes = Vec::new(); // (component, texel count) of every cell
+    for (component, (cells, pooled)) in cells.iter().zip(&pooled).enumerate() {
         for cell in cells {
             let mut count = 0;
             for &p in &cell.members {
                 for &t in pooled.texels_of(p) {
-                    label[t as usize] = out.len() as u32;
+                    label[t as usize] = sizes.len() as u32;
                     count += 1;
                 }
             }
-            out.push((component, Vec::with_capacity(count)));
+            sizes.push((component, count));
         }
     }
+    drop(pooled);
+    let mut out: Vec<(usize, Vec<u32>)> = sizes.into_iter().map(|(component, count)| (component, Vec::with_capacity(count))).collect();
     for (t, &l) in label.iter().enumerate().filter(|(_, &l)| l != u32::MAX) {
         out[l as usize].1.push(t as u32);
     }
@@ -348,7 +351,7 @@ fn sis_lights(
             refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS)
         }
     };
-    let lights: Vec<Light> = texels_of_cells(map.grid.len(), &cells, &pooled)
+    let lights: Vec<Light> = texels_of_cells(map.grid.len(), &cells, pooled)
         .into_par_iter()
         .map(|(component, texels)| Light::from_texels(map, texels, component))
         .collect();
