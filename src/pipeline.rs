@@ -249,37 +249,29 @@ impl Pooled {
         (points, Pooled { texels, starts })
     }
 
-    /// The texels point `p` stands for.
-    fn texels_of(&self, p: u32) -> &[u32] {
-        &self.texels[self.starts[p as usize]..self.starts[p as usize + 1]]
-    }
-}
-
-/// Every cell's texels, ascending, with the index of its component: the grid is labelled with
-/// cell numbers and read once in order (sorting each cell's texels instead took a tenth of a
-/// 4K map's extraction). `pooled` is consumed: its texel lists are dropped before the cells'
-/// are filled, so that the two are never held at once (4K: 294 → 264 MiB peak).
-fn texels_of_cells(grid_len: usize, cells: &[Vec<partition::Cell>], pooled: Vec<Pooled>) -> Vec<(usize, Vec<u32>)> {
-    let mut label = vec![u32::MAX; grid_len];
-    let mut sizes = Vec::new(); // (component, texel count) of every cell
-    for (component, (cells, pooled)) in cells.iter().zip(&pooled).enumerate() {
-        for cell in cells {
-            let mut count = 0;
-            for &p in &cell.members {
-                for &t in pooled.texels_of(p) {
-                    label[t as usize] = sizes.len() as u32;
-                    count += 1;
+    /// The texels of `cell`, ascending, without sorting them (sorting took a tenth of a 4K
+    /// map's extraction): the points are in block order and each point's texels ascend, so
+    /// reading a cell's points one band of block rows at a time, texel row by texel row, gives
+    /// row-major order.
+    fn texels_of(&self, cell: &partition::Cell, grid: crate::sphere::LatLong, block: usize) -> Vec<u32> {
+        let row_of = |i: usize| self.texels[i] as usize / grid.width;
+        let band_of = |p: u32| row_of(self.starts[p as usize]) / block;
+        let mut texels = Vec::new();
+        for band in cell.members.chunk_by(|&a, &b| band_of(a) == band_of(b)) {
+            let mut next: Vec<usize> = band.iter().map(|&p| self.starts[p as usize]).collect();
+            let first_row = band_of(band[0]) * block;
+            for y in first_row..(first_row + block).min(grid.height) {
+                for (&p, next) in band.iter().zip(&mut next) {
+                    let end = self.starts[p as usize + 1];
+                    while *next < end && row_of(*next) == y {
+                        texels.push(self.texels[*next]);
+                        *next += 1;
+                    }
                 }
             }
-            sizes.push((component, count));
         }
+        texels
     }
-    drop(pooled);
-    let mut out: Vec<(usize, Vec<u32>)> = sizes.into_iter().map(|(component, count)| (component, Vec::with_capacity(count))).collect();
-    for (t, &l) in label.iter().enumerate().filter(|(_, &l)| l != u32::MAX) {
-        out[l as usize].1.push(t as u32);
-    }
-    out
 }
 
 /// The seed method's lights: components above τ, cut by farthest-point clustering; in count
@@ -351,9 +343,15 @@ fn sis_lights(
             refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS)
         }
     };
-    let lights: Vec<Light> = texels_of_cells(map.grid.len(), &cells, pooled)
+    // One task per light, not per component: the default's one component has them all.
+    let lights: Vec<Light> = cells
+        .iter()
+        .zip(&pooled)
+        .enumerate()
+        .flat_map(|(component, (cells, pooled))| cells.iter().map(move |cell| (component, cell, pooled)))
+        .collect::<Vec<_>>()
         .into_par_iter()
-        .map(|(component, texels)| Light::from_texels(map, texels, component))
+        .map(|(component, cell, pooled)| Light::from_texels(map, pooled.texels_of(cell, map.grid, block), component))
         .collect();
     let in_residual = cells.iter().filter(|c| c.is_empty()).count();
     Ok((lights, components, in_residual))
