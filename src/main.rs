@@ -85,11 +85,13 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     };
     let targets = args.export.targets(&args.output)?;
     let bar = progress(cli);
+    let start = std::time::Instant::now();
     let stage = |name: &str| {
         if let Some(bar) = &bar {
             bar.set_message(name.to_string());
         } else if cli.verbose {
-            eprintln!("lightrig: {name}");
+            // When each stage starts, so that a log shows where the time went.
+            eprintln!("lightrig: {:7.3} s  {name}", start.elapsed().as_secs_f64());
         }
     };
     let rig = rig_of(map, args, &stage)?;

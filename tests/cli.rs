@@ -39,6 +39,9 @@ fn quiet_prints_nothing_and_verbose_lists_lights() {
     assert!(quiet.status.success() && quiet.stderr.is_empty() && quiet.stdout.is_empty());
     let verbose = lightrig(&["extract", "-v", map.to_str().unwrap(), "-o", rig_path.to_str().unwrap(), "--lights", "4"]);
     assert!(stderr(&verbose).contains("light-003"), "{}", stderr(&verbose));
+    // Each stage with the time it started at.
+    let threshold = stderr(&verbose).lines().find(|l| l.ends_with(" s  threshold")).map(str::to_owned);
+    assert!(threshold.is_some_and(|l| l.starts_with("lightrig: ")), "{}", stderr(&verbose));
 }
 
 #[test]
