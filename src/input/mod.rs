@@ -279,8 +279,9 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
                 )));
             }
             let mut map = EnvMap::new(raw.width, raw.height, raw.pixels);
-            let grid = map.grid;
-            let clamped = sanitize(&mut map.pixels, |i| grid.texel_solid_angle(i / grid.width));
+            // Solid angles from the table: two sines per texel were a tenth of a 4K decode.
+            let (table, width) = (&map.table, map.grid.width);
+            let clamped = sanitize(&mut map.pixels, |i| table.solid_angle(i / width));
             (map, clamped)
         }
         Projection::Angular | Projection::Mirrorball => {
