@@ -188,27 +188,40 @@ fn block_of(t: u32, grid: crate::sphere::LatLong, block: usize) -> usize {
 }
 
 /// `texels` (ascending) reordered so that each block's texels are together, blocks in order,
-/// ascending within a block: a counting sort, linear in the texels and the blocks.
+/// ascending within a block. A band of block rows is a run of the ascending texels and takes
+/// the same positions in the output, so the bands are sorted side by side, each by a counting
+/// sort on the block column (a sort for bands with fewer texels than columns).
 fn group_by_block(texels: &[u32], grid: crate::sphere::LatLong, block: usize) -> Vec<u32> {
-    let blocks = grid.width.div_ceil(block) * grid.height.div_ceil(block);
-    if texels.len() < blocks {
-        let mut sorted = texels.to_vec();
-        sorted.sort_by_key(|&t| (block_of(t, grid, block), t));
-        return sorted;
-    }
-    let mut start = vec![0usize; blocks + 1];
-    for &t in texels {
-        start[block_of(t, grid, block) + 1] += 1;
-    }
-    for b in 0..blocks {
-        start[b + 1] += start[b];
-    }
+    let columns = grid.width.div_ceil(block);
+    let column = |t: u32| t as usize % grid.width / block;
+    let band = |t: u32| t as usize / grid.width / block;
     let mut grouped = vec![0u32; texels.len()];
-    for &t in texels {
-        let b = block_of(t, grid, block);
-        grouped[start[b]] = t;
-        start[b] += 1;
+    let mut bands = Vec::new();
+    let mut rest = grouped.as_mut_slice();
+    for run in texels.chunk_by(|&a, &b| band(a) == band(b)) {
+        let (out, tail) = rest.split_at_mut(run.len());
+        bands.push((run, out));
+        rest = tail;
     }
+    bands.into_par_iter().for_each(|(run, out)| {
+        if run.len() < columns {
+            out.copy_from_slice(run);
+            out.sort_by_key(|&t| (column(t), t));
+            return;
+        }
+        let mut start = vec![0usize; columns + 1];
+        for &t in run {
+            start[column(t) + 1] += 1;
+        }
+        for c in 0..columns {
+            start[c + 1] += start[c];
+        }
+        for &t in run {
+            let c = column(t);
+            out[start[c]] = t;
+            start[c] += 1;
+        }
+    });
     grouped
 }
 
@@ -254,23 +267,26 @@ impl Pooled {
     /// reading a cell's points one band of block rows at a time, texel row by texel row, gives
     /// row-major order.
     fn texels_of(&self, cell: &partition::Cell, grid: crate::sphere::LatLong, block: usize) -> Vec<u32> {
-        let row_of = |i: usize| self.texels[i] as usize / grid.width;
-        let band_of = |p: u32| row_of(self.starts[p as usize]) / block;
+        let row = |t: u32| t as usize / grid.width;
+        let band_of = |p: u32| row(self.point_texels(p)[0]) / block;
         let mut texels = Vec::new();
         for band in cell.members.chunk_by(|&a, &b| band_of(a) == band_of(b)) {
-            let mut next: Vec<usize> = band.iter().map(|&p| self.starts[p as usize]).collect();
+            let mut rests: Vec<&[u32]> = band.iter().map(|&p| self.point_texels(p)).collect();
             let first_row = band_of(band[0]) * block;
             for y in first_row..(first_row + block).min(grid.height) {
-                for (&p, next) in band.iter().zip(&mut next) {
-                    let end = self.starts[p as usize + 1];
-                    while *next < end && row_of(*next) == y {
-                        texels.push(self.texels[*next]);
-                        *next += 1;
-                    }
+                for rest in &mut rests {
+                    let n = rest.iter().take_while(|&&t| row(t) == y).count();
+                    texels.extend_from_slice(&rest[..n]);
+                    *rest = &rest[n..];
                 }
             }
         }
         texels
+    }
+
+    /// The texels point `p` stands for, ascending.
+    fn point_texels(&self, p: u32) -> &[u32] {
+        &self.texels[self.starts[p as usize]..self.starts[p as usize + 1]]
     }
 }
 
@@ -355,4 +371,54 @@ fn sis_lights(
         .collect();
     let in_residual = cells.iter().filter(|c| c.is_empty()).count();
     Ok((lights, components, in_residual))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::EnvMap;
+    use crate::sphere::LatLong;
+
+    /// A 30 × 15 map (not a multiple of the 4-texel block) and three texel sets: every texel and
+    /// an irregular 40% (the counting sort), and an irregular 5% (bands with fewer texels than
+    /// the 8 block columns: the sort).
+    fn cases() -> (EnvMap, [Vec<u32>; 3]) {
+        let grid = LatLong::new(30, 15);
+        let pixels = (0..grid.len()).map(|i| [1.0 + (i % 7) as f32, 2.0, 0.5]).collect();
+        let all: Vec<u32> = (0..grid.len() as u32).collect();
+        let some = |percent| all.iter().copied().filter(|t| (t * 7919) % 100 < percent).collect::<Vec<u32>>();
+        let (many, few) = (some(40), some(5));
+        (EnvMap::new(grid.width, grid.height, pixels), [all, many, few])
+    }
+
+    #[test]
+    fn grouping_by_block_orders_by_block_then_texel() {
+        let (map, sets) = cases();
+        for texels in sets {
+            let mut expected = texels.clone();
+            expected.sort_by_key(|&t| (block_of(t, map.grid, 4), t));
+            assert_eq!(group_by_block(&texels, map.grid, 4), expected);
+        }
+    }
+
+    #[test]
+    fn a_cells_texels_come_out_ascending_and_complete() {
+        let (map, sets) = cases();
+        for texels in sets {
+            let (points, pooled) = Pooled::new(&map, texels.clone(), 4);
+            // Cells of scattered points: every third point, and the rest.
+            let (a, b): (Vec<u32>, Vec<u32>) = (0..points.len() as u32).partition(|p| p % 3 == 0);
+            let mut union = Vec::new();
+            for members in [a, b] {
+                let cell = partition::Cell { centre: members[0], members: members.clone() };
+                let got = pooled.texels_of(&cell, map.grid, 4);
+                let mut expected: Vec<u32> = members.iter().flat_map(|&p| pooled.point_texels(p).iter().copied()).collect();
+                expected.sort_unstable();
+                assert_eq!(got, expected);
+                union.extend(got);
+            }
+            union.sort_unstable();
+            assert_eq!(union, texels);
+        }
+    }
 }
