@@ -255,7 +255,7 @@ impl Pooled {
                 energy += e;
                 i += 1;
             }
-            let dir = weighted.try_normalize().unwrap_or(plain.normalize()).as_vec3();
+            let dir = partition::direction_of(weighted, plain);
             points.push(Point { dir, solid_angle, energy });
             starts.push(i);
         }

@@ -61,10 +61,10 @@ fn the_residual_image_and_fill_lights_carry_the_residual_energy_exactly() {
     }
     let fills = residual::fill_lights(&rig, 16);
     assert!(fills.len() > 8 && fills.len() <= 16);
-    for c in 0..3 {
-        assert!((sum[c] / rig.residual.energy[c] - 1.0).abs() < 1e-5, "image channel {c}");
+    for (c, (image, residual)) in sum.iter().zip(rig.residual.energy).enumerate() {
+        assert!((image / residual - 1.0).abs() < 1e-5, "image channel {c}");
         let fill: f64 = fills.iter().map(|f| f.irradiance[c]).sum();
-        assert!((fill / rig.residual.energy[c] - 1.0).abs() < 1e-9, "fill channel {c}");
+        assert!((fill / residual - 1.0).abs() < 1e-9, "fill channel {c}");
     }
 }
 

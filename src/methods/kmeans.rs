@@ -21,7 +21,7 @@ pub fn clusters(map: &EnvMap, n: usize) -> Vec<Vec<u32>> {
             weighted += dirs[i].as_dvec3() * energy[i];
             plain += dirs[i].as_dvec3();
         }
-        weighted.try_normalize().or(plain.try_normalize()).unwrap_or(DVec3::Z).as_vec3()
+        crate::partition::direction_of(weighted, plain)
     };
     let mut centres: Vec<Vec3> = super::median_cut::clusters(map, n)
         .iter()
