@@ -232,6 +232,9 @@ struct Pooled {
     texels: Vec<u32>,
     /// Point `i` stands for `texels[starts[i]..starts[i + 1]]`.
     starts: Vec<usize>,
+    /// The map's grid and the side of the blocks pooled into a point.
+    grid: crate::sphere::LatLong,
+    block: usize,
 }
 
 impl Pooled {
@@ -259,14 +262,15 @@ impl Pooled {
             points.push(Point { dir, solid_angle, energy });
             starts.push(i);
         }
-        (points, Pooled { texels, starts })
+        (points, Pooled { texels, starts, grid, block })
     }
 
     /// The texels of `cell`, ascending, without sorting them (sorting took a tenth of a 4K
     /// map's extraction): the points are in block order and each point's texels ascend, so
     /// reading a cell's points one band of block rows at a time, texel row by texel row, gives
     /// row-major order.
-    fn texels_of(&self, cell: &partition::Cell, grid: crate::sphere::LatLong, block: usize) -> Vec<u32> {
+    fn texels_of(&self, cell: &partition::Cell) -> Vec<u32> {
+        let (grid, block) = (self.grid, self.block);
         let row = |t: u32| t as usize / grid.width;
         let band_of = |p: u32| row(self.point_texels(p)[0]) / block;
         let mut texels = Vec::new();
@@ -367,7 +371,7 @@ fn sis_lights(
         .flat_map(|(component, (cells, pooled))| cells.iter().map(move |cell| (component, cell, pooled)))
         .collect::<Vec<_>>()
         .into_par_iter()
-        .map(|(component, cell, pooled)| Light::from_texels(map, pooled.texels_of(cell, map.grid, block), component))
+        .map(|(component, cell, pooled)| Light::from_texels(map, pooled.texels_of(cell), component))
         .collect();
     let in_residual = cells.iter().filter(|c| c.is_empty()).count();
     Ok((lights, components, in_residual))
@@ -411,7 +415,7 @@ mod tests {
             let mut union = Vec::new();
             for members in [a, b] {
                 let cell = partition::Cell { centre: members[0], members: members.clone() };
-                let got = pooled.texels_of(&cell, map.grid, 4);
+                let got = pooled.texels_of(&cell);
                 let mut expected: Vec<u32> = members.iter().flat_map(|&p| pooled.point_texels(p).iter().copied()).collect();
                 expected.sort_unstable();
                 assert_eq!(got, expected);
