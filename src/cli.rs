@@ -64,6 +64,11 @@ pub struct CompareArgs {
     /// λ of the sis method's threshold τ = μ + λσ.
     #[arg(long, value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true)]
     pub lambda: f64,
+    /// Preview each rig with soft lights, each spread over its own texels, as a renderer that
+    /// gives lights their extent would: what is left against the reference is the residual's
+    /// missing shadows.
+    #[arg(long)]
+    pub soft: bool,
     /// The output folder (created if missing).
     #[arg(short, long, value_name = "DIR")]
     pub output: PathBuf,

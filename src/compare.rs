@@ -6,7 +6,7 @@ use crate::error::{Error, Result};
 use crate::input::Loaded;
 use crate::methods::Method;
 use crate::metrics::{Metrics, Reference};
-use crate::pipeline::{extract, Budget, Params};
+use crate::pipeline::{extract, extract_with_texels, Budget, Params};
 use crate::preview::{self, Image};
 use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::Writer;
@@ -41,6 +41,8 @@ pub struct Report {
     pub map: String,
     /// Seconds to measure the map's side of the metrics.
     pub reference_seconds: f64,
+    /// Whether the rigs' previews spread each light over its own texels (crate::preview).
+    pub soft: bool,
     /// Every method × light count, methods in the order given.
     pub rows: Vec<Row>,
     /// The preview renders: the reference, then each row's, in row order.
@@ -48,8 +50,9 @@ pub struct Report {
     pub renders: Vec<Image>,
 }
 
-/// Runs every method at every light count on `loaded`.
-pub fn compare(loaded: &Loaded, methods: &[Method], counts: &[usize], base: &Params) -> Result<Report> {
+/// Runs every method at every light count on `loaded`, previewing the rigs with point lights or,
+/// `soft`, each light spread over its own texels.
+pub fn compare(loaded: &Loaded, methods: &[Method], counts: &[usize], base: &Params, soft: bool) -> Result<Report> {
     let start = Instant::now();
     let reference = Reference::new(&loaded.map);
     let reference_image = preview::render_reference(&loaded.map, PREVIEW.0, PREVIEW.1);
@@ -60,9 +63,14 @@ pub fn compare(loaded: &Loaded, methods: &[Method], counts: &[usize], base: &Par
         for &n in counts {
             let params = Params { method, budget: Budget::Lights(n), ..*base };
             let start = Instant::now();
-            let rig = extract(loaded, &params, &|_| {})?;
+            let (rig, texels) = extract_with_texels(loaded, &params, &|_| {})?;
             let seconds = start.elapsed().as_secs_f64();
-            let image = preview::render_rig(&rig, PREVIEW.0, PREVIEW.1);
+            let (w, h) = PREVIEW;
+            let image = if soft {
+                preview::render_rig_soft(&rig, &loaded.map, &texels, w, h)
+            } else {
+                preview::render_rig(&rig, w, h)
+            };
             rows.push(Row {
                 method: method.name().into(),
                 lights_requested: n,
@@ -74,7 +82,7 @@ pub fn compare(loaded: &Loaded, methods: &[Method], counts: &[usize], base: &Par
             renders.push(image);
         }
     }
-    Ok(Report { map: loaded.source.path.clone(), reference_seconds, rows, renders })
+    Ok(Report { map: loaded.source.path.clone(), reference_seconds, soft, rows, renders })
 }
 
 impl Report {
@@ -121,6 +129,9 @@ impl Report {
             "\ncontact.png: one row per light count; the reference render, then each method's render and \
              its error heatmap (black 0, red 5%, yellow 10% of the reference's mean)."
         );
+        if self.soft {
+            let _ = writeln!(s, "\nThe rigs' previews are soft: each light spread over its own texels.");
+        }
         let _ = writeln!(s, "\nThe map's side of the metrics took {:.2} s.", self.reference_seconds);
         s
     }

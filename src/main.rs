@@ -178,7 +178,7 @@ fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
     }
     let loaded = input::load(&args.map, &load_options(&args.map_options))?;
     let base = Params { lambda: args.lambda, ..Params::default() };
-    let report = lightrig::compare::compare(&loaded, &args.methods, &args.lights, &base)
+    let report = lightrig::compare::compare(&loaded, &args.methods, &args.lights, &base, args.soft)
         .map_err(|e| e.in_file(&args.map))?;
     std::fs::create_dir_all(&args.output).map_err(|e| Error::from(e).in_file(&args.output))?;
     let json = serde_json::to_vec_pretty(&report).expect("reports serialise");

@@ -56,6 +56,16 @@ pub const ENERGY_TOLERANCE: f64 = 1e-6;
 
 /// Runs the pipeline on a loaded map. `stage` is told the name of each stage as it starts.
 pub fn extract(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&str) + Sync)) -> Result<Rig> {
+    extract_with_texels(loaded, params, stage).map(|(rig, _)| rig)
+}
+
+/// [`extract`], also giving each of the rig's lights the texels it stands for (in the rig's
+/// order), which the rig file only counts: what a soft preview (crate::preview) spreads it over.
+pub fn extract_with_texels(
+    loaded: &Loaded,
+    params: &Params,
+    stage: &(dyn Fn(&str) + Sync),
+) -> Result<(Rig, Vec<Vec<u32>>)> {
     if params.sh_order > MAX_SH_ORDER {
         return Err(Error::invalid(format!("--sh-order must be at most {MAX_SH_ORDER}")));
     }
@@ -126,7 +136,7 @@ pub fn extract(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&str) + Sync)) 
         Budget::Lights(n) => (Some(n), None),
         Budget::Epsilon(e) => (None, Some(e)),
     };
-    Ok(Rig {
+    let rig = Rig {
         schema: SCHEMA.into(),
         generator: concat!("lightrig ", env!("CARGO_PKG_VERSION")).into(),
         frame: FRAME.into(),
@@ -163,7 +173,8 @@ pub fn extract(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&str) + Sync)) 
         },
         energy: Energy { map: map_energy, lights: light_energy, residual: residual_energy },
         clamped: loaded.clamped,
-    })
+    };
+    Ok((rig, lights.into_iter().map(|l| l.texels).collect()))
 }
 
 /// Lights are found on points of a map at most this wide: the texels of a wider map are pooled

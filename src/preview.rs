@@ -6,7 +6,8 @@
 //! ambient for a rig's SH residual). No sampling, so differences are the rig's error, not noise.
 //!
 //! The reference lights the scene from every texel of the map, area-downsampled to at most
-//! 256×128 with its energy conserved exactly.
+//! 256×128 with its energy conserved exactly. A rig's lights are points, or, soft, each spread
+//! over its own texels the same way.
 
 use crate::input::EnvMap;
 use crate::rig::Rig;
@@ -111,21 +112,7 @@ fn render(width: usize, height: usize, lights: &Lights, ambient: &(dyn Fn(DVec3)
 
 /// The scene lit by every texel of `map`, downsampled to at most 256×128 with energy conserved.
 pub fn render_reference(map: &EnvMap, width: usize, height: usize) -> Image {
-    let grid = map.grid;
-    let factor = (grid.width / 256).max(1);
-    let small = LatLong::new(grid.width / factor, (grid.height / factor).max(1));
-    let mut energy = vec![0.0f64; small.len()];
-    for y in 0..grid.height {
-        for x in 0..grid.width {
-            let t = (y / factor).min(small.height - 1) * small.width + (x / factor).min(small.width - 1);
-            energy[t] += map.texel_energy(grid.index(x, y));
-        }
-    }
-    let lights: Lights = (0..small.len())
-        .filter(|&t| energy[t] > 0.0)
-        .map(|t| (small.texel_dir(t % small.width, t / small.width).as_vec3(), energy[t] as f32))
-        .collect();
-    render(width, height, &lights, &|_| 0.0)
+    render(width, height, &downsampled(map, 0..map.grid.len(), 1.0), &|_| 0.0)
 }
 
 /// The scene lit by `rig`: its lights with shadows, its SH residual as unshadowed ambient.
@@ -135,8 +122,48 @@ pub fn render_rig(rig: &Rig, width: usize, height: usize) -> Image {
         .iter()
         .map(|l| (DVec3::from_array(l.direction).as_vec3(), luminance(l.irradiance) as f32))
         .collect();
+    render(width, height, &lights, &residual_ambient(rig))
+}
+
+/// The scene lit by `rig` with soft lights: each light's E spread over its own texels of `map`
+/// (`texels`, in the rig's order, from crate::pipeline::extract_with_texels) in proportion to
+/// their energy and downsampled as the reference is, so that what is left against the reference
+/// is the residual's missing shadows and, for importance samples, their weights.
+pub fn render_rig_soft(rig: &Rig, map: &EnvMap, texels: &[Vec<u32>], width: usize, height: usize) -> Image {
+    let lights: Lights = rig
+        .lights
+        .par_iter()
+        .zip(texels)
+        .flat_map_iter(|(light, texels)| {
+            let own: f64 = texels.iter().map(|&t| map.texel_energy(t as usize)).sum();
+            let scale = if own > 0.0 { luminance(light.irradiance) / own } else { 0.0 };
+            downsampled(map, texels.iter().map(|&t| t as usize), scale)
+        })
+        .collect();
+    render(width, height, &lights, &residual_ambient(rig))
+}
+
+/// Sources of the `texels` of `map` (Y·Ω each, times `scale`), pooled into the texels of the
+/// map downsampled to at most 256 wide: one source per pooled texel, at its centre.
+fn downsampled(map: &EnvMap, texels: impl Iterator<Item = usize>, scale: f64) -> Lights {
+    let grid = map.grid;
+    let factor = (grid.width / 256).max(1);
+    let small = LatLong::new(grid.width / factor, (grid.height / factor).max(1));
+    let mut energy = vec![0.0f64; small.len()];
+    for i in texels {
+        let (x, y) = (i % grid.width, i / grid.width);
+        energy[(y / factor).min(small.height - 1) * small.width + (x / factor).min(small.width - 1)] += map.texel_energy(i);
+    }
+    (0..small.len())
+        .filter(|&t| energy[t] > 0.0)
+        .map(|t| (small.texel_dir(t % small.width, t / small.width).as_vec3(), (energy[t] * scale) as f32))
+        .collect()
+}
+
+/// The irradiance of `rig`'s SH residual, the ambient no shadow blocks.
+fn residual_ambient(rig: &Rig) -> impl Fn(DVec3) -> f64 + Sync + '_ {
     let r = &rig.residual;
-    render(width, height, &lights, &|n| luminance(sh::irradiance(r.sh_order, &r.coefficients, n)))
+    move |n| luminance(sh::irradiance(r.sh_order, &r.coefficients, n))
 }
 
 /// Mean |a − b| over mean(b), over all pixels: the rendered-image error of the fidelity report.

@@ -87,6 +87,7 @@ fn compare_writes_its_report_plot_and_contact_sheet() {
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("report.json")).unwrap()).unwrap();
     let rows = report["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 5 * 2);
+    assert_eq!(report["soft"], false);
     for row in rows {
         for key in ["occlusion", "unshadowed"] {
             let v = row["metrics"][key].as_f64().unwrap();
@@ -113,6 +114,51 @@ fn compare_writes_its_report_plot_and_contact_sheet() {
     let (w, h) = lightrig::compare::PREVIEW;
     assert_eq!(sheet.width() as usize, 11 * (w + 4) + 4);
     assert_eq!(sheet.height() as usize, 2 * (h + 4) + 4);
+}
+
+#[test]
+fn soft_previews_leave_only_what_no_partition_can_shadow() {
+    // Spread over their own texels, a partition's lights are the map itself: the soft preview
+    // is the reference (the sky map is 512 wide, so the pooling into 256 is exercised), however
+    // the texels are shared out; what is left is the residual's missing shadows.
+    use lightrig::pipeline::extract_with_texels;
+    use lightrig::preview::{relative_error, render_reference, render_rig, render_rig_soft};
+    let loaded = sky();
+    let (w, h) = lightrig::compare::PREVIEW;
+    let reference = render_reference(&loaded.map, w, h);
+    let soft = |params: Params| {
+        let (rig, texels) = extract_with_texels(&loaded, &params, &|_| {}).unwrap();
+        (render_rig_soft(&rig, &loaded.map, &texels, w, h), render_rig(&rig, w, h))
+    };
+    let (soft_16, point_16) = soft(Params { budget: Budget::Lights(16), ..Params::default() });
+    assert!(relative_error(&soft_16, &reference) < 1e-4, "{}", relative_error(&soft_16, &reference));
+    assert!(relative_error(&point_16, &reference) > 1e-2, "point lights shadow hard");
+
+    // The seed's form in ε mode lights every component (77 on this map) with 77 or 120 lights.
+    let seed = |eps| soft(Params { lambda: 0.0, budget: Budget::Epsilon(eps), ..Params::default() }).0;
+    let (coarse, fine) = (seed(0.5), seed(0.02));
+    assert!(relative_error(&coarse, &reference) > 1e-2, "the seed's residual casts no shadow");
+    assert!(relative_error(&coarse, &fine) < 1e-5, "only which texels are lit matters, not how they are shared");
+
+    let (sampled, _) = soft(Params { method: Method::Importance, budget: Budget::Lights(64), ..Params::default() });
+    assert!(relative_error(&sampled, &reference) > 1e-2, "importance samples weigh their texels unevenly");
+}
+
+#[test]
+fn compare_soft_says_so_and_previews_partitions_exactly() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightrig"))
+        .args(["-q", "compare", shared_hdri("pmndrs-assets_warehouse.exr").to_str().unwrap()])
+        .args(["--soft", "--methods", "kmeans,importance", "--lights", "8", "-o"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("report.json")).unwrap()).unwrap();
+    assert_eq!(report["soft"], true);
+    let error = |i: usize| report["rows"][i]["render_error"].as_f64().unwrap();
+    assert!(error(0) < 1e-4 && error(1) > 1e-2, "kmeans {}, importance {}", error(0), error(1));
+    assert!(std::fs::read_to_string(dir.path().join("report.md")).unwrap().contains("previews are soft"));
 }
 
 #[test]
