@@ -51,8 +51,16 @@ pub struct Report {
 }
 
 /// Runs every method at every light count on `loaded`, previewing the rigs with point lights or,
-/// `soft`, each light spread over its own texels.
-pub fn compare(loaded: &Loaded, methods: &[Method], counts: &[usize], base: &Params, soft: bool) -> Result<Report> {
+/// `soft`, each light spread over its own texels. `stage` is told what runs, rig by rig.
+pub fn compare(
+    loaded: &Loaded,
+    methods: &[Method],
+    counts: &[usize],
+    base: &Params,
+    soft: bool,
+    stage: &(dyn Fn(&str) + Sync),
+) -> Result<Report> {
+    stage("measuring the map");
     let start = Instant::now();
     let reference = Reference::new(&loaded.map);
     let reference_image = preview::render_reference(&loaded.map, PREVIEW.0, PREVIEW.1);
@@ -62,6 +70,7 @@ pub fn compare(loaded: &Loaded, methods: &[Method], counts: &[usize], base: &Par
     for &method in methods {
         for &n in counts {
             let params = Params { method, budget: Budget::Lights(n), ..*base };
+            stage(&format!("rig {} of {}: {}, {n} lights", rows.len() + 1, methods.len() * counts.len(), method.name()));
             let start = Instant::now();
             let (rig, texels) = extract_with_texels(loaded, &params, &|_| {})?;
             let seconds = start.elapsed().as_secs_f64();

@@ -32,14 +32,40 @@ fn main() -> ExitCode {
     }
 }
 
-/// A spinner on stderr naming the running stage, only when stderr is a terminal.
-fn progress(cli: &Cli) -> Option<ProgressBar> {
-    (!cli.quiet && std::io::stderr().is_terminal()).then(|| {
-        let bar = ProgressBar::new_spinner();
-        bar.set_style(ProgressStyle::with_template("{spinner} {msg} {elapsed}").expect("valid template"));
-        bar.enable_steady_tick(Duration::from_millis(100));
-        bar
-    })
+/// What runs, on stderr: a spinner naming the stage when stderr is a terminal, else with
+/// `--verbose` a line per stage with the seconds since the start.
+struct Progress {
+    bar: Option<ProgressBar>,
+    verbose: bool,
+    start: std::time::Instant,
+}
+
+impl Progress {
+    fn new(cli: &Cli) -> Self {
+        let bar = (!cli.quiet && std::io::stderr().is_terminal()).then(|| {
+            let bar = ProgressBar::new_spinner();
+            bar.set_style(ProgressStyle::with_template("{spinner} {msg} {elapsed}").expect("valid template"));
+            bar.enable_steady_tick(Duration::from_millis(100));
+            bar
+        });
+        Progress { bar, verbose: cli.verbose, start: std::time::Instant::now() }
+    }
+
+    fn stage(&self, name: &str) {
+        if let Some(bar) = &self.bar {
+            bar.set_message(name.to_string());
+        } else if self.verbose {
+            // When each stage starts, so that a log shows where the time went.
+            eprintln!("lightrig: {:7.3} s  {name}", self.start.elapsed().as_secs_f64());
+        }
+    }
+
+    /// Clears the spinner before the summary is printed.
+    fn finish(self) {
+        if let Some(bar) = self.bar {
+            bar.finish_and_clear();
+        }
+    }
 }
 
 fn load_options(args: &MapArgs) -> LoadOptions {
@@ -84,22 +110,11 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         return Err(Error::invalid("several maps need --out-dir DIR"));
     };
     let targets = args.export.targets(&args.output)?;
-    let bar = progress(cli);
-    let start = std::time::Instant::now();
-    let stage = |name: &str| {
-        if let Some(bar) = &bar {
-            bar.set_message(name.to_string());
-        } else if cli.verbose {
-            // When each stage starts, so that a log shows where the time went.
-            eprintln!("lightrig: {:7.3} s  {name}", start.elapsed().as_secs_f64());
-        }
-    };
-    let rig = rig_of(map, args, &stage)?;
-    stage("writing");
+    let progress = Progress::new(cli);
+    let rig = rig_of(map, args, &|name| progress.stage(name))?;
+    progress.stage("writing");
     args.export.write_all(&rig, &targets)?;
-    if let Some(bar) = bar {
-        bar.finish_and_clear();
-    }
+    progress.finish();
     if !cli.quiet {
         eprint!("{}", report::summary(&rig, cli.verbose));
         for (path, _) in &targets {
@@ -176,10 +191,14 @@ fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
     if args.lights.contains(&0) {
         return Err(Error::invalid("--lights: light counts must be at least 1"));
     }
+    let progress = Progress::new(cli);
+    progress.stage(&format!("reading {}", args.map.display()));
     let loaded = input::load(&args.map, &load_options(&args.map_options))?;
     let base = Params { lambda: args.lambda, ..Params::default() };
-    let report = lightrig::compare::compare(&loaded, &args.methods, &args.lights, &base, args.soft)
-        .map_err(|e| e.in_file(&args.map))?;
+    let report =
+        lightrig::compare::compare(&loaded, &args.methods, &args.lights, &base, args.soft, &|name| progress.stage(name))
+            .map_err(|e| e.in_file(&args.map))?;
+    progress.finish();
     std::fs::create_dir_all(&args.output).map_err(|e| Error::from(e).in_file(&args.output))?;
     let json = serde_json::to_vec_pretty(&report).expect("reports serialise");
     lightrig::output::write_atomic(&args.output.join("report.json"), &json)?;

@@ -145,10 +145,10 @@ fn soft_previews_leave_only_what_no_partition_can_shadow() {
 }
 
 #[test]
-fn compare_soft_says_so_and_previews_partitions_exactly() {
+fn compare_soft_says_so_previews_partitions_exactly_and_logs_each_rig() {
     let dir = tempfile::tempdir().unwrap();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightrig"))
-        .args(["-q", "compare", shared_hdri("pmndrs-assets_warehouse.exr").to_str().unwrap()])
+        .args(["-v", "compare", shared_hdri("pmndrs-assets_warehouse.exr").to_str().unwrap()])
         .args(["--soft", "--methods", "kmeans,importance", "--lights", "8", "-o"])
         .arg(dir.path())
         .output()
@@ -159,6 +159,8 @@ fn compare_soft_says_so_and_previews_partitions_exactly() {
     let error = |i: usize| report["rows"][i]["render_error"].as_f64().unwrap();
     assert!(error(0) < 1e-4 && error(1) > 1e-2, "kmeans {}, importance {}", error(0), error(1));
     assert!(std::fs::read_to_string(dir.path().join("report.md")).unwrap().contains("previews are soft"));
+    let log = String::from_utf8_lossy(&out.stderr);
+    assert!(log.contains("s  rig 2 of 2: importance, 8 lights"), "verbose progress names each rig:\n{log}");
 }
 
 #[test]
