@@ -104,6 +104,10 @@ pub struct ExtractArgs {
     /// if any failed.
     #[arg(long, value_name = "DIR")]
     pub out_dir: Option<PathBuf>,
+    /// Also draw the rig on its map as a PNG: the map tone-mapped, each light's texels outlined,
+    /// a cross where each light points, the residual's texels darkened.
+    #[arg(long, value_name = "FILE.png", conflicts_with = "out_dir")]
+    pub overlay: Option<PathBuf>,
     /// Batch mode: the formats to write for each map, by extension.
     #[arg(long, value_name = "EXT,...", value_delimiter = ',', default_value = "json")]
     pub formats: Vec<String>,

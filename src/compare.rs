@@ -6,7 +6,7 @@ use crate::error::{Error, Result};
 use crate::input::Loaded;
 use crate::methods::Method;
 use crate::metrics::{Metrics, Reference};
-use crate::pipeline::{extract, extract_with_texels, Budget, Params};
+use crate::pipeline::{extract_with_texels, Budget, Params};
 use crate::preview::{self, Image};
 use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::Writer;
@@ -294,31 +294,33 @@ const METRICS: [(&str, Metric); 3] = [
 /// Most lights `--target-error` will try.
 pub const MAX_TARGET_LIGHTS: usize = 4096;
 
+/// A rig, each of its lights' texels (crate::pipeline::extract_with_texels) and its metrics.
+pub type MeasuredRig = (crate::rig::Rig, Vec<Vec<u32>>, Metrics);
+
 /// The smallest light count whose rig has an occlusion error below `target` (a fraction), by
-/// doubling then bisection (the error falls with the count, up to noise). Returns that rig and
-/// its metrics.
-pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64) -> Result<(crate::rig::Rig, Metrics)> {
+/// doubling then bisection (the error falls with the count, up to noise).
+pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64) -> Result<MeasuredRig> {
     if !(target.is_finite() && target > 0.0) {
         return Err(Error::invalid("--target-error must be a positive fraction, e.g. 0.02 for 2%"));
     }
     let reference = Reference::new(&loaded.map);
-    let attempt = |n: usize| -> Result<(crate::rig::Rig, Metrics)> {
-        let rig = extract(loaded, &Params { budget: Budget::Lights(n), ..*base }, &|_| {})?;
+    let attempt = |n: usize| -> Result<MeasuredRig> {
+        let (rig, texels) = extract_with_texels(loaded, &Params { budget: Budget::Lights(n), ..*base }, &|_| {})?;
         let metrics = reference.measure(&rig);
-        Ok((rig, metrics))
+        Ok((rig, texels, metrics))
     };
     let (mut below, mut above) = (None, 0usize);
     let mut n = 1;
     while n <= MAX_TARGET_LIGHTS {
-        let (rig, m) = attempt(n)?;
-        if m.occlusion < target {
-            below = Some((n, rig, m));
+        let made = attempt(n)?;
+        if made.2.occlusion < target {
+            below = Some((n, made));
             break;
         }
         above = n;
         n *= 2;
     }
-    let Some((mut hi, mut best, mut best_metrics)) = below else {
+    let Some((mut hi, mut best)) = below else {
         return Err(Error::invalid(format!(
             "no rig of up to {MAX_TARGET_LIGHTS} lights reaches an occlusion error below {target}"
         )));
@@ -326,12 +328,12 @@ pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64) -> Result
     let mut lo = above; // known to miss the target (0: nothing below 1)
     while hi - lo > 1 {
         let mid = (lo + hi) / 2;
-        let (rig, m) = attempt(mid)?;
-        if m.occlusion < target {
-            (hi, best, best_metrics) = (mid, rig, m);
+        let made = attempt(mid)?;
+        if made.2.occlusion < target {
+            (hi, best) = (mid, made);
         } else {
             lo = mid;
         }
     }
-    Ok((best, best_metrics))
+    Ok(best)
 }

@@ -18,6 +18,7 @@ pub mod lights;
 pub mod methods;
 pub mod metrics;
 pub mod output;
+pub mod overlay;
 pub mod partition;
 pub mod preview;
 pub mod pipeline;

@@ -5,7 +5,7 @@ use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 use lightrig::batch::{self, MemoryBudget};
 use lightrig::cli::{Cli, CompareArgs, Command, ExportArgs, ExtractArgs, InfoArgs, MapArgs};
-use lightrig::input::{self, LoadOptions};
+use lightrig::input::{self, LoadOptions, Loaded};
 use lightrig::pipeline::{self, Budget, Params};
 use lightrig::rig::Rig;
 use lightrig::{report, Error, Result};
@@ -84,14 +84,14 @@ fn params(args: &ExtractArgs) -> Params {
     }
 }
 
-/// Loads and converts one map, telling `stage` what runs.
-fn rig_of(map: &Path, args: &ExtractArgs, stage: &(dyn Fn(&str) + Sync)) -> Result<Rig> {
+/// Loads and converts one map, telling `stage` what runs: the map, its rig and each light's texels.
+fn rig_of(map: &Path, args: &ExtractArgs, stage: &(dyn Fn(&str) + Sync)) -> Result<(Loaded, Rig, Vec<Vec<u32>>)> {
     stage(&format!("reading {}", map.display()));
     let loaded = input::load(map, &load_options(&args.map))?;
-    match args.target_error {
+    let (rig, texels) = match args.target_error {
         Some(target) => {
             stage("searching the light count");
-            let (rig, metrics) =
+            let (rig, texels, metrics) =
                 lightrig::compare::smallest_rig_below(&loaded, &params(args), target).map_err(|e| e.in_file(map))?;
             stage(&format!(
                 "{} lights reach an occlusion error of {:.3}% (target {:.3}%)",
@@ -99,10 +99,11 @@ fn rig_of(map: &Path, args: &ExtractArgs, stage: &(dyn Fn(&str) + Sync)) -> Resu
                 100.0 * metrics.occlusion,
                 100.0 * target
             ));
-            Ok(rig)
+            (rig, texels)
         }
-        None => pipeline::extract(&loaded, &params(args), stage).map_err(|e| e.in_file(map)),
-    }
+        None => pipeline::extract_with_texels(&loaded, &params(args), stage).map_err(|e| e.in_file(map))?,
+    };
+    Ok((loaded, rig, texels))
 }
 
 fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
@@ -110,14 +111,34 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         return Err(Error::invalid("several maps need --out-dir DIR"));
     };
     let targets = args.export.targets(&args.output)?;
+    if let Some(path) = &args.overlay {
+        if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
+            return Err(Error::invalid(format!("--overlay {}: the overlay is a PNG (FILE.png)", path.display())));
+        }
+    }
     let progress = Progress::new(cli);
-    let rig = rig_of(map, args, &|name| progress.stage(name))?;
+    let (loaded, rig, texels) = rig_of(map, args, &|name| progress.stage(name))?;
+    // Drawn before anything is written, so that a failure writes nothing.
+    let overlay = match &args.overlay {
+        Some(path) => {
+            progress.stage("drawing the overlay");
+            let mut png = std::io::Cursor::new(Vec::new());
+            lightrig::overlay::draw(&loaded.map, &rig, &texels)
+                .write_to(&mut png, image::ImageFormat::Png)
+                .map_err(|e| Error::invalid(format!("could not encode {}: {e}", path.display())))?;
+            Some((path, png.into_inner()))
+        }
+        None => None,
+    };
     progress.stage("writing");
     args.export.write_all(&rig, &targets)?;
+    if let Some((path, png)) = overlay {
+        lightrig::output::write_atomic(path, &png)?;
+    }
     progress.finish();
     if !cli.quiet {
         eprint!("{}", report::summary(&rig, cli.verbose));
-        for (path, _) in &targets {
+        for path in targets.iter().map(|(path, _)| path).chain(&args.overlay) {
             eprintln!("wrote {}", path.display());
         }
     }
@@ -151,7 +172,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let workers = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let work = |map: &Path| -> Result<Rig> {
-        let rig = rig_of(map, args, &|_| {})?;
+        let (_, rig, _) = rig_of(map, args, &|_| {})?;
         args.export.write_all(&rig, &args.export.targets(&outputs_of(map))?)?;
         if cli.verbose {
             eprintln!("lightrig: done {}", map.display());

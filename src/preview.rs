@@ -179,11 +179,7 @@ pub fn to_srgb(image: &Image, white: f32) -> Vec<u8> {
     image
         .pixels
         .iter()
-        .map(|&v| {
-            let l = (v / white).clamp(0.0, 1.0);
-            let s = if l <= 0.003_130_8 { 12.92 * l } else { 1.055 * l.powf(1.0 / 2.4) - 0.055 };
-            (s * 255.0 + 0.5) as u8
-        })
+        .map(|&v| crate::units::srgb8((v / white) as f64))
         .collect()
 }
 

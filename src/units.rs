@@ -27,6 +27,15 @@ pub fn luminance_f32(rgb: [f32; 3]) -> f32 {
     0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]
 }
 
+/// 8-bit sRGB of a linear value (IEC 61966-2-1 transfer curve), clipped to [0, 1]: the
+/// pictures' encoding (contact sheets, overlays).
+#[must_use]
+pub fn srgb8(linear: f64) -> u8 {
+    let l = linear.clamp(0.0, 1.0);
+    let s = if l <= 0.003_130_8 { 12.92 * l } else { 1.055 * l.powf(1.0 / 2.4) - 0.055 };
+    (s * 255.0).round() as u8
+}
+
 /// glTF (and USD with upAxis "Y") from the rig frame: (x, y, z)_gltf = (x, z, −y)_blender,
 /// exactly what Blender's glTF importer undoes (REFERENCE.md, "Direction conventions").
 #[must_use]

@@ -121,3 +121,39 @@ fn help_documents_every_option() {
     }
     assert!(Path::new(env!("CARGO_BIN_EXE_lightrig")).exists());
 }
+
+#[test]
+fn overlay_draws_the_rig_on_its_map_and_refuses_other_formats_before_writing() {
+    let dir = tempfile::tempdir().unwrap();
+    let (rig_path, png) = (dir.path().join("r.json"), dir.path().join("lights.png"));
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let args = |overlay: &Path| {
+        vec![
+            "extract".to_owned(),
+            map.to_str().unwrap().to_owned(),
+            "-o".into(),
+            rig_path.to_str().unwrap().to_owned(),
+            "--lights".into(),
+            "8".into(),
+            "--overlay".into(),
+            overlay.to_str().unwrap().to_owned(),
+        ]
+    };
+    let refused = Command::new(env!("CARGO_BIN_EXE_lightrig")).args(args(&dir.path().join("lights.jpg"))).output().unwrap();
+    assert_eq!(refused.status.code(), Some(1), "{}", stderr(&refused));
+    assert!(stderr(&refused).contains("PNG"), "{}", stderr(&refused));
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
+
+    let out = Command::new(env!("CARGO_BIN_EXE_lightrig")).args(args(&png)).output().unwrap();
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(stderr(&out).contains(&format!("wrote {}", png.display())), "{}", stderr(&out));
+    let picture = image::open(&png).unwrap().to_rgb8();
+    assert_eq!(picture.dimensions(), (512, 256), "the map's own size");
+    // Eight crosses (white) and outlines (amber) over the map.
+    let count = |rgb: [u8; 3]| picture.pixels().filter(|p| p.0 == rgb).count();
+    assert!(count([255, 255, 255]) >= 8 * 9, "crosses: {}", count([255, 255, 255]));
+    assert!(count([255, 200, 0]) > 100, "outlines: {}", count([255, 200, 0]));
+
+    let batch = lightrig(&["extract", map.to_str().unwrap(), "--out-dir", dir.path().to_str().unwrap(), "--overlay", "x.png"]);
+    assert_eq!(batch.status.code(), Some(2), "one picture is for one map: {}", stderr(&batch));
+}

@@ -1,11 +1,14 @@
-//! samples/ holds the rigs made from samples/sunrise.exr in every format; this test fails when
-//! they are stale. Regenerate them with the command in README.md ("Samples").
+//! samples/ holds the rigs made from samples/sunrise.exr in every format, and their picture on
+//! the map; this test fails when they are stale. Regenerate them with the command in README.md
+//! ("Samples").
 
 use std::path::PathBuf;
 use std::process::Command;
 
 const OUTPUTS: [&str; 7] =
     ["sunrise.rig.json", "sunrise.gltf", "sunrise.glb", "sunrise.usda", "sunrise.inc", "sunrise.py", "sunrise.xml"];
+/// The picture of the rig on its map (`--overlay`).
+const OVERLAY: &str = "sunrise.lights.png";
 
 #[test]
 fn samples_are_up_to_date() {
@@ -16,6 +19,7 @@ fn samples_are_up_to_date() {
     for name in OUTPUTS {
         command.arg("-o").arg(dir.path().join(name));
     }
+    command.arg("--overlay").arg(dir.path().join(OVERLAY));
     let out = command.output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     // Whatever the command writes (the outputs, and the residual image if the residual holds
