@@ -33,6 +33,8 @@ pub struct Row {
 
 /// Size of the preview renders.
 pub const PREVIEW: (usize, usize) = (96, 72);
+/// Width, at most, of each rig's picture on the map in lights.png.
+pub const OVERLAY_WIDTH: usize = 256;
 
 /// A whole comparison.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -48,6 +50,9 @@ pub struct Report {
     /// The preview renders: the reference, then each row's, in row order.
     #[serde(skip)]
     pub renders: Vec<Image>,
+    /// Each row's rig drawn on the map ([`OVERLAY_WIDTH`] wide), in row order.
+    #[serde(skip)]
+    pub overlays: Vec<image::RgbImage>,
 }
 
 /// Runs every method at every light count on `loaded`, previewing the rigs with point lights or,
@@ -67,6 +72,7 @@ pub fn compare(
     let reference_seconds = start.elapsed().as_secs_f64();
     let mut rows = Vec::new();
     let mut renders = vec![reference_image.clone()];
+    let mut overlays = Vec::new();
     for &method in methods {
         for &n in counts {
             let params = Params { method, budget: Budget::Lights(n), ..*base };
@@ -89,9 +95,10 @@ pub fn compare(
                 seconds,
             });
             renders.push(image);
+            overlays.push(crate::overlay::draw(&loaded.map, &rig, &texels, OVERLAY_WIDTH));
         }
     }
-    Ok(Report { map: loaded.source.path.clone(), reference_seconds, soft, rows, renders })
+    Ok(Report { map: loaded.source.path.clone(), reference_seconds, soft, rows, renders, overlays })
 }
 
 impl Report {
@@ -138,6 +145,11 @@ impl Report {
             "\ncontact.png: one row per light count; the reference render, then each method's render and \
              its error heatmap (black 0, red 5%, yellow 10% of the reference's mean)."
         );
+        let _ = writeln!(
+            s,
+            "\nlights.png: one row per light count, one column per method in the order above; each rig \
+             drawn on the map (its lights' texels outlined, a cross where each light points)."
+        );
         if self.soft {
             let _ = writeln!(s, "\nThe rigs' previews are soft: each light spread over its own texels.");
         }
@@ -168,36 +180,40 @@ impl Report {
 
     /// The contact sheet: a row per light count of reference | (render, heatmap) per method.
     pub fn contact_sheet(&self) -> image::RgbImage {
-        let (w, h) = PREVIEW;
         let counts = self.counts();
         let methods = self.methods();
         let reference = &self.renders[0];
         let white = 2.0 * reference.pixels.iter().sum::<f32>() / reference.pixels.len() as f32;
-        let gap = 4;
-        let columns = 1 + 2 * methods.len();
-        let mut sheet = image::RgbImage::from_pixel(
-            (columns * (w + gap) + gap) as u32,
-            (counts.len() * (h + gap) + gap) as u32,
-            image::Rgb([255, 255, 255]),
-        );
-        let mut blit = |col: usize, row: usize, rgb: &[[u8; 3]]| {
-            let (ox, oy) = (gap + col * (w + gap), gap + row * (h + gap));
-            for (i, p) in rgb.iter().enumerate() {
-                sheet.put_pixel((ox + i % w) as u32, (oy + i / w) as u32, image::Rgb(*p));
-            }
-        };
+        let mut sheet = Sheet::new(PREVIEW, 1 + 2 * methods.len(), counts.len());
         let grey = |img: &Image| preview::to_srgb(img, white).into_iter().map(|v| [v; 3]).collect::<Vec<_>>();
         for (row, &n) in counts.iter().enumerate() {
-            blit(0, row, &grey(reference));
+            sheet.put(0, row, grey(reference));
             for (k, m) in methods.iter().enumerate() {
                 if let Some(i) = self.rows.iter().position(|r| &r.method == m && r.lights_requested == n) {
                     let render = &self.renders[i + 1];
-                    blit(1 + 2 * k, row, &grey(render));
-                    blit(2 + 2 * k, row, &preview::heatmap(render, reference));
+                    sheet.put(1 + 2 * k, row, grey(render));
+                    sheet.put(2 + 2 * k, row, preview::heatmap(render, reference));
                 }
             }
         }
-        sheet
+        sheet.image
+    }
+
+    /// Where each method put its lights: a row per light count, a column per method, each the
+    /// map with the rig drawn on it (crate::overlay).
+    pub fn lights_sheet(&self) -> image::RgbImage {
+        let counts = self.counts();
+        let methods = self.methods();
+        let cell = self.overlays.first().map_or((1, 1), |o| (o.width() as usize, o.height() as usize));
+        let mut sheet = Sheet::new(cell, methods.len(), counts.len());
+        for (row, &n) in counts.iter().enumerate() {
+            for (col, m) in methods.iter().enumerate() {
+                if let Some(i) = self.rows.iter().position(|r| &r.method == m && r.lights_requested == n) {
+                    sheet.put(col, row, self.overlays[i].pixels().map(|p| p.0).collect());
+                }
+            }
+        }
+        sheet.image
     }
 
     /// Error against light count, one line per method, one panel per metric, log-log axes.
@@ -283,6 +299,31 @@ impl Report {
 
 /// The metrics a report shows, with their titles.
 /// How a report reads one number from a row.
+/// Pictures of one size on a white grid, [`Sheet::GAP`] pixels apart.
+struct Sheet {
+    image: image::RgbImage,
+    cell: (usize, usize),
+}
+
+impl Sheet {
+    const GAP: usize = 4;
+
+    fn new(cell: (usize, usize), columns: usize, rows: usize) -> Self {
+        let (w, h) = cell;
+        let size = |n: usize, side: usize| (n * (side + Self::GAP) + Self::GAP) as u32;
+        Sheet { image: image::RgbImage::from_pixel(size(columns, w), size(rows, h), image::Rgb([255; 3])), cell }
+    }
+
+    /// Puts a picture of the cell's size, row-major RGB, at column `col` and row `row`.
+    fn put(&mut self, col: usize, row: usize, rgb: Vec<[u8; 3]>) {
+        let (w, h) = self.cell;
+        let (ox, oy) = (Self::GAP + col * (w + Self::GAP), Self::GAP + row * (h + Self::GAP));
+        for (i, p) in rgb.into_iter().enumerate().take(w * h) {
+            self.image.put_pixel((ox + i % w) as u32, (oy + i / w) as u32, image::Rgb(p));
+        }
+    }
+}
+
 type Metric = fn(&Row) -> f64;
 
 const METRICS: [(&str, Metric); 3] = [

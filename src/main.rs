@@ -68,6 +68,15 @@ impl Progress {
     }
 }
 
+/// `picture` encoded as PNG, for the file at `path`.
+fn png(picture: &image::RgbImage, path: &Path) -> Result<Vec<u8>> {
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    picture
+        .write_to(&mut bytes, image::ImageFormat::Png)
+        .map_err(|e| Error::invalid(format!("could not encode {}: {e}", path.display())))?;
+    Ok(bytes.into_inner())
+}
+
 fn load_options(args: &MapArgs) -> LoadOptions {
     LoadOptions { projection: args.projection, limits: input::Limits { max_pixels: args.max_pixels } }
 }
@@ -122,11 +131,8 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let overlay = match &args.overlay {
         Some(path) => {
             progress.stage("drawing the overlay");
-            let mut png = std::io::Cursor::new(Vec::new());
-            lightrig::overlay::draw(&loaded.map, &rig, &texels)
-                .write_to(&mut png, image::ImageFormat::Png)
-                .map_err(|e| Error::invalid(format!("could not encode {}: {e}", path.display())))?;
-            Some((path, png.into_inner()))
+            let picture = lightrig::overlay::draw(&loaded.map, &rig, &texels, lightrig::overlay::MAX_WIDTH);
+            Some((path, png(&picture, path)?))
         }
         None => None,
     };
@@ -225,15 +231,12 @@ fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
     lightrig::output::write_atomic(&args.output.join("report.json"), &json)?;
     lightrig::output::write_atomic(&args.output.join("report.md"), report.markdown().as_bytes())?;
     lightrig::output::write_atomic(&args.output.join("error.svg"), &report.svg()?)?;
-    let mut png = std::io::Cursor::new(Vec::new());
-    report
-        .contact_sheet()
-        .write_to(&mut png, image::ImageFormat::Png)
-        .map_err(|e| Error::invalid(format!("could not encode contact.png: {e}")))?;
-    lightrig::output::write_atomic(&args.output.join("contact.png"), png.get_ref())?;
+    for (name, picture) in [("contact.png", report.contact_sheet()), ("lights.png", report.lights_sheet())] {
+        lightrig::output::write_atomic(&args.output.join(name), &png(&picture, Path::new(name))?)?;
+    }
     if !cli.quiet {
         eprint!("{}", report.markdown());
-        eprintln!("wrote {}/report.json, report.md, error.svg, contact.png", args.output.display());
+        eprintln!("wrote {}/report.json, report.md, error.svg, contact.png, lights.png", args.output.display());
     }
     Ok(())
 }

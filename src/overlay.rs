@@ -1,9 +1,9 @@
-//! A picture of a rig on its map (`extract --overlay FILE.png`): the map tone-mapped, each
+//! A picture of a rig on its map (`extract --overlay FILE.png`, `compare`'s lights.png): the map tone-mapped, each
 //! light's texels outlined, each light's direction marked with a cross, and the texels left to
 //! the residual darkened — where the lights went, at a glance, as the SIS paper's figures of
 //! strata show it.
 //!
-//! The map is box-filtered to at most [`MAX_WIDTH`] wide and tone-mapped with Reinhard et al.
+//! The map is box-filtered to the width asked for and tone-mapped with Reinhard et al.
 //! 2002 (eq. 1–3: key 0.18 over the log-average luminance, then L / (1 + L)), colours scaled
 //! with their luminance, then encoded as sRGB.
 
@@ -13,7 +13,7 @@ use crate::sphere::uv_from_dir;
 use crate::units::{luminance, srgb8};
 use glam::DVec3;
 
-/// Widest picture drawn; wider maps are box-filtered down by a whole factor.
+/// Widest picture `extract --overlay` draws; wider maps are box-filtered down by a whole factor.
 pub const MAX_WIDTH: usize = 1024;
 /// Reinhard's key: the log-average luminance maps to this.
 const KEY: f64 = 0.18;
@@ -26,11 +26,11 @@ const CROSS_ARM: i64 = 4;
 /// Brightness of the texels in no light, against those in one.
 const RESIDUAL_DIM: f64 = 0.35;
 
-/// The picture of `rig` on `map`, with `texels` each light's texels in the rig's order
-/// (crate::pipeline::extract_with_texels).
-pub fn draw(map: &EnvMap, rig: &Rig, texels: &[Vec<u32>]) -> image::RgbImage {
+/// The picture of `rig` on `map`, at most `max_width` wide, with `texels` each light's texels in
+/// the rig's order (crate::pipeline::extract_with_texels).
+pub fn draw(map: &EnvMap, rig: &Rig, texels: &[Vec<u32>], max_width: usize) -> image::RgbImage {
     let grid = map.grid;
-    let factor = grid.width.div_ceil(MAX_WIDTH).max(1);
+    let factor = grid.width.div_ceil(max_width.max(1)).max(1);
     let (width, height) = (grid.width / factor, (grid.height / factor).max(1));
     // The light of each map texel; a pixel takes the light of its block's first texel.
     let mut owner = vec![u32::MAX; grid.len()];
@@ -55,6 +55,8 @@ pub fn draw(map: &EnvMap, rig: &Rig, texels: &[Vec<u32>]) -> image::RgbImage {
     let log_average =
         (pixels.iter().map(|&p| (1e-6 + luminance(p)).ln()).sum::<f64>() / pixels.len().max(1) as f64).exp();
     let scale = KEY / log_average;
+    // Importance samples stand for the whole map: the texels between them are not residual.
+    let has_residual = !rig.residual.is_empty();
 
     let mut picture = image::RgbImage::new(width as u32, height as u32);
     for y in 0..height {
@@ -64,7 +66,7 @@ pub fn draw(map: &EnvMap, rig: &Rig, texels: &[Vec<u32>]) -> image::RgbImage {
             // Reinhard eq. 3 on luminance; the colour follows it.
             let ratio = if l > 0.0 { scale / (1.0 + l) } else { 0.0 };
             let own = owner_at(x, y);
-            let dim = if own == u32::MAX { RESIDUAL_DIM } else { 1.0 };
+            let dim = if own == u32::MAX && has_residual { RESIDUAL_DIM } else { 1.0 };
             let rgb = p.map(|c| srgb8((c * ratio * dim).max(0.0)));
             // An edge: a neighbour to the right (across the seam) or below in another light.
             let edge = own != u32::MAX
@@ -108,7 +110,7 @@ mod tests {
 
     fn picture(loaded: &Loaded, params: Params) -> (image::RgbImage, Rig) {
         let (rig, texels) = extract_with_texels(loaded, &params, &|_| {}).unwrap();
-        (draw(&loaded.map, &rig, &texels), rig)
+        (draw(&loaded.map, &rig, &texels, MAX_WIDTH), rig)
     }
 
     #[test]

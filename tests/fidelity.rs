@@ -114,6 +114,11 @@ fn compare_writes_its_report_plot_and_contact_sheet() {
     let (w, h) = lightrig::compare::PREVIEW;
     assert_eq!(sheet.width() as usize, 11 * (w + 4) + 4);
     assert_eq!(sheet.height() as usize, 2 * (h + 4) + 4);
+    // Where each method put its lights: the 512-wide map drawn 256 wide, 5 methods × 2 counts.
+    let lights = image::open(dir.path().join("lights.png")).unwrap().to_rgb8();
+    assert_eq!(lights.dimensions(), (5 * (256 + 4) + 4, 2 * (128 + 4) + 4));
+    let outlined = lights.pixels().filter(|p| p.0 == [255, 200, 0]).count();
+    assert!(outlined > 1000, "the rigs' cells are outlined: {outlined}");
 }
 
 #[test]
