@@ -175,7 +175,13 @@ impl Report {
     }
 
     fn row(&self, method: &str, n: usize) -> Option<&Row> {
-        self.rows.iter().find(|r| r.method == method && r.lights_requested == n)
+        self.position(method, n).map(|i| &self.rows[i])
+    }
+
+    /// Index of the row of `method` at `n` lights, which is also its picture's in `overlays`
+    /// and, after the reference, in `renders`.
+    fn position(&self, method: &str, n: usize) -> Option<usize> {
+        self.rows.iter().position(|r| r.method == method && r.lights_requested == n)
     }
 
     /// The contact sheet: a row per light count of reference | (render, heatmap) per method.
@@ -189,7 +195,7 @@ impl Report {
         for (row, &n) in counts.iter().enumerate() {
             sheet.put(0, row, grey(reference));
             for (k, m) in methods.iter().enumerate() {
-                if let Some(i) = self.rows.iter().position(|r| &r.method == m && r.lights_requested == n) {
+                if let Some(i) = self.position(m, n) {
                     let render = &self.renders[i + 1];
                     sheet.put(1 + 2 * k, row, grey(render));
                     sheet.put(2 + 2 * k, row, preview::heatmap(render, reference));
@@ -208,7 +214,7 @@ impl Report {
         let mut sheet = Sheet::new(cell, methods.len(), counts.len());
         for (row, &n) in counts.iter().enumerate() {
             for (col, m) in methods.iter().enumerate() {
-                if let Some(i) = self.rows.iter().position(|r| &r.method == m && r.lights_requested == n) {
+                if let Some(i) = self.position(m, n) {
                     sheet.put(col, row, self.overlays[i].pixels().map(|p| p.0).collect());
                 }
             }
@@ -297,8 +303,6 @@ impl Report {
     }
 }
 
-/// The metrics a report shows, with their titles.
-/// How a report reads one number from a row.
 /// Pictures of one size on a white grid, [`Sheet::GAP`] pixels apart.
 struct Sheet {
     image: image::RgbImage,
@@ -324,8 +328,10 @@ impl Sheet {
     }
 }
 
+/// How a report reads one number from a row.
 type Metric = fn(&Row) -> f64;
 
+/// The metrics a report shows, with their titles.
 const METRICS: [(&str, Metric); 3] = [
     ("occlusion", |r| r.metrics.occlusion),
     ("unshadowed irradiance", |r| r.metrics.unshadowed),

@@ -1,11 +1,11 @@
-//! A picture of a rig on its map (`extract --overlay FILE.png`, `compare`'s lights.png): the map tone-mapped, each
-//! light's texels outlined, each light's direction marked with a cross, and the texels left to
-//! the residual darkened — where the lights went, at a glance, as the SIS paper's figures of
-//! strata show it.
+//! A picture of a rig on its map (`extract --overlay FILE.png`, `compare`'s lights.png): the
+//! map tone-mapped, each light's texels outlined, each light's direction marked with a cross,
+//! and the texels left to the residual darkened — where the lights went, at a glance, as the
+//! SIS paper's figures of strata show it.
 //!
-//! The map is box-filtered to the width asked for and tone-mapped with Reinhard et al.
-//! 2002 (eq. 1–3: key 0.18 over the log-average luminance, then L / (1 + L)), colours scaled
-//! with their luminance, then encoded as sRGB.
+//! The map is box-filtered to the width asked for and tone-mapped with Reinhard et al. 2002
+//! (eq. 1–3: key 0.18 over the log-average luminance, then L / (1 + L)), colours scaled with
+//! their luminance, then encoded as sRGB.
 
 use crate::input::EnvMap;
 use crate::rig::Rig;
@@ -148,10 +148,10 @@ mod tests {
         let mut pixels = vec![[1.0f32; 3]; w * h];
         pixels[100 * w + 700] = [1e4; 3];
         let map = loaded(w, h, &pixels);
-        let (picture, rig) = picture(&map, Params { budget: Budget::Lights(1), ..Params::default() });
-        assert_eq!((picture.width(), picture.height()), ((w / 2) as u32, (h / 2) as u32));
+        let (drawn, rig) = picture(&map, Params { budget: Budget::Lights(1), ..Params::default() });
+        assert_eq!((drawn.width(), drawn.height()), ((w / 2) as u32, (h / 2) as u32));
         assert_eq!(rig.lights.len(), 1);
-        assert!(picture.pixels().all(|p| p.0 != OUTLINE));
-        assert_eq!(picture.get_pixel(350, 50).0, CROSS, "the light points at the bright texel");
+        assert!(drawn.pixels().all(|p| p.0 != OUTLINE));
+        assert_eq!(drawn.get_pixel(350, 50).0, CROSS, "the light points at the bright texel");
     }
 }
