@@ -14,6 +14,7 @@ pub mod residual;
 mod usda;
 
 use crate::error::{Error, Result};
+use crate::output::FileSet;
 use crate::rig::Rig;
 use std::path::Path;
 
@@ -170,15 +171,16 @@ pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter
     }
 }
 
-/// Writes `rig` to `path` with `exporter`: side files first, then the main file, each
-/// atomically, so a reader never sees a main file whose side files are missing.
-pub fn write_to(path: &Path, rig: &Rig, exporter: &dyn Exporter, options: &Options) -> Result<()> {
+/// Adds `rig` as written by `exporter` for `path` to `files`: side files first, then the main
+/// file, so a reader never sees a main file whose side files are missing.
+pub fn add_to(files: &mut FileSet, path: &Path, rig: &Rig, exporter: &dyn Exporter, options: &Options) -> Result<()> {
     let written = exporter.write(rig, options).map_err(|e| e.in_file(path))?;
     let dir = path.parent().unwrap_or(Path::new(""));
-    for (name, bytes) in &written.sidecars {
-        crate::output::write_atomic(&dir.join(name), bytes)?;
+    for (name, bytes) in written.sidecars {
+        files.add(&dir.join(name), bytes);
     }
-    crate::output::write_atomic(path, &written.main)
+    files.add(path, written.main);
+    Ok(())
 }
 
 /// Shortest round-trip decimal of a float, never in exponent form only where a target needs it:

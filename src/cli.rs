@@ -1,6 +1,7 @@
 //! Command-line interface, with clap's derive API: `lightrig extract`, `lightrig info`.
 
 use crate::input::Projection;
+use crate::output::FileSet;
 use crate::pipeline::{DEFAULT_LAMBDA, DEFAULT_LIGHTS};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
@@ -249,12 +250,12 @@ impl WriterArgs {
         }
     }
 
-    /// Writes `rig` to every target, atomically each.
-    pub fn write_all(&self, rig: &crate::rig::Rig, targets: &[Target]) -> crate::Result<()> {
+    /// Adds `rig` in every target's format to `files`.
+    pub fn add_all(&self, files: &mut FileSet, rig: &crate::rig::Rig, targets: &[Target]) -> crate::Result<()> {
         for (path, writer) in targets {
             match writer {
-                None => crate::output::write_atomic(path, &rig.to_json())?,
-                Some(writer) => crate::exporters::write_to(path, rig, *writer, &self.options_for(path))?,
+                None => files.add(path, rig.to_json()),
+                Some(writer) => crate::exporters::add_to(files, path, rig, *writer, &self.options_for(path))?,
             }
         }
         Ok(())

@@ -6,6 +6,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use lightrig::batch::{self, MemoryBudget};
 use lightrig::cli::{Cli, CompareArgs, Command, ExportArgs, ExtractArgs, InfoArgs, MapArgs};
 use lightrig::input::{self, LoadOptions, Loaded};
+use lightrig::output::FileSet;
 use lightrig::pipeline::{self, Budget, Params};
 use lightrig::rig::Rig;
 use lightrig::{report, Error, Result};
@@ -125,6 +126,10 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
             return Err(Error::invalid(format!("--overlay {}: the overlay is a PNG (FILE.png)", path.display())));
         }
     }
+    // Where the outputs cannot go is known before the work.
+    for path in targets.iter().map(|(path, _)| path).chain(&args.overlay) {
+        lightrig::output::check_target(path)?;
+    }
     let progress = Progress::new(cli);
     let (loaded, rig, texels) = rig_of(map, args, &|name| progress.stage(name))?;
     // Drawn before anything is written, so that a failure writes nothing.
@@ -137,10 +142,12 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         None => None,
     };
     progress.stage("writing");
-    args.export.write_all(&rig, &targets)?;
+    let mut files = FileSet::default();
+    args.export.add_all(&mut files, &rig, &targets)?;
     if let Some((path, png)) = overlay {
-        lightrig::output::write_atomic(path, &png)?;
+        files.add(path, png);
     }
+    files.commit()?;
     progress.finish();
     if !cli.quiet {
         eprint!("{}", report::summary(&rig, cli.verbose));
@@ -179,7 +186,9 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let work = |map: &Path| -> Result<Rig> {
         let (_, rig, _) = rig_of(map, args, &|_| {})?;
-        args.export.write_all(&rig, &args.export.targets(&outputs_of(map))?)?;
+        let mut files = FileSet::default();
+        args.export.add_all(&mut files, &rig, &args.export.targets(&outputs_of(map))?)?;
+        files.commit()?;
         if cli.verbose {
             eprintln!("lightrig: done {}", map.display());
         }
@@ -205,7 +214,9 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     let bytes = std::fs::read(&args.rig).map_err(|e| Error::from(e).in_file(&args.rig))?;
     let rig = Rig::from_json(&bytes).map_err(|e| e.in_file(&args.rig))?;
     let targets = args.export.targets(&args.output)?;
-    args.export.write_all(&rig, &targets)?;
+    let mut files = FileSet::default();
+    args.export.add_all(&mut files, &rig, &targets)?;
+    files.commit()?;
     if !cli.quiet {
         for (path, _) in &targets {
             eprintln!("wrote {}", path.display());
@@ -227,13 +238,14 @@ fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
             .map_err(|e| e.in_file(&args.map))?;
     progress.finish();
     std::fs::create_dir_all(&args.output).map_err(|e| Error::from(e).in_file(&args.output))?;
-    let json = serde_json::to_vec_pretty(&report).expect("reports serialise");
-    lightrig::output::write_atomic(&args.output.join("report.json"), &json)?;
-    lightrig::output::write_atomic(&args.output.join("report.md"), report.markdown().as_bytes())?;
-    lightrig::output::write_atomic(&args.output.join("error.svg"), &report.svg()?)?;
+    let mut files = FileSet::default();
+    files.add(&args.output.join("report.json"), serde_json::to_vec_pretty(&report).expect("reports serialise"));
+    files.add(&args.output.join("report.md"), report.markdown().into_bytes());
+    files.add(&args.output.join("error.svg"), report.svg()?);
     for (name, picture) in [("contact.png", report.contact_sheet()), ("lights.png", report.lights_sheet())] {
-        lightrig::output::write_atomic(&args.output.join(name), &png(&picture, Path::new(name))?)?;
+        files.add(&args.output.join(name), png(&picture, Path::new(name))?);
     }
+    files.commit()?;
     if !cli.quiet {
         eprint!("{}", report.markdown());
         eprintln!("wrote {}/report.json, report.md, error.svg, contact.png, lights.png", args.output.display());

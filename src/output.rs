@@ -1,29 +1,90 @@
-//! Atomic file output: write a temporary file beside the target, flush it to disk, then rename
-//! it over the target, so a failure or a kill at any moment leaves either the old file or the
-//! complete new one, never a half-written file.
+//! Atomic file output. Every file is written to a temporary file beside its target and flushed
+//! to disk, then renamed over the target, so a failure or a kill at any moment leaves either the
+//! old file or the complete new one, never a half-written file. The files one command writes
+//! (a rig in several formats, their side files, an overlay) go together as a [`FileSet`]:
+//! nothing is renamed into place until every one of them is staged, so a failure on any of
+//! them writes none.
 
 use crate::error::{Error, Result};
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-/// Writes `bytes` to `path` atomically. Errors name the file.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = match path.parent() {
+/// Files written together, all or none (module notes). Renamed into place in the order they
+/// were added, so side files added before their main file land before it.
+#[derive(Default)]
+pub struct FileSet {
+    files: Vec<(PathBuf, Vec<u8>)>,
+}
+
+impl FileSet {
+    /// Adds a file; a path added again keeps its place and takes the new bytes.
+    pub fn add(&mut self, path: &Path, bytes: Vec<u8>) {
+        match self.files.iter_mut().find(|(p, _)| p == path) {
+            Some(file) => file.1 = bytes,
+            None => self.files.push((path.to_path_buf(), bytes)),
+        }
+    }
+
+    /// Stages every file, then renames each over its target. If any file cannot be staged,
+    /// every staged one is removed and no target is touched.
+    pub fn commit(self) -> Result<()> {
+        for (path, _) in &self.files {
+            check_target(path)?;
+        }
+        let mut staged: Vec<(PathBuf, &Path)> = Vec::with_capacity(self.files.len());
+        for (path, bytes) in &self.files {
+            match stage(path, bytes) {
+                Ok(tmp) => staged.push((tmp, path)),
+                Err(e) => {
+                    for (tmp, _) in &staged {
+                        let _ = std::fs::remove_file(tmp);
+                    }
+                    return Err(e);
+                }
+            }
+        }
+        let mut staged = staged.into_iter();
+        while let Some((tmp, path)) = staged.next() {
+            if let Err(e) = std::fs::rename(&tmp, path) {
+                for (tmp, _) in std::iter::once((tmp, path)).chain(staged) {
+                    let _ = std::fs::remove_file(tmp);
+                }
+                return Err(Error::from(e).in_file(path));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Refuses a target whose folder is missing or that is itself a folder. [`FileSet::commit`]
+/// checks every target before it stages any; a command may check first, before its work.
+pub fn check_target(path: &Path) -> Result<()> {
+    if !folder_of(path).is_dir() {
+        return Err(Error::invalid(format!("output folder {} does not exist", folder_of(path).display())).in_file(path));
+    }
+    if path.is_dir() {
+        return Err(Error::invalid("is a folder, not a file").in_file(path));
+    }
+    Ok(())
+}
+
+fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
-    };
-    if !dir.is_dir() {
-        return Err(Error::invalid(format!("output folder {} does not exist", dir.display())).in_file(path));
     }
+}
+
+/// Writes `bytes` to a temporary file beside `path` and flushes it; returns the temporary's path.
+fn stage(path: &Path, bytes: &[u8]) -> Result<PathBuf> {
     let name = path.file_name().ok_or_else(|| Error::invalid("output path has no file name").in_file(path))?;
-    let tmp = dir.join(format!(".{}.lightrig-{}.tmp", name.to_string_lossy(), std::process::id()));
+    let tmp = folder_of(path).join(format!(".{}.lightrig-{}.tmp", name.to_string_lossy(), std::process::id()));
     let result = (|| {
         let mut file = std::fs::File::create(&tmp)?;
         file.write_all(bytes)?;
-        file.sync_all()?;
-        std::fs::rename(&tmp, path)
+        file.sync_all()
     })();
-    result.map_err(|e| {
+    result.map(|()| tmp.clone()).map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
         Error::from(e).in_file(path)
     })
@@ -44,4 +105,45 @@ pub fn encode_exr(width: usize, height: usize, pixels: &[[f32; 3]]) -> Result<Ve
         .to_buffered(&mut bytes)
         .map_err(|e| crate::Error::invalid(format!("could not encode OpenEXR: {e}")))?;
     Ok(bytes.into_inner())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+        names.sort();
+        names
+    }
+
+    #[test]
+    fn a_set_lands_whole_and_a_path_added_twice_keeps_the_last_bytes() {
+        let dir = tempfile::tempdir().unwrap();
+        let (a, b) = (dir.path().join("a.txt"), dir.path().join("b.txt"));
+        std::fs::write(&a, b"old").unwrap();
+        let mut files = FileSet::default();
+        files.add(&a, b"first".to_vec());
+        files.add(&b, b"b".to_vec());
+        files.add(&a, b"second".to_vec());
+        files.commit().unwrap();
+        assert_eq!(std::fs::read(&a).unwrap(), b"second");
+        assert_eq!(std::fs::read(&b).unwrap(), b"b");
+        assert_eq!(names(dir.path()), ["a.txt", "b.txt"], "no temporary file left");
+    }
+
+    #[test]
+    fn a_set_with_one_unwritable_file_writes_none() {
+        let dir = tempfile::tempdir().unwrap();
+        let (a, folder, missing) = (dir.path().join("a.txt"), dir.path().join("sub"), dir.path().join("no/b.txt"));
+        std::fs::create_dir(&folder).unwrap();
+        for blocked in [&folder, &missing] {
+            let mut files = FileSet::default();
+            files.add(&a, b"a".to_vec());
+            files.add(blocked, b"b".to_vec());
+            let error = files.commit().unwrap_err().to_string();
+            assert!(error.contains(&blocked.display().to_string()), "{error}");
+            assert_eq!(names(dir.path()), ["sub"], "nothing written for {}", blocked.display());
+        }
+    }
 }

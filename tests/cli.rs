@@ -113,6 +113,32 @@ fn an_unwritable_output_is_an_error_and_an_old_file_survives() {
 }
 
 #[test]
+fn outputs_are_written_all_or_none() {
+    // Three outputs of one run, the last of which cannot be written (a folder is in its way):
+    // neither of the others appears, nor any temporary file, and an old rig survives.
+    let dir = tempfile::tempdir().unwrap();
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let (rig_path, gltf, blocked) = (dir.path().join("rig.json"), dir.path().join("rig.gltf"), dir.path().join("lights.png"));
+    std::fs::write(&rig_path, b"old").unwrap();
+    std::fs::create_dir(&blocked).unwrap();
+    let path = |p: &Path| p.to_str().unwrap().to_owned();
+    let args = [path(&map), "-o".into(), path(&rig_path), "-o".into(), path(&gltf), "--overlay".into(), path(&blocked)];
+    let out = Command::new(env!("CARGO_BIN_EXE_lightrig")).arg("extract").args(&args).args(["--lights", "8"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(stderr(&out).contains("lights.png") && stderr(&out).contains("folder"), "{}", stderr(&out));
+    let mut left: Vec<String> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    left.sort();
+    assert_eq!(left, ["lights.png", "rig.json"], "only what was there before");
+    assert_eq!(std::fs::read(&rig_path).unwrap(), b"old");
+
+    // With the way clear, the same command writes all three.
+    std::fs::remove_dir(&blocked).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_lightrig")).arg("extract").args(&args).args(["--lights", "8"]).output().unwrap();
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(gltf.is_file() && blocked.is_file() && std::fs::read(&rig_path).unwrap() != b"old");
+}
+
+#[test]
 fn help_documents_every_option() {
     let out = lightrig(&["extract", "--help"]);
     let help = String::from_utf8(out.stdout).unwrap();
