@@ -98,9 +98,10 @@ fn an_unwritable_output_is_an_error_and_an_old_file_survives() {
     let dir = tempfile::tempdir().unwrap();
     let map = shared_hdri("pmndrs-assets_sky.exr");
     let nowhere = dir.path().join("no/such/folder/rig.json");
-    let out = lightrig(&["extract", map.to_str().unwrap(), "-o", nowhere.to_str().unwrap()]);
+    let out = lightrig(&["-v", "extract", map.to_str().unwrap(), "-o", nowhere.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains("does not exist"), "{}", stderr(&out));
+    assert!(!stderr(&out).contains("reading"), "refused before the work: {}", stderr(&out));
 
     // A failed run leaves the previous rig in place, untouched.
     let rig_path = dir.path().join("rig.json");
