@@ -26,7 +26,8 @@ impl FileSet {
     }
 
     /// Stages every file, then renames each over its target. If any file cannot be staged,
-    /// every staged one is removed and no target is touched.
+    /// every staged one is removed and no target is touched. A rename within one folder fails
+    /// only if the folder changes underfoot; the files renamed before it then stay.
     pub fn commit(self) -> Result<()> {
         for (path, _) in &self.files {
             check_target(path)?;
