@@ -195,6 +195,11 @@ impl<'a> Clustering<'a> {
                 if farthest_left {
                     cluster.find_next(pull);
                 }
+                // The first clusters shrink from the whole component to a fraction of it: give
+                // back what they no longer hold, or the candidates' peak memory keeps it.
+                if cluster.members.len() < cluster.members.capacity() / 4 {
+                    cluster.members.shrink_to_fit();
+                }
             }
         }
         self.clusters.push(Cluster::new(centre, moved, points, pull));
