@@ -250,14 +250,15 @@ impl WriterArgs {
         }
     }
 
-    /// Adds `rig` in every target's format to `files`.
-    pub fn add_all(&self, files: &mut FileSet, rig: &crate::rig::Rig, targets: &[Target]) -> crate::Result<()> {
+    /// `rig` in every target's format, as files to write together.
+    pub fn files(&self, rig: &crate::rig::Rig, targets: &[Target]) -> crate::Result<FileSet> {
+        let mut files = FileSet::default();
         for (path, writer) in targets {
             match writer {
                 None => files.add(path, rig.to_json()),
-                Some(writer) => crate::exporters::add_to(files, path, rig, *writer, &self.options_for(path))?,
+                Some(writer) => crate::exporters::add_to(&mut files, path, rig, *writer, &self.options_for(path))?,
             }
         }
-        Ok(())
+        Ok(files)
     }
 }

@@ -142,8 +142,7 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         None => None,
     };
     progress.stage("writing");
-    let mut files = FileSet::default();
-    args.export.add_all(&mut files, &rig, &targets)?;
+    let mut files = args.export.files(&rig, &targets)?;
     if let Some((path, png)) = overlay {
         files.add(path, png);
     }
@@ -186,9 +185,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let work = |map: &Path| -> Result<Rig> {
         let (_, rig, _) = rig_of(map, args, &|_| {})?;
-        let mut files = FileSet::default();
-        args.export.add_all(&mut files, &rig, &args.export.targets(&outputs_of(map))?)?;
-        files.commit()?;
+        args.export.files(&rig, &args.export.targets(&outputs_of(map))?)?.commit()?;
         if cli.verbose {
             eprintln!("lightrig: done {}", map.display());
         }
@@ -214,9 +211,7 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     let bytes = std::fs::read(&args.rig).map_err(|e| Error::from(e).in_file(&args.rig))?;
     let rig = Rig::from_json(&bytes).map_err(|e| e.in_file(&args.rig))?;
     let targets = args.export.targets(&args.output)?;
-    let mut files = FileSet::default();
-    args.export.add_all(&mut files, &rig, &targets)?;
-    files.commit()?;
+    args.export.files(&rig, &targets)?.commit()?;
     if !cli.quiet {
         for (path, _) in &targets {
             eprintln!("wrote {}", path.display());
