@@ -10,6 +10,11 @@ fn lightrig(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_lightrig")).args(args).output().expect("the binary runs")
 }
 
+/// A path as a command-line argument.
+fn path(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
@@ -122,9 +127,9 @@ fn outputs_are_written_all_or_none() {
     let (rig_path, gltf, blocked) = (dir.path().join("rig.json"), dir.path().join("rig.gltf"), dir.path().join("lights.png"));
     std::fs::write(&rig_path, b"old").unwrap();
     std::fs::create_dir(&blocked).unwrap();
-    let path = |p: &Path| p.to_str().unwrap().to_owned();
-    let args = [path(&map), "-o".into(), path(&rig_path), "-o".into(), path(&gltf), "--overlay".into(), path(&blocked)];
-    let out = Command::new(env!("CARGO_BIN_EXE_lightrig")).arg("extract").args(&args).args(["--lights", "8"]).output().unwrap();
+    let args =
+        ["extract", path(&map), "-o", path(&rig_path), "-o", path(&gltf), "--overlay", path(&blocked), "--lights", "8"];
+    let out = lightrig(&args);
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     assert!(stderr(&out).contains("lights.png") && stderr(&out).contains("folder"), "{}", stderr(&out));
     let mut left: Vec<String> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
@@ -134,7 +139,7 @@ fn outputs_are_written_all_or_none() {
 
     // With the way clear, the same command writes all three.
     std::fs::remove_dir(&blocked).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_lightrig")).arg("extract").args(&args).args(["--lights", "8"]).output().unwrap();
+    let out = lightrig(&args);
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(gltf.is_file() && blocked.is_file() && std::fs::read(&rig_path).unwrap() != b"old");
 }
@@ -152,26 +157,15 @@ fn help_documents_every_option() {
 #[test]
 fn overlay_draws_the_rig_on_its_map_and_refuses_other_formats_before_writing() {
     let dir = tempfile::tempdir().unwrap();
-    let (rig_path, png) = (dir.path().join("r.json"), dir.path().join("lights.png"));
+    let (rig_path, png, jpg) = (dir.path().join("r.json"), dir.path().join("lights.png"), dir.path().join("lights.jpg"));
     let map = shared_hdri("pmndrs-assets_sky.exr");
-    let args = |overlay: &Path| {
-        vec![
-            "extract".to_owned(),
-            map.to_str().unwrap().to_owned(),
-            "-o".into(),
-            rig_path.to_str().unwrap().to_owned(),
-            "--lights".into(),
-            "8".into(),
-            "--overlay".into(),
-            overlay.to_str().unwrap().to_owned(),
-        ]
-    };
-    let refused = Command::new(env!("CARGO_BIN_EXE_lightrig")).args(args(&dir.path().join("lights.jpg"))).output().unwrap();
+    let args = |overlay| ["extract", path(&map), "-o", path(&rig_path), "--lights", "8", "--overlay", overlay];
+    let refused = lightrig(&args(path(&jpg)));
     assert_eq!(refused.status.code(), Some(1), "{}", stderr(&refused));
     assert!(stderr(&refused).contains("PNG"), "{}", stderr(&refused));
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
 
-    let out = Command::new(env!("CARGO_BIN_EXE_lightrig")).args(args(&png)).output().unwrap();
+    let out = lightrig(&args(path(&png)));
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(stderr(&out).contains(&format!("wrote {}", png.display())), "{}", stderr(&out));
     let picture = image::open(&png).unwrap().to_rgb8();
