@@ -29,6 +29,7 @@ pub mod sh;
 pub mod sphere;
 pub mod threshold;
 pub mod units;
+pub mod zonal;
 
 pub use error::{Error, Result};
 
