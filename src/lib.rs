@@ -4,14 +4,16 @@
 //!
 //! One module per stage of the pipeline, in order:
 //! [`input`] (load) → [`sphere`] (geometry) → [`threshold`] → [`components`] → [`partition`]
-//! → [`refine`] → [`lights`] and [`sh`] (residual) → [`rig`]; [`pipeline`] runs them all. Every unit and axis
-//! conversion lives in [`units`].
+//! → [`refine`] → [`descent`] (its map side by [`zonal`] convolution) → [`lights`] and [`sh`]
+//! (residual) → [`rig`]; [`pipeline`] runs them all. Every unit and axis conversion lives in
+//! [`units`].
 #![warn(missing_docs)]
 
 pub mod batch;
 pub mod cli;
 pub mod compare;
 pub mod components;
+pub mod descent;
 pub mod error;
 pub mod input;
 pub mod lights;

@@ -81,7 +81,7 @@ pub fn occlusion_cases() -> Vec<OcclusionCase> {
 }
 
 /// `count` occlusion cases drawn from the stream of `seed`.
-fn cases_from(seed: u64, count: usize) -> Vec<OcclusionCase> {
+pub(crate) fn cases_from(seed: u64, count: usize) -> Vec<OcclusionCase> {
     let mut rng = SplitMix64(seed);
     (0..count)
         .map(|_| {
@@ -251,6 +251,12 @@ impl OcclusionKernel {
         let f = (x - i as f32) as f64;
         self.values[i] * (1.0 - f) + self.values[i + 1] * f
     }
+}
+
+/// The occlusion kernel's table (crate::descent's MMD uses it too): K at chords 0 … 2 in equal
+/// steps, divided by m² as in [`OcclusionKernel`].
+pub(crate) fn occlusion_kernel_table() -> &'static [f64] {
+    &OcclusionKernel::get().values
 }
 
 /// A cheaper, independent measure for choosing between rigs while making one (crate::pipeline),

@@ -2,6 +2,7 @@
 //! residual → rig, with energy accounted for exactly (map = lights + residual, per channel).
 
 use crate::components;
+use crate::descent::{self, MapSide};
 use crate::error::{Error, Result};
 use crate::input::Loaded;
 use crate::lights::Light;
@@ -299,6 +300,11 @@ impl Pooled {
         texels
     }
 
+    /// The working-grid block of every point.
+    fn blocks(&self) -> Vec<u32> {
+        (0..self.starts.len() - 1).map(|p| block_of(self.point_texels(p as u32)[0], self.grid, self.block) as u32).collect()
+    }
+
     /// The texels point `p` stands for, ascending.
     fn point_texels(&self, p: u32) -> &[u32] {
         &self.texels[self.starts[p as usize]..self.starts[p as usize + 1]]
@@ -349,9 +355,9 @@ fn sis_lights(
                 cells.into_par_iter().zip(&point_sets).map(|(cells, points)| refine::refine(points, cells, iterations)).collect()
             };
             // The candidates run side by side (clustering is sequential within a component), and
-            // beside them the validation measure is made.
-            let (validation, candidates) = rayon::join(
-                || Validation::new(map),
+            // beside them the validation measure and the descent's map side are made.
+            let ((validation, map_side), candidates) = rayon::join(
+                || rayon::join(|| Validation::new(map), || MapSide::new(map, block)),
                 || -> Vec<_> {
                     INSERTION_WEIGHTS
                         .par_iter()
@@ -371,7 +377,11 @@ fn sis_lights(
                     (validation.score(&sources), cells)
                 })
                 .reduce(|best, next| if next.0 < best.0 { next } else { best });
-            refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS)
+            let refined = refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS);
+            stage("descent");
+            let blocks: Vec<Vec<u32>> = pooled.iter().map(Pooled::blocks).collect();
+            let grid = (map.grid.width.div_ceil(block), map.grid.height.div_ceil(block));
+            descent::descend(&map_side, &point_sets, &blocks, grid, refined)
         }
     };
     // One task per light, not per component: the default's one component has them all.
