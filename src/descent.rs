@@ -22,7 +22,6 @@
 //! crate::zonal makes h once per map instead, by spherical harmonics far from d and exactly
 //! near it, so that a round costs a few hundred kernel lookups per light.
 
-use crate::input::EnvMap;
 use crate::metrics;
 use crate::partition::{Cell, Point};
 use crate::zonal;
@@ -66,35 +65,36 @@ fn unshadowed_kernel(chord: f64) -> f64 {
     16.0 / (4.0 * PI) * (2.0 / 3.0) * ((PI - angle) * angle.cos() + angle.sin())
 }
 
-/// The map as the descent's h sees it: its energies summed into the working grid's blocks,
-/// each at its energy-weighted mean direction, through the kernel (crate::zonal).
+/// The map as the descent's h sees it: the points being cut into lights (a residual's texels are
+/// no light's business), summed into their working-grid blocks at their energy-weighted mean
+/// directions, through the kernel (crate::zonal).
 pub struct MapSide {
     field: zonal::Field,
 }
 
 impl MapSide {
-    /// The map summed into blocks of `block` texels a side.
-    pub fn new(map: &EnvMap, block: usize) -> Self {
-        let grid = map.grid;
-        let (bw, bh) = (grid.width.div_ceil(block), grid.height.div_ceil(block));
-        let table = map.table();
-        // One row of blocks at a time: each block's energy and energy-weighted direction.
-        let mut energy = vec![0.0; bw * bh];
-        let mut dir = vec![DVec3::ZERO; bw * bh];
-        energy.par_chunks_mut(bw).zip(dir.par_chunks_mut(bw)).enumerate().for_each(|(by, (energy, dir))| {
-            for y in by * block..((by + 1) * block).min(grid.height) {
-                for x in 0..grid.width {
-                    let e = map.texel_energy(grid.index(x, y)).max(0.0);
-                    energy[x / block] += e;
-                    dir[x / block] += table.mean_dir(x, y) * e;
-                }
+    /// The points of every component (`blocks[c][p]` the block of point p of component c, on a
+    /// grid `blocks_wide` × `blocks_high`).
+    pub fn new(points: &[Vec<Point>], blocks: &[Vec<u32>], (blocks_wide, blocks_high): (usize, usize)) -> Self {
+        let mut energy = vec![0.0; blocks_wide * blocks_high];
+        let mut weighted = vec![DVec3::ZERO; blocks_wide * blocks_high];
+        for (points, blocks) in points.iter().zip(blocks) {
+            for (point, &b) in points.iter().zip(blocks) {
+                let e = point.energy.max(0.0);
+                energy[b as usize] += e;
+                weighted[b as usize] += point.dir.as_dvec3() * e;
             }
-            for (bx, d) in dir.iter_mut().enumerate() {
-                let centre = crate::sphere::dir_from_uv((bx as f64 + 0.5) / bw as f64, (by as f64 + 0.5) / bh as f64);
-                *d = d.try_normalize().unwrap_or(centre);
-            }
-        });
-        MapSide { field: zonal::Field::new(energy, dir, bw, bh, zonal::Kernel::of(kernel, bh)) }
+        }
+        let dir = weighted
+            .iter()
+            .enumerate()
+            .map(|(b, w)| {
+                let (x, y) = (b % blocks_wide, b / blocks_wide);
+                let centre = crate::sphere::dir_from_uv((x as f64 + 0.5) / blocks_wide as f64, (y as f64 + 0.5) / blocks_high as f64);
+                w.try_normalize().unwrap_or(centre)
+            })
+            .collect();
+        MapSide { field: zonal::Field::new(energy, dir, blocks_wide, blocks_high, zonal::Kernel::of(kernel, blocks_high)) }
     }
 }
 
@@ -359,6 +359,7 @@ fn proposals(points: &Points, label: &[u32], sums: &Sums, now: &Objective) -> Ve
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::input::EnvMap;
     use crate::partition::{farthest_point_clusters, Stop};
 
     /// A 128 × 64 sky brightening towards the zenith, a window and a small, bright sun.
@@ -403,7 +404,7 @@ mod tests {
         let brightest = (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy)).unwrap();
         let cells = crate::refine::refine(&points, farthest_point_clusters(&points, brightest, Stop::Count(12)), crate::refine::ITERATIONS);
         let blocks: Vec<u32> = (0..grid.len() as u32).collect();
-        let side = MapSide::new(&map, 1);
+        let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
         let descended = descend(&side, std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), vec![cells.clone()]);
 
         // Still a partition of the same points into as many non-empty cells, members ascending,

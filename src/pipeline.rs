@@ -354,10 +354,12 @@ fn sis_lights(
             let refine_all = |cells: Vec<Vec<partition::Cell>>, iterations: usize| -> Vec<Vec<partition::Cell>> {
                 cells.into_par_iter().zip(&point_sets).map(|(cells, points)| refine::refine(points, cells, iterations)).collect()
             };
+            let blocks: Vec<Vec<u32>> = pooled.iter().map(Pooled::blocks).collect();
+            let grid = (map.grid.width.div_ceil(block), map.grid.height.div_ceil(block));
             // The candidates run side by side (clustering is sequential within a component), and
             // beside them the validation measure and the descent's map side are made.
             let ((validation, map_side), candidates) = rayon::join(
-                || rayon::join(|| Validation::new(map), || MapSide::new(map, block)),
+                || rayon::join(|| Validation::new(map), || MapSide::new(&point_sets, &blocks, grid)),
                 || -> Vec<_> {
                     INSERTION_WEIGHTS
                         .par_iter()
@@ -379,8 +381,6 @@ fn sis_lights(
                 .reduce(|best, next| if next.0 < best.0 { next } else { best });
             let refined = refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS);
             stage("descent");
-            let blocks: Vec<Vec<u32>> = pooled.iter().map(Pooled::blocks).collect();
-            let grid = (map.grid.width.div_ceil(block), map.grid.height.div_ceil(block));
             descent::descend(&map_side, &point_sets, &blocks, grid, refined)
         }
     };
