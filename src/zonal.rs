@@ -362,26 +362,26 @@ impl Field {
         // Far field: K_L ⋆ e less the near points, bilinear between the four cell centres around d;
         // beyond the first or last row's centres the row across the pole (half a turn round)
         // stands in for the missing one.
-        let (w, h_rows) = (self.width, self.height);
-        let fx = u * w as f64 - 0.5;
-        let fy = v * h_rows as f64 - 0.5;
+        let (width, height) = (self.width, self.height);
+        let fx = u * width as f64 - 0.5;
+        let fy = v * height as f64 - 0.5;
         let x0 = fx.floor();
         let tx = fx - x0;
-        let x0 = (x0 as isize).rem_euclid(w as isize) as usize;
-        let x1 = (x0 + 1) % w;
-        let across = |x: usize| (x + w / 2) % w;
+        let x0 = (x0 as isize).rem_euclid(width as isize) as usize;
+        let x1 = (x0 + 1) % width;
+        let across = |x: usize| (x + width / 2) % width;
         let (rows, ty) = if fy < 0.0 {
             ([(0, across(x0), across(x1)), (0, x0, x1)], fy + 1.0)
-        } else if fy > (h_rows - 1) as f64 {
-            ([(h_rows - 1, x0, x1), (h_rows - 1, across(x0), across(x1))], fy - (h_rows - 1) as f64)
+        } else if fy > (height - 1) as f64 {
+            ([(height - 1, x0, x1), (height - 1, across(x0), across(x1))], fy - (height - 1) as f64)
         } else {
-            let y0 = (fy.floor() as usize).min(h_rows.saturating_sub(2));
-            ([(y0, x0, x1), ((y0 + 1).min(h_rows - 1), x0, x1)], fy - y0 as f64)
+            let y0 = (fy.floor() as usize).min(height.saturating_sub(2));
+            ([(y0, x0, x1), ((y0 + 1).min(height - 1), x0, x1)], fy - y0 as f64)
         };
         let [(ya, xa0, xa1), (yb, xb0, xb1)] = rows;
-        for (x, y, w) in [(xa0, ya, (1.0 - tx) * (1.0 - ty)), (xa1, ya, tx * (1.0 - ty)), (xb0, yb, (1.0 - tx) * ty), (xb1, yb, tx * ty)] {
-            let cell = y * self.width + x;
-            let centre = sphere::dir_from_uv((x as f64 + 0.5) / self.width as f64, (y as f64 + 0.5) / self.height as f64);
+        for (x, y, weight) in [(xa0, ya, (1.0 - tx) * (1.0 - ty)), (xa1, ya, tx * (1.0 - ty)), (xb0, yb, (1.0 - tx) * ty), (xb1, yb, tx * ty)] {
+            let cell = y * width + x;
+            let centre = sphere::dir_from_uv((x as f64 + 0.5) / width as f64, (y as f64 + 0.5) / height as f64);
             let (mut far, mut near_gradient) = (self.value[cell], DVec3::ZERO);
             for &t in &near {
                 let p = self.dir[t];
@@ -396,8 +396,8 @@ impl Field {
             let far_gradient = self.gradient[cell] - (near_gradient - centre * near_gradient.dot(centre));
             // Half a first-order step from the centre: bilinear interpolation errs by −½ f''(d − c)²
             // (weighted), steps from each centre by +½ f''(d − c)², so their mean is exact to second order.
-            h += w * (far + 0.5 * far_gradient.dot(d - centre));
-            gradient += far_gradient * w;
+            h += weight * (far + 0.5 * far_gradient.dot(d - centre));
+            gradient += far_gradient * weight;
         }
         (h, gradient - d * gradient.dot(d))
     }
@@ -407,14 +407,14 @@ impl Field {
     fn near(&self, u: f64, v: f64) -> Vec<usize> {
         let centre_row = ((v * self.height as f64) as usize).min(self.height - 1);
         let centre_column = ((u * self.width as f64) as usize).min(self.width - 1);
-        let (w, h) = (self.width as f64, self.height as f64);
+        let (width, height) = (self.width as f64, self.height as f64);
         let mut out = Vec::new();
         let first = centre_row.saturating_sub(NEAR_ROWS);
         let last = (centre_row + NEAR_ROWS).min(self.height - 1);
         for y in first..=last {
             // NEAR_ROWS rows of arc (π/H each) is this many columns (2π/W each) at this row.
-            let sin_polar = (PI * (y as f64 + 0.5) / h).sin();
-            let reach = (NEAR_ROWS as f64 * w / (2.0 * h * sin_polar)).ceil() as usize + 1;
+            let sin_polar = (PI * (y as f64 + 0.5) / height).sin();
+            let reach = (NEAR_ROWS as f64 * width / (2.0 * height * sin_polar)).ceil() as usize + 1;
             if 2 * reach + 1 >= self.width {
                 out.extend(y * self.width..(y + 1) * self.width);
             } else {
