@@ -58,6 +58,11 @@ def build_scene():
     scene.cycles.samples = SAMPLES
     scene.cycles.use_denoising = False
     scene.cycles.max_bounces = 4
+    # Blender clamps indirect samples at 10 by default. Of this scene's emitters only USD sphere
+    # lights are met by bounce rays, and the sun's are bright: the sunrise rig's USD render lost
+    # 2% to the clamp (0.980 of the reference, 0.996 unclamped; every other render is unchanged).
+    # A round trip measures energy, so nothing is clamped.
+    scene.cycles.sample_clamp_indirect = 0.0
     scene.render.resolution_x = scene.render.resolution_y = canon.SIZE
     scene.render.resolution_percentage = 100
     scene.render.image_settings.file_format = "OPEN_EXR"
