@@ -22,7 +22,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
-    /// The seed method, refined: threshold, components, farthest points, Lloyd iterations.
+    /// The seed method, refined: threshold, components, farthest points, Lloyd iterations and a
+    /// descent on the metrics' expected error.
     #[default]
     Sis,
     /// Debevec 2005: recursive equal-energy splits of image rectangles.
