@@ -262,8 +262,8 @@ pub(crate) fn occlusion_kernel_table() -> &'static [f64] {
 /// A cheaper, independent measure for choosing between rigs while making one (crate::pipeline),
 /// against the map pooled into blocks of about 1.4° (a source per block at the energy-weighted
 /// mean direction of its texels): unshadowed error over its own normals, and the *expected*
-/// occlusion error over the metric's case distribution ([`OcclusionKernel`]) rather than over a
-/// sample of cases, so the published cases stay a test the choice never saw.
+/// occlusion error over the metric's case distribution (by the module's occlusion kernel) rather
+/// than over a sample of cases, so the published cases stay a test the choice never saw.
 pub struct Validation {
     sources: Sources,
     normals: Vec<DVec3>,
