@@ -190,9 +190,7 @@ fn objective(map: &MapSide, sums: &Sums, before: Option<(&Sums, &Objective)>) ->
 struct Points {
     dir: Vec<Vec3>,
     energy: Vec<f64>,
-    /// Component of each point.
-    component: Vec<u32>,
-    /// Each point's four grid neighbours (u32::MAX where none).
+    /// Each point's four grid neighbours in its own component (u32::MAX where none).
     neighbours: Vec<[u32; 4]>,
 }
 
@@ -228,13 +226,14 @@ pub fn descend(
     let flat = Points {
         dir: points.iter().flatten().map(|p| p.dir).collect(),
         energy: points.iter().flatten().map(|p| p.energy).collect(),
-        component: (0..points.len()).flat_map(|c| std::iter::repeat_n(c as u32, points[c].len())).collect(),
         neighbours: blocks
             .iter()
-            .flatten()
-            .map(|&b| {
+            .enumerate()
+            .flat_map(|(c, blocks)| blocks.iter().map(move |&b| (c, b)))
+            .map(|(c, b)| {
                 let (x, y) = (b as usize % blocks_wide, b as usize / blocks_wide);
-                let at = |x: usize, y: usize| owner[y * blocks_wide + x];
+                let in_component = |q: u32| (q != u32::MAX && (offsets[c]..offsets[c + 1]).contains(&(q as usize))).then_some(q);
+                let at = |x: usize, y: usize| in_component(owner[y * blocks_wide + x]).unwrap_or(u32::MAX);
                 let up = if y > 0 { at(x, y - 1) } else { u32::MAX };
                 let down = if y + 1 < blocks_high { at(x, y + 1) } else { u32::MAX };
                 [at((x + 1) % blocks_wide, y), at((x + blocks_wide - 1) % blocks_wide, y), up, down]
@@ -322,7 +321,7 @@ fn proposals(points: &Points, label: &[u32], sums: &Sums, now: &Objective) -> Ve
             let here = cost(own, p);
             let mut best: Option<Move> = None;
             for &q in &points.neighbours[p] {
-                if q == u32::MAX || points.component[q as usize] != points.component[p] {
+                if q == u32::MAX {
                     continue;
                 }
                 let to = label[q as usize] as usize;
@@ -377,20 +376,17 @@ mod tests {
         EnvMap::new(w, h, pixels)
     }
 
-    /// The relative RMSE of the occlusion metric's definition over `cases` (not the published
-    /// ones), lights against every texel.
+    /// The occlusion metric's relative RMSE over `cases` (not the published ones), lights against
+    /// every texel, with the metric's own sums (crate::metrics).
     fn occlusion_error(map: &EnvMap, lights: &[(DVec3, f64)], cases: &[metrics::OcclusionCase]) -> f64 {
-        let texels: Vec<(DVec3, f64)> = (0..map.grid.len()).map(|t| (map.table().dir_of(t), map.texel_energy(t))).collect();
-        let seen = |sources: &[(DVec3, f64)], c: &metrics::OcclusionCase| -> f64 {
-            sources.iter().filter(|(d, _)| d.dot(c.axis) <= c.cos_radius).map(|(d, e)| e * c.normal.dot(*d).max(0.0)).sum()
+        let sources = |of: &mut dyn Iterator<Item = (DVec3, f64)>| {
+            let (dirs, energy) = of.map(|(d, e)| (d.as_vec3(), e as f32)).unzip();
+            metrics::Sources { dirs, energy }
         };
-        let (mut squared, mut mean) = (0.0, 0.0);
-        for c in cases {
-            let m = seen(&texels, c);
-            squared += (seen(lights, c) - m).powi(2);
-            mean += m;
-        }
-        (squared / cases.len() as f64).sqrt() / (mean / cases.len() as f64)
+        let texels = sources(&mut (0..map.grid.len()).map(|t| (map.table().dir_of(t), map.texel_energy(t))));
+        let lights = sources(&mut lights.iter().copied());
+        let seen = |s: &metrics::Sources| cases.iter().map(|c| s.occluded(c)).collect::<Vec<f64>>();
+        metrics::relative_rmse(&seen(&lights), &seen(&texels))
     }
 
     #[test]

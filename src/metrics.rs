@@ -98,9 +98,9 @@ pub(crate) fn cases_from(seed: u64, count: usize) -> Vec<OcclusionCase> {
 }
 
 /// Distant luminous sources: directions and luminance energies.
-struct Sources {
-    dirs: Vec<Vec3>,
-    energy: Vec<f32>,
+pub(crate) struct Sources {
+    pub(crate) dirs: Vec<Vec3>,
+    pub(crate) energy: Vec<f32>,
 }
 
 impl Sources {
@@ -109,7 +109,7 @@ impl Sources {
         self.dirs.iter().zip(&self.energy).map(|(d, e)| (e * n.dot(*d).max(0.0)) as f64).sum()
     }
 
-    fn occluded(&self, case: &OcclusionCase) -> f64 {
+    pub(crate) fn occluded(&self, case: &OcclusionCase) -> f64 {
         let (n, axis, c) = (case.normal.as_vec3(), case.axis.as_vec3(), case.cos_radius as f32);
         self.dirs
             .iter()
@@ -318,7 +318,7 @@ impl Validation {
 }
 
 /// RMS(a − b) / mean(b).
-fn relative_rmse(a: &[f64], b: &[f64]) -> f64 {
+pub(crate) fn relative_rmse(a: &[f64], b: &[f64]) -> f64 {
     let n = b.len() as f64;
     let mean = b.iter().sum::<f64>() / n;
     let rms = (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / n).sqrt();
