@@ -53,15 +53,14 @@ fn kernel(angle: f64) -> f64 {
     let at = |j: isize| occlusion[j.unsigned_abs().min(last)];
     let (p0, p1, p2, p3) = (at(i as isize - 1), at(i as isize), at(i as isize + 1), at(i as isize + 2));
     let occlusion = p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)));
-    occlusion + UNSHADOWED_WEIGHT * unshadowed_kernel(chord)
+    occlusion + UNSHADOWED_WEIGHT * unshadowed_kernel(angle)
 }
 
-/// The unshadowed metric's kernel between two directions `chord` apart, divided by the square
+/// The unshadowed metric's kernel between two directions `angle` apart, divided by the square
 /// of its mean irradiance per unit energy (¼): E_n[max(0, n·u) max(0, n·v)] / (1/4)², with
 /// ∫ max(0, n·u) max(0, n·v) dn = ⅔ ((π − γ) cos γ + sin γ) for the angle γ between u and v.
-fn unshadowed_kernel(chord: f64) -> f64 {
+fn unshadowed_kernel(angle: f64) -> f64 {
     use std::f64::consts::PI;
-    let angle = 2.0 * (chord / 2.0).clamp(0.0, 1.0).asin();
     16.0 / (4.0 * PI) * (2.0 / 3.0) * ((PI - angle) * angle.cos() + angle.sin())
 }
 
