@@ -30,11 +30,10 @@ pub const SEED: u64 = 0x6c69_6768_7472_6967; // "lightrig"
 const VALIDATION_WIDTH: usize = 256;
 const VALIDATION_NORMALS: usize = 642;
 const UNSHADOWED_WEIGHT: f64 = 4.0;
-/// The occlusion kernel ([`OcclusionKernel`]): table entries over the chord 0..2, the (normal,
-/// axis) pairs it averages, and their seed.
+/// The occlusion kernel ([`OcclusionKernel`]): table entries over the chord 0..2, and the
+/// (normal, axis) pairs it averages.
 const KERNEL_ENTRIES: usize = 257;
 const KERNEL_SAMPLES: usize = 1 << 15;
-const KERNEL_SEED: u64 = 0x6b65_726e_656c; // "kernel"
 /// The occlusion cases' cap radii: uniform in 5°..60°.
 const CAP_RADII_DEGREES: (f64, f64) = (5.0, 60.0);
 
@@ -66,13 +65,30 @@ impl SplitMix64 {
         (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
 
-    /// Uniform on the unit sphere (Archimedes: z uniform, φ uniform).
+    /// Uniform on the unit sphere.
     fn next_dir(&mut self) -> DVec3 {
-        let z = 1.0 - 2.0 * self.next_f64();
-        let phi = std::f64::consts::TAU * self.next_f64();
-        let r = (1.0 - z * z).max(0.0).sqrt();
-        DVec3::new(r * phi.cos(), r * phi.sin(), z)
+        sphere_from_square(self.next_f64(), self.next_f64())
     }
+}
+
+/// The point of the unit sphere at (s, t) of the unit square, area-preserving (Archimedes:
+/// z = 1 − 2s uniform, φ = 2πt uniform).
+fn sphere_from_square(s: f64, t: f64) -> DVec3 {
+    let z = 1.0 - 2.0 * s;
+    let phi = std::f64::consts::TAU * t;
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    DVec3::new(r * phi.cos(), r * phi.sin(), z)
+}
+
+/// The radical inverse of `i` in `base` (van der Corput): the Halton sequence's coordinate.
+fn radical_inverse(mut i: u64, base: u64) -> f64 {
+    let (mut scale, mut value) = (1.0, 0.0);
+    while i > 0 {
+        scale /= base as f64;
+        value += scale * (i % base) as f64;
+        i /= base;
+    }
+    value
 }
 
 /// The fixed occlusion cases.
@@ -183,10 +199,14 @@ impl Reference {
 /// a small sun.
 ///
 /// The cap radius ρ is integrated in closed form (d is outside a cap of axis a iff ρ < ∠(a, d),
-/// so P = clamp((∠ − 5°) / 55°, 0, 1)); the normal and the axis by Monte Carlo, with the same
-/// samples for every entry so that the table is smooth in the chord.
+/// so P = clamp((∠ − 5°) / 55°, 0, 1)); the normal and the axis by quasi-Monte Carlo, the
+/// first points of the 4-D Halton sequence (bases 2, 3 for the normal, 5, 7 for the axis), with
+/// the same points for every entry so that the table is smooth in the chord. Its 2^15 points
+/// give the table's shape K(c) − K(0) (a constant offset changes no MMD between equal
+/// energies) to 5·10⁻³, what 2^18 pseudo-random pairs give; the 2^15 pseudo-random pairs used
+/// before were 3·10⁻² off, enough to mislead crate::descent.
 struct OcclusionKernel {
-    /// K at chords 0, s, 2s, … 2 (s = 2 / (KERNEL_ENTRIES − 1)), divided by m², where
+    /// K at chords 0, s, 2s, … 2 (s = 2 / (entries − 1)), divided by m², where
     /// m = E_cases[g(d)], the same for every d, makes the mean of the metric's map side m·E: so
     /// that MMD² / E² is the expected squared *relative* error.
     values: Vec<f64>,
@@ -201,6 +221,19 @@ impl OcclusionKernel {
     }
 
     fn compute() -> Self {
+        // The sequence from its first point (index 0 is the corner of the square).
+        let halton = (1..KERNEL_SAMPLES + 1).map(|i| {
+            let i = i as u64;
+            let normal = sphere_from_square(radical_inverse(i, 2), radical_inverse(i, 3));
+            (normal, sphere_from_square(radical_inverse(i, 5), radical_inverse(i, 7)))
+        });
+        Self::from_pairs(halton, KERNEL_ENTRIES)
+    }
+
+    /// The table at `entries` chords, averaging over `pairs` of a normal and an axis (each
+    /// uniform on the sphere; the axis is mirrored into the normal's hemisphere).
+    fn from_pairs(pairs: impl ExactSizeIterator<Item = (DVec3, DVec3)>, entries: usize) -> Self {
+        let count = pairs.len();
         let (lo, hi) = (CAP_RADII_DEGREES.0.to_radians(), CAP_RADII_DEGREES.1.to_radians());
         // P(d outside the cap | axis): 1 beyond the largest radius, 0 within the smallest.
         let outside = |cos_to_axis: f64| {
@@ -214,20 +247,17 @@ impl OcclusionKernel {
         };
         // u = +z. A sample adds to no entry unless its normal faces u and its cap can miss u:
         // the others are dropped, and the kept ones carry max(0, n·u) and P(u outside).
-        let mut rng = SplitMix64(KERNEL_SEED);
-        let samples: Vec<(DVec3, DVec3, f64, f64)> = (0..KERNEL_SAMPLES)
-            .filter_map(|_| {
-                let normal = rng.next_dir();
-                let axis = rng.next_dir();
+        let samples: Vec<(DVec3, DVec3, f64, f64)> = pairs
+            .filter_map(|(normal, axis)| {
                 let axis = if axis.dot(normal) < 0.0 { -axis } else { axis };
                 let at_u = outside(axis.z);
                 (normal.z > 0.0 && at_u > 0.0).then_some((normal, axis, normal.z, at_u))
             })
             .collect();
-        let mean = samples.iter().map(|&(_, _, facing, at_u)| facing * at_u).sum::<f64>() / KERNEL_SAMPLES as f64;
-        let values = (0..KERNEL_ENTRIES)
+        let mean = samples.iter().map(|&(_, _, facing, at_u)| facing * at_u).sum::<f64>() / count as f64;
+        let values = (0..entries)
             .map(|i| {
-                let chord = 2.0 * i as f64 / (KERNEL_ENTRIES - 1) as f64;
+                let chord = 2.0 * i as f64 / (entries - 1) as f64;
                 let angle = 2.0 * (chord / 2.0).min(1.0).asin();
                 let v = DVec3::new(angle.sin(), 0.0, angle.cos());
                 // Outside both caps is outside the nearer one: P(max(a·u, a·v)) = min of the two.
@@ -238,7 +268,7 @@ impl OcclusionKernel {
                         if facing_v > 0.0 { facing * facing_v * at_u.min(outside(a.dot(v))) } else { 0.0 }
                     })
                     .sum();
-                sum / KERNEL_SAMPLES as f64 / (mean * mean)
+                sum / count as f64 / (mean * mean)
             })
             .collect();
         OcclusionKernel { values }
@@ -246,8 +276,9 @@ impl OcclusionKernel {
 
     /// K(|u − v|) / m², linear between entries.
     fn at(&self, u: Vec3, v: Vec3) -> f64 {
-        let x = ((u - v).length() * 0.5 * (KERNEL_ENTRIES - 1) as f32).clamp(0.0, (KERNEL_ENTRIES - 1) as f32);
-        let i = (x as usize).min(KERNEL_ENTRIES - 2);
+        let last = self.values.len() - 1;
+        let x = ((u - v).length() * 0.5 * last as f32).clamp(0.0, last as f32);
+        let i = (x as usize).min(last - 1);
         let f = (x - i as f32) as f64;
         self.values[i] * (1.0 - f) + self.values[i + 1] * f
     }
@@ -377,6 +408,28 @@ mod tests {
         let (rig_side, map_side): (Vec<f64>, Vec<f64>) = cases.par_iter().map(|c| (rig.occluded(c), map.occluded(c))).unzip();
         let sampled = relative_rmse(&rig_side, &map_side).powi(2);
         assert!((expected / sampled - 1.0).abs() < 0.02, "kernel {expected} vs cases {sampled}");
+    }
+
+    #[test]
+    fn the_kernels_quasi_random_table_has_the_shape_of_a_much_larger_random_one() {
+        // K(c) − K(0) is what an MMD between equal energies sees. 2^21 pseudo-random pairs are
+        // about 2·10⁻³ off; the table's 2^15 Halton points must be within 10⁻²; as many
+        // pseudo-random pairs are 3·10⁻² off.
+        let entries = 33;
+        let halton = OcclusionKernel::get();
+        let mut rng = SplitMix64(0x6b65_726e_656c);
+        let random = |n: usize, rng: &mut SplitMix64| {
+            let pairs: Vec<(DVec3, DVec3)> = (0..n).map(|_| (rng.next_dir(), rng.next_dir())).collect();
+            OcclusionKernel::from_pairs(pairs.into_iter(), entries).values
+        };
+        let reference = random(1 << 21, &mut rng);
+        let few = random(KERNEL_SAMPLES, &mut rng);
+        let step = (KERNEL_ENTRIES - 1) / (entries - 1);
+        let shape_error = |values: &dyn Fn(usize) -> f64| -> f64 {
+            (0..entries).map(|i| ((values(i) - values(0)) - (reference[i] - reference[0])).abs()).fold(0.0, f64::max)
+        };
+        let (ours, theirs) = (shape_error(&|i| halton.values[i * step]), shape_error(&|i| few[i]));
+        assert!(ours < 1e-2 && ours < theirs / 2.0, "Halton {ours}, pseudo-random {theirs}");
     }
 
     #[test]
