@@ -21,6 +21,18 @@
 //! close). Summing every texel for every light each round is what made this too slow to use;
 //! crate::zonal makes h once per map instead, by spherical harmonics far from d and exactly
 //! near it, so that a round costs a few hundred kernel lookups per light.
+//!
+//! The descent runs twice, first with the kernel's cusp at zero rounded off within one table step
+//! (0.45°), then with the cusp kept. Rounded, J is wrong where it matters: on blender-data_interior
+//! at 64 lights the descent ended at a J 6% below the squared error measured over 2^18 cases, with
+//! the cusp kept within 1% (both with the pseudo-random kernel table crate::metrics had then). But
+//! the rounded J is smoother to descend: started on the kept cusp, the descent stalls at 16 lights
+//! 4% higher. So the rounded J leads and the kept one finishes. On the kept cusp first order
+//! misjudges the largest moves (a light's direction moving over a bright point turns h's slope
+//! round), so there each round takes, of its [`SCREENED`] largest first-order moves, those that
+//! lower J by their exact change. (Screening the rounded descent's failed rounds too only adds
+//! rounds of little gain: blender-data_sunrise at 256 lights, 0.22 → 0.82 s, for nothing
+//! measurable.)
 
 use crate::metrics;
 use crate::partition::{Cell, Point};
@@ -37,20 +49,34 @@ pub const UNSHADOWED_WEIGHT: f64 = 1.0;
 pub const ROUNDS: usize = 200;
 /// A point moves only if its energy is at most this share of both cells' energies.
 pub const SMALL_MOVE: f64 = 0.01;
+/// How many of a round's largest first-order moves the descent on the kept cusp tries by their
+/// exact change of J.
+pub const SCREENED: usize = 64;
+
+/// Whether the descent's kernel keeps the occlusion kernel's cusp at zero or rounds it off.
+#[derive(Clone, Copy)]
+enum Cusp {
+    Rounded,
+    Kept,
+}
 
 /// The occlusion kernel plus [`UNSHADOWED_WEIGHT`] × the unshadowed one, per unit of squared
 /// map energy, at angle `angle`: the occlusion part by Catmull–Rom between the entries of its
 /// table, whose slope is continuous, so that its harmonics (crate::zonal) do not ring at every
-/// entry as a polyline's would.
-fn kernel(angle: f64) -> f64 {
+/// entry as a polyline's would. Before the first entry the table is mirrored (K even in the
+/// angle: the cusp rounded) or continued linearly (K − K(0) ∝ −angle: the cusp kept).
+fn kernel(angle: f64, cusp: Cusp) -> f64 {
     let occlusion = metrics::occlusion_kernel_table();
     let last = occlusion.len() - 1;
     let chord = 2.0 * (angle / 2.0).sin();
     let x = (chord / 2.0 * last as f64).clamp(0.0, last as f64);
     let i = (x as usize).min(last - 1);
     let t = x - i as f64;
-    // Mirrored at chord 0 (K is even in the angle there), held at 2.
-    let at = |j: isize| occlusion[j.unsigned_abs().min(last)];
+    // Mirrored or continued at chord 0, held at 2.
+    let at = |j: isize| match (j, cusp) {
+        (-1, Cusp::Kept) => 2.0 * occlusion[0] - occlusion[1],
+        _ => occlusion[j.unsigned_abs().min(last)],
+    };
     let (p0, p1, p2, p3) = (at(i as isize - 1), at(i as isize), at(i as isize + 1), at(i as isize + 2));
     let occlusion = p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)));
     occlusion + UNSHADOWED_WEIGHT * unshadowed_kernel(angle)
@@ -66,9 +92,11 @@ fn unshadowed_kernel(angle: f64) -> f64 {
 
 /// The map as the descent's h sees it: the points being cut into lights (a residual's texels are
 /// no light's business), summed into their working-grid blocks at their energy-weighted mean
-/// directions, through the kernel (crate::zonal).
+/// directions, through the kernel with its cusp rounded (crate::zonal), and the kernel that
+/// keeps it, which differs only within the field's exact near sums.
 pub struct MapSide {
     field: zonal::Field,
+    kept: zonal::Kernel,
 }
 
 impl MapSide {
@@ -93,7 +121,12 @@ impl MapSide {
                 w.try_normalize().unwrap_or(centre)
             })
             .collect();
-        MapSide { field: zonal::Field::new(energy, dir, blocks_wide, blocks_high, zonal::Kernel::of(kernel, blocks_high)) }
+        let rounded = zonal::Kernel::of(|a| kernel(a, Cusp::Rounded), blocks_high);
+        let kept = rounded.with_near(|a| kernel(a, Cusp::Kept));
+        let field = zonal::Field::new(energy, dir, blocks_wide, blocks_high, rounded);
+        // The two differ within one table step of zero.
+        debug_assert!(2.0 / (metrics::occlusion_kernel_table().len() - 1) as f64 <= field.near_angle());
+        MapSide { field, kept }
     }
 }
 
@@ -149,7 +182,7 @@ struct Objective {
 
 /// J and its derivatives; h is taken from `before` for every light whose sums are the same
 /// there (a trial moves points of a few cells only).
-fn objective(map: &MapSide, sums: &Sums, before: Option<(&Sums, &Objective)>) -> Objective {
+fn objective(field: zonal::Through, sums: &Sums, before: Option<(&Sums, &Objective)>) -> Objective {
     let lights = sums.energy.len();
     let dirs: Vec<DVec3> = (0..lights).map(|l| sums.dir(l)).collect();
     let terms: Vec<(f64, f64, DVec3, (f64, DVec3))> = (0..lights)
@@ -157,13 +190,13 @@ fn objective(map: &MapSide, sums: &Sums, before: Option<(&Sums, &Objective)>) ->
         .map(|i| {
             let (h, grad_h) = match before {
                 Some((old, objective)) if old.weighted[i] == sums.weighted[i] => objective.h[i],
-                _ => map.field.at(dirs[i]),
+                _ => field.at(dirs[i]),
             };
             let (mut a, mut grad_a) = (0.0, DVec3::ZERO);
             for j in 0..lights {
                 let diff = dirs[i] - dirs[j];
                 let chord = diff.length();
-                let (k, slope) = map.field.kernel().at(chord);
+                let (k, slope) = field.kernel().at(chord);
                 a += sums.energy[j] * k;
                 if chord > 0.0 {
                     grad_a += diff * (sums.energy[j] * slope / chord);
@@ -250,26 +283,18 @@ pub fn descend(
     }
 
     let mut sums = Sums::of(&flat, &label, lights);
-    for _ in 0..ROUNDS {
-        let now = objective(map, &sums, None);
-        let moves = proposals(&flat, &label, &sums, &now);
-        // The largest gains first, then the largest half, quarter, … until the exact J falls.
-        let mut take = moves.len();
-        let mut moved = false;
-        while take > 0 {
-            let next = sums.moved(&flat, &label, &moves[..take]);
-            let kept = next.count.iter().zip(&next.energy).all(|(&n, &e)| n > 0 && e > 0.0);
-            if kept && objective(map, &next, Some((&sums, &now))).value < now.value {
-                for &(p, to, _) in &moves[..take] {
-                    label[p as usize] = to;
-                }
-                (sums, moved) = (next, true);
-                break;
+    let (rounded, kept) = (map.field.through(map.field.kernel()), map.field.through(&map.kept));
+    for (field, screen) in [(rounded, false), (kept, true)] {
+        for _ in 0..ROUNDS {
+            let now = objective(field, &sums, None);
+            let moves = proposals(&flat, &label, &sums, &now);
+            let moves = if screen { screened(field, &flat, &sums, &now, &label, &moves[..moves.len().min(SCREENED)]) } else { moves };
+            let taken = take_moves(field, &flat, &sums, &now, &label, moves);
+            let Some((next, moves)) = taken else { break };
+            for &(p, to, _) in &moves {
+                label[p as usize] = to;
             }
-            take /= 2;
-        }
-        if !moved {
-            break;
+            sums = next;
         }
     }
 
@@ -304,6 +329,53 @@ pub fn descend(
                 .collect()
         })
         .collect()
+}
+
+/// The largest `moves`, then the largest half, quarter, … until J, evaluated afresh, falls:
+/// the sums after them and the moves taken.
+fn take_moves(field: zonal::Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], mut moves: Vec<Move>) -> Option<(Sums, Vec<Move>)> {
+    while !moves.is_empty() {
+        let next = sums.moved(points, label, &moves);
+        let kept = next.count.iter().zip(&next.energy).all(|(&n, &e)| n > 0 && e > 0.0);
+        if kept && objective(field, &next, Some((sums, now))).value < now.value {
+            return Some((next, moves));
+        }
+        moves.truncate(moves.len() / 2);
+    }
+    None
+}
+
+/// Of `moves`, those that lower J on their own, by their exact change of J, largest first.
+fn screened(field: zonal::Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], moves: &[Move]) -> Vec<Move> {
+    let lights = sums.energy.len();
+    let dirs: Vec<DVec3> = (0..lights).map(|l| sums.dir(l)).collect();
+    let kernel = |a: DVec3, b: DVec3| field.kernel().at((a - b).length()).0;
+    // The terms of J with light a or b: Σ_{i∈{a,b}} Eᵢ (2 Σ_{j∉{a,b}} EⱼKᵢⱼ − 2hᵢ) + Σ_{i,j∈{a,b}} EᵢEⱼKᵢⱼ.
+    let terms = |[a, b]: [usize; 2], pair: [(f64, DVec3, f64); 2]| -> f64 {
+        let mut j = 0.0;
+        for &(e, d, h) in &pair {
+            let others: f64 = (0..lights).filter(|&o| o != a && o != b).map(|o| sums.energy[o] * kernel(d, dirs[o])).sum();
+            j += e * (2.0 * others - 2.0 * h) + pair.iter().map(|&(f, g, _)| e * f * kernel(d, g)).sum::<f64>();
+        }
+        j
+    };
+    let mut kept: Vec<Move> = moves
+        .par_iter()
+        .filter_map(|&(p, to, _)| {
+            let (from, to_light) = (label[p as usize] as usize, to as usize);
+            let (e, w) = (points.energy[p as usize], points.dir[p as usize].as_dvec3() * points.energy[p as usize].max(0.0));
+            let after = |energy: f64, weighted: DVec3| {
+                let d = weighted.try_normalize().unwrap_or(DVec3::Z);
+                (energy, d, field.at(d).0)
+            };
+            let before = [from, to_light].map(|l| (sums.energy[l], dirs[l], now.h[l].0));
+            let after = [after(sums.energy[from] - e, sums.weighted[from] - w), after(sums.energy[to_light] + e, sums.weighted[to_light] + w)];
+            let change = terms([from, to_light], after) - terms([from, to_light], before);
+            (change < 0.0).then_some((p, to, -change))
+        })
+        .collect();
+    kept.sort_by(|a, b| b.2.total_cmp(&a.2).then(a.0.cmp(&b.0)));
+    kept
 }
 
 /// Every boundary point's best move, one direction per pair of cells, largest gain first.
@@ -386,6 +458,52 @@ mod tests {
         let lights = sources(&mut lights.iter().copied());
         let seen = |s: &metrics::Sources| cases.iter().map(|c| s.occluded(c)).collect::<Vec<f64>>();
         metrics::relative_rmse(&seen(&lights), &seen(&texels))
+    }
+
+    #[test]
+    fn screened_moves_carry_their_exact_change_of_j() {
+        let map = map();
+        let grid = map.grid;
+        let table = map.table();
+        let points: Vec<Point> = (0..grid.len())
+            .map(|t| Point { dir: table.dir_of(t).as_vec3(), solid_angle: table.solid_angle(t / grid.width), energy: map.texel_energy(t) })
+            .collect();
+        let cells = farthest_point_clusters(&points, 0, Stop::Count(12));
+        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
+        let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
+        let flat = Points {
+            dir: points.iter().map(|p| p.dir).collect(),
+            energy: points.iter().map(|p| p.energy).collect(),
+            neighbours: vec![[u32::MAX; 4]; points.len()],
+        };
+        let mut label = vec![NONE; points.len()];
+        for (i, cell) in cells.iter().enumerate() {
+            for &p in &cell.members {
+                label[p as usize] = i as u32;
+            }
+        }
+        // Every texel whose right-hand neighbour is in another cell, moved there.
+        let moves: Vec<Move> = (0..points.len())
+            .filter_map(|p| {
+                let right = p - p % grid.width + (p + 1) % grid.width;
+                (label[right] != label[p]).then_some((p as u32, label[right], 0.0))
+            })
+            .collect();
+        assert!(moves.len() > 50);
+        for field in [side.field.through(side.field.kernel()), side.field.through(&side.kept)] {
+            let sums = Sums::of(&flat, &label, cells.len());
+            let now = objective(field, &sums, None);
+            let kept = screened(field, &flat, &sums, &now, &label, &moves);
+            assert!(!kept.is_empty() && kept.len() < moves.len());
+            assert!(kept.windows(2).all(|w| w[0].2 >= w[1].2));
+            for &(p, to, _) in &moves {
+                let fall = now.value - objective(field, &sums.moved(&flat, &label, &[(p, to, 0.0)]), None).value;
+                match kept.iter().find(|m| m.0 == p && m.1 == to) {
+                    Some(&(_, _, gain)) => assert!((gain - fall).abs() <= 1e-6 * fall, "move of {p}: {gain} screened, {fall} exact"),
+                    None => assert!(fall <= 0.0, "move of {p} lowers J by {fall} but was screened out"),
+                }
+            }
+        }
     }
 
     #[test]

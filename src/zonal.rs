@@ -74,17 +74,23 @@ impl Kernel {
                 *c += s;
             }
         }
-        let angle = |i: usize| 2.0 * (i as f64 / TABLE_STEPS as f64).min(1.0).asin();
-        let full = (0..=TABLE_STEPS).map(|i| kernel(angle(i))).collect();
+        let full = chord_table(&kernel);
         let band = (0..=TABLE_STEPS)
             .into_par_iter()
             .map(|i| {
                 let mut legendre = vec![0.0; degree + 1];
-                legendre_series(angle(i).cos(), &mut legendre);
+                legendre_series(table_angle(i).cos(), &mut legendre);
                 coefficients.iter().zip(&legendre).enumerate().map(|(l, (k, p))| (2 * l + 1) as f64 / (4.0 * PI) * k * p).sum()
             })
             .collect();
         Kernel { coefficients, full, band }
+    }
+
+    /// This kernel with K replaced by `kernel` in the exact near sums, the coefficients and K_L
+    /// kept: for a kernel that differs from this one only within a field's near points
+    /// ([`Field::near_angle`]), so that one transform serves both exactly.
+    pub fn with_near(&self, kernel: impl Fn(f64) -> f64) -> Self {
+        Kernel { coefficients: self.coefficients.clone(), full: chord_table(&kernel), band: self.band.clone() }
     }
 
     /// The highest degree kept.
@@ -101,6 +107,16 @@ impl Kernel {
     pub fn band_limited_at(&self, chord: f64) -> (f64, f64) {
         lerp_table(&self.band, chord)
     }
+}
+
+/// The angle at entry `i` of a chord table.
+fn table_angle(i: usize) -> f64 {
+    2.0 * (i as f64 / TABLE_STEPS as f64).min(1.0).asin()
+}
+
+/// K(γ) at every entry of a chord table.
+fn chord_table(kernel: &impl Fn(f64) -> f64) -> Vec<f64> {
+    (0..=TABLE_STEPS).map(|i| kernel(table_angle(i))).collect()
 }
 
 /// A chord table's value and slope at `chord`, linear between entries.
@@ -343,63 +359,21 @@ impl Field {
         &self.kernel
     }
 
+    /// The angle within which every direction's near points are summed exactly: [`NEAR_ROWS`]
+    /// rows.
+    pub fn near_angle(&self) -> f64 {
+        NEAR_ROWS as f64 * PI / self.height as f64
+    }
+
     /// h and its gradient (in the tangent plane) at unit direction `d`.
     pub fn at(&self, d: DVec3) -> (f64, DVec3) {
-        let (u, v) = sphere::uv_from_dir(d);
-        let near = self.near(u, v);
-        let chord = |p: DVec3| (p - d).length();
-        // Exact near sum: ∇ₔK(|d − p|) = K'(c) (d − p)/c.
-        let (mut h, mut gradient) = (0.0, DVec3::ZERO);
-        for &t in &near {
-            let p = self.dir[t];
-            let c = chord(p);
-            let (k, slope) = self.kernel.at(c);
-            h += self.energy[t] * k;
-            if c > 0.0 {
-                gradient += (d - p) * (self.energy[t] * slope / c);
-            }
-        }
-        // Far field: K_L ⋆ e less the near points, bilinear between the four cell centres around d;
-        // beyond the first or last row's centres the row across the pole (half a turn round)
-        // stands in for the missing one.
-        let (width, height) = (self.width, self.height);
-        let fx = u * width as f64 - 0.5;
-        let fy = v * height as f64 - 0.5;
-        let x0 = fx.floor();
-        let tx = fx - x0;
-        let x0 = (x0 as isize).rem_euclid(width as isize) as usize;
-        let x1 = (x0 + 1) % width;
-        let across = |x: usize| (x + width / 2) % width;
-        let (rows, ty) = if fy < 0.0 {
-            ([(0, across(x0), across(x1)), (0, x0, x1)], fy + 1.0)
-        } else if fy > (height - 1) as f64 {
-            ([(height - 1, x0, x1), (height - 1, across(x0), across(x1))], fy - (height - 1) as f64)
-        } else {
-            let y0 = (fy.floor() as usize).min(height.saturating_sub(2));
-            ([(y0, x0, x1), ((y0 + 1).min(height - 1), x0, x1)], fy - y0 as f64)
-        };
-        let [(ya, xa0, xa1), (yb, xb0, xb1)] = rows;
-        for (x, y, weight) in [(xa0, ya, (1.0 - tx) * (1.0 - ty)), (xa1, ya, tx * (1.0 - ty)), (xb0, yb, (1.0 - tx) * ty), (xb1, yb, tx * ty)] {
-            let cell = y * width + x;
-            let centre = sphere::dir_from_uv((x as f64 + 0.5) / width as f64, (y as f64 + 0.5) / height as f64);
-            let (mut far, mut near_gradient) = (self.value[cell], DVec3::ZERO);
-            for &t in &near {
-                let p = self.dir[t];
-                let c = (p - centre).length();
-                let (k, slope) = self.kernel.band_limited_at(c);
-                far -= self.energy[t] * k;
-                if c > 0.0 {
-                    near_gradient += (centre - p) * (self.energy[t] * slope / c);
-                }
-            }
-            // Both gradients in the tangent plane at the cell centre, as the lattice's is.
-            let far_gradient = self.gradient[cell] - (near_gradient - centre * near_gradient.dot(centre));
-            // Half a first-order step from the centre: bilinear interpolation errs by −½ f''(d − c)²
-            // (weighted), steps from each centre by +½ f''(d − c)², so their mean is exact to second order.
-            h += weight * (far + 0.5 * far_gradient.dot(d - centre));
-            gradient += far_gradient * weight;
-        }
-        (h, gradient - d * gradient.dot(d))
+        Through { field: self, kernel: &self.kernel }.at(d)
+    }
+
+    /// The field seen through `kernel`, made from this field's by [`Kernel::with_near`].
+    pub fn through<'a>(&'a self, kernel: &'a Kernel) -> Through<'a> {
+        assert!(kernel.coefficients == self.kernel.coefficients && kernel.band == self.kernel.band, "not this field's transform");
+        Through { field: self, kernel }
     }
 
     /// The cells within [`NEAR_ROWS`] rows, and as many rows' widths of arc in longitude, of the
@@ -422,6 +396,81 @@ impl Field {
             }
         }
         out
+    }
+}
+
+/// A field whose near points are summed with another kernel of the same transform
+/// ([`Kernel::with_near`]).
+#[derive(Clone, Copy)]
+pub struct Through<'a> {
+    field: &'a Field,
+    kernel: &'a Kernel,
+}
+
+impl Through<'_> {
+    /// The kernel it is seen through.
+    pub fn kernel(&self) -> &Kernel {
+        self.kernel
+    }
+
+    /// h and its gradient (in the tangent plane) at unit direction `d`.
+    pub fn at(&self, d: DVec3) -> (f64, DVec3) {
+        let field = self.field;
+        let (u, v) = sphere::uv_from_dir(d);
+        let near = field.near(u, v);
+        let chord = |p: DVec3| (p - d).length();
+        // Exact near sum: ∇ₔK(|d − p|) = K'(c) (d − p)/c.
+        let (mut h, mut gradient) = (0.0, DVec3::ZERO);
+        for &t in &near {
+            let p = field.dir[t];
+            let c = chord(p);
+            let (k, slope) = self.kernel.at(c);
+            h += field.energy[t] * k;
+            if c > 0.0 {
+                gradient += (d - p) * (field.energy[t] * slope / c);
+            }
+        }
+        // Far field: K_L ⋆ e less the near points, bilinear between the four cell centres around d;
+        // beyond the first or last row's centres the row across the pole (half a turn round)
+        // stands in for the missing one.
+        let (width, height) = (field.width, field.height);
+        let fx = u * width as f64 - 0.5;
+        let fy = v * height as f64 - 0.5;
+        let x0 = fx.floor();
+        let tx = fx - x0;
+        let x0 = (x0 as isize).rem_euclid(width as isize) as usize;
+        let x1 = (x0 + 1) % width;
+        let across = |x: usize| (x + width / 2) % width;
+        let (rows, ty) = if fy < 0.0 {
+            ([(0, across(x0), across(x1)), (0, x0, x1)], fy + 1.0)
+        } else if fy > (height - 1) as f64 {
+            ([(height - 1, x0, x1), (height - 1, across(x0), across(x1))], fy - (height - 1) as f64)
+        } else {
+            let y0 = (fy.floor() as usize).min(height.saturating_sub(2));
+            ([(y0, x0, x1), ((y0 + 1).min(height - 1), x0, x1)], fy - y0 as f64)
+        };
+        let [(ya, xa0, xa1), (yb, xb0, xb1)] = rows;
+        for (x, y, weight) in [(xa0, ya, (1.0 - tx) * (1.0 - ty)), (xa1, ya, tx * (1.0 - ty)), (xb0, yb, (1.0 - tx) * ty), (xb1, yb, tx * ty)] {
+            let cell = y * width + x;
+            let centre = sphere::dir_from_uv((x as f64 + 0.5) / width as f64, (y as f64 + 0.5) / height as f64);
+            let (mut far, mut near_gradient) = (field.value[cell], DVec3::ZERO);
+            for &t in &near {
+                let p = field.dir[t];
+                let c = (p - centre).length();
+                let (k, slope) = self.kernel.band_limited_at(c);
+                far -= field.energy[t] * k;
+                if c > 0.0 {
+                    near_gradient += (centre - p) * (field.energy[t] * slope / c);
+                }
+            }
+            // Both gradients in the tangent plane at the cell centre, as the lattice's is.
+            let far_gradient = field.gradient[cell] - (near_gradient - centre * near_gradient.dot(centre));
+            // Half a first-order step from the centre: bilinear interpolation errs by −½ f''(d − c)²
+            // (weighted), steps from each centre by +½ f''(d − c)², so their mean is exact to second order.
+            h += weight * (far + 0.5 * far_gradient.dot(d - centre));
+            gradient += far_gradient * weight;
+        }
+        (h, gradient - d * gradient.dot(d))
     }
 }
 
@@ -492,5 +541,40 @@ fn tangents(d: DVec3) -> (DVec3, DVec3) {
             }
         }
         assert!(worst < 3e-5, "worst relative error {worst}");
+    }
+
+    #[test]
+    fn a_field_seen_through_a_kernel_changed_near_zero_is_that_kernels_sum() {
+        let grid = LatLong::new(128, 64);
+        let (energy, dir) = points(grid);
+        let field = Field::new(energy.clone(), dir.clone(), grid.width, grid.height, Kernel::of(cusp, 64));
+        // A sharper peak within 0.05 rad, well inside the near points (0.196 rad here).
+        let sharper = |angle: f64| cusp(angle) + 0.3 * (1.0 - angle / 0.05).max(0.0);
+        assert!(0.05 < field.near_angle());
+        let kernel = field.kernel().with_near(sharper);
+        let seen = field.through(&kernel);
+        let direct = |d: DVec3| -> f64 { energy.iter().zip(&dir).map(|(e, p)| e * sharper(sphere::angle_between(d, *p))).sum() };
+        let scale = direct(dir[0]);
+        for (u, v) in [(0.013, 0.02), (0.31, 0.27), (0.5, 0.5), (0.777, 0.61), (0.2, 0.003)] {
+            let d = sphere::dir_from_uv(u, v);
+            let through = seen.at(d).0;
+            assert!((through - direct(d)).abs() < 3e-5 * scale, "at ({u}, {v}): {through} against {}", direct(d));
+        }
+        // On a bright point of the equator the peak adds 0.3 of its energy (its neighbours are
+        // 0.049 rad away).
+        let bright = 32 * 128 + 11;
+        assert!(energy[bright] > 100.0);
+        let added = seen.at(dir[bright]).0 - field.at(dir[bright]).0;
+        assert!((added / (0.3 * energy[bright]) - 1.0).abs() < 0.05, "{added} added on a point of {}", energy[bright]);
+    }
+
+    #[test]
+    #[should_panic(expected = "not this field's transform")]
+    fn a_field_refuses_a_kernel_of_another_transform() {
+        let grid = LatLong::new(32, 16);
+        let (energy, dir) = points(grid);
+        let field = Field::new(energy, dir, grid.width, grid.height, Kernel::of(cusp, 16));
+        let other = Kernel::of(|angle| cusp(angle) * 2.0, 16);
+        field.through(&other);
     }
 }
