@@ -460,14 +460,19 @@ mod tests {
         metrics::relative_rmse(&seen(&lights), &seen(&texels))
     }
 
+    /// A point per texel of `map`.
+    fn texel_points(map: &EnvMap) -> Vec<Point> {
+        let (grid, table) = (map.grid, map.table());
+        (0..grid.len())
+            .map(|t| Point { dir: table.dir_of(t).as_vec3(), solid_angle: table.solid_angle(t / grid.width), energy: map.texel_energy(t) })
+            .collect()
+    }
+
     #[test]
     fn screened_moves_carry_their_exact_change_of_j() {
         let map = map();
         let grid = map.grid;
-        let table = map.table();
-        let points: Vec<Point> = (0..grid.len())
-            .map(|t| Point { dir: table.dir_of(t).as_vec3(), solid_angle: table.solid_angle(t / grid.width), energy: map.texel_energy(t) })
-            .collect();
+        let points = texel_points(&map);
         let cells = farthest_point_clusters(&points, 0, Stop::Count(12));
         let blocks: Vec<u32> = (0..grid.len() as u32).collect();
         let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
@@ -510,10 +515,7 @@ mod tests {
     fn descent_lowers_the_expected_error_and_keeps_a_partition() {
         let map = map();
         let grid = map.grid;
-        let table = map.table();
-        let points: Vec<Point> = (0..grid.len())
-            .map(|t| Point { dir: table.dir_of(t).as_vec3(), solid_angle: table.solid_angle(t / grid.width), energy: map.texel_energy(t) })
-            .collect();
+        let points = texel_points(&map);
         let brightest = (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy)).unwrap();
         let cells = crate::refine::refine(&points, farthest_point_clusters(&points, brightest, Stop::Count(12)), crate::refine::ITERATIONS);
         let blocks: Vec<u32> = (0..grid.len() as u32).collect();
