@@ -58,9 +58,9 @@ fn baselines_improve_with_more_lights_and_match_the_independent_harness() {
 
 #[test]
 fn the_default_beats_every_baseline_on_a_sun_map_and_the_seed_by_far() {
-    // Measured (README, "Fidelity"): at 16 lights on blender-data_sunrise the default is at
-    // 3.81% occlusion / 0.78% unshadowed against the best baseline's 4.24% / 0.94%, and the
-    // seed's form (τ = μ, SH residual) at 7.20% / 0.38%.
+    // Measured (README, "Measuring fidelity"): at 16 lights on blender-data_sunrise the default
+    // is at 3.73% occlusion / 0.64% unshadowed against the best baseline's 4.24% / 0.94%, and
+    // the seed's form (τ = μ, SH residual) at 7.10% / 0.34%.
     let loaded = load(&shared_hdri("blender-data_sunrise.exr"), &LoadOptions::default()).unwrap();
     let reference = Reference::new(&loaded.map);
     let measure = |params: Params| reference.measure(&extract(&loaded, &params, &|_| {}).unwrap());
