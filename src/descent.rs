@@ -169,6 +169,11 @@ impl Sums {
     fn dir(&self, l: usize) -> DVec3 {
         self.weighted[l].try_normalize().unwrap_or(DVec3::Z)
     }
+
+    /// Every light's direction.
+    fn dirs(&self) -> Vec<DVec3> {
+        (0..self.energy.len()).map(|l| self.dir(l)).collect()
+    }
 }
 
 /// J of a labelling and, per light, ∂J/∂Eᵢ and gᵢ (module notes).
@@ -184,7 +189,7 @@ struct Objective {
 /// there (a trial moves points of a few cells only).
 fn objective(field: zonal::Through, sums: &Sums, before: Option<(&Sums, &Objective)>) -> Objective {
     let lights = sums.energy.len();
-    let dirs: Vec<DVec3> = (0..lights).map(|l| sums.dir(l)).collect();
+    let dirs = sums.dirs();
     let terms: Vec<(f64, f64, DVec3, (f64, DVec3))> = (0..lights)
         .into_par_iter()
         .map(|i| {
@@ -348,7 +353,7 @@ fn take_moves(field: zonal::Through, points: &Points, sums: &Sums, now: &Objecti
 /// Of `moves`, those that lower J on their own, by their exact change of J, largest first.
 fn screened(field: zonal::Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], moves: &[Move]) -> Vec<Move> {
     let lights = sums.energy.len();
-    let dirs: Vec<DVec3> = (0..lights).map(|l| sums.dir(l)).collect();
+    let dirs = sums.dirs();
     let kernel = |a: DVec3, b: DVec3| field.kernel().at((a - b).length()).0;
     // The terms of J with light a or b: Σ_{i∈{a,b}} Eᵢ (2 Σ_{j∉{a,b}} EⱼKᵢⱼ − 2hᵢ) + Σ_{i,j∈{a,b}} EᵢEⱼKᵢⱼ.
     let terms = |[a, b]: [usize; 2], pair: [(f64, DVec3, f64); 2]| -> f64 {
