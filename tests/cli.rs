@@ -155,6 +155,19 @@ fn help_documents_every_option() {
 }
 
 #[test]
+fn help_text_carries_no_rustdoc_markup() {
+    // Clap takes help from doc comments, where intra-doc links ([`crate::sphere`]) mean nothing to a user.
+    for command in [&["--help"][..], &["extract", "--help"], &["export", "--help"], &["compare", "--help"], &["info", "--help"]] {
+        let out = lightrig(command);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let help = String::from_utf8(out.stdout).unwrap();
+        for markup in ["[`", "crate::", "`]"] {
+            assert!(!help.contains(markup), "{markup:?} in `lightrig {}`:\n{help}", command.join(" "));
+        }
+    }
+}
+
+#[test]
 fn overlay_draws_the_rig_on_its_map_and_refuses_other_formats_before_writing() {
     let dir = tempfile::tempdir().unwrap();
     let (rig_path, png, jpg) = (dir.path().join("r.json"), dir.path().join("lights.png"), dir.path().join("lights.jpg"));

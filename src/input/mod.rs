@@ -59,7 +59,7 @@ impl Format {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Projection {
-    /// Equirectangular, width = 2 × height, top row = zenith ([`crate::sphere`]).
+    /// Equirectangular, width = 2 × height, top row = zenith.
     Latlong,
     /// Debevec's angular map: a disk whose radius is proportional to the angle from the view
     /// direction, 180° at the rim.
