@@ -8,6 +8,7 @@ use crate::methods::Method;
 use crate::metrics::{Metrics, Reference};
 use crate::pipeline::{extract_with_texels, Budget, Params};
 use crate::preview::{self, Image};
+use crate::text;
 use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::Writer;
 use serde::{Deserialize, Serialize};
@@ -142,8 +143,9 @@ impl Report {
         }
         let _ = writeln!(
             s,
-            "\ncontact.png: one row per light count; the reference render, then each method's render and \
-             its error heatmap (black 0, red 5%, yellow 10% of the reference's mean)."
+            "\ncontact.png: one row per light count; the reference render, then each method's render \
+             (labelled with its occlusion error) and its error heatmap (labelled with the render error; \
+             black 0, red 5%, yellow 10% of the reference's mean)."
         );
         let _ = writeln!(
             s,
@@ -184,13 +186,18 @@ impl Report {
         self.rows.iter().position(|r| r.method == method && r.lights_requested == n)
     }
 
-    /// The contact sheet: a row per light count of reference | (render, heatmap) per method.
+    /// The contact sheet: a row per light count of reference | (render, heatmap) per method,
+    /// titled with the method names and light counts; each render says its occlusion error and
+    /// each heatmap the render error it shows.
     pub fn contact_sheet(&self) -> image::RgbImage {
         let counts = self.counts();
         let methods = self.methods();
         let reference = &self.renders[0];
         let white = 2.0 * reference.pixels.iter().sum::<f32>() / reference.pixels.len() as f32;
-        let mut sheet = Sheet::new(PREVIEW, 1 + 2 * methods.len(), counts.len());
+        let titles: Vec<(usize, usize, String)> = std::iter::once((0, 1, "reference".to_string()))
+            .chain(methods.iter().enumerate().map(|(k, m)| (1 + 2 * k, 2, m.clone())))
+            .collect();
+        let mut sheet = Sheet::new(PREVIEW, 1 + 2 * methods.len(), &titles, &row_titles(&counts), HEATMAP_LEGEND);
         let grey = |img: &Image| preview::to_srgb(img, white).into_iter().map(|v| [v; 3]).collect::<Vec<_>>();
         for (row, &n) in counts.iter().enumerate() {
             sheet.put(0, row, grey(reference));
@@ -199,6 +206,9 @@ impl Report {
                     let render = &self.renders[i + 1];
                     sheet.put(1 + 2 * k, row, grey(render));
                     sheet.put(2 + 2 * k, row, preview::heatmap(render, reference));
+                    let r = &self.rows[i];
+                    sheet.label(1 + 2 * k, row, &format!("occ {:.2}%", 100.0 * r.metrics.occlusion), [0; 3], [255; 3]);
+                    sheet.label(2 + 2 * k, row, &format!("{:.2}%", 100.0 * r.render_error), [255; 3], [0; 3]);
                 }
             }
         }
@@ -211,7 +221,8 @@ impl Report {
         let counts = self.counts();
         let methods = self.methods();
         let cell = self.overlays.first().map_or((1, 1), |o| (o.width() as usize, o.height() as usize));
-        let mut sheet = Sheet::new(cell, methods.len(), counts.len());
+        let titles: Vec<(usize, usize, String)> = methods.iter().enumerate().map(|(k, m)| (k, 1, m.clone())).collect();
+        let mut sheet = Sheet::new(cell, methods.len(), &titles, &row_titles(&counts), LIGHTS_LEGEND);
         for (row, &n) in counts.iter().enumerate() {
             for (col, m) in methods.iter().enumerate() {
                 if let Some(i) = self.position(m, n) {
@@ -307,26 +318,68 @@ impl Report {
 struct Sheet {
     image: image::RgbImage,
     cell: (usize, usize),
+    /// Where the first cell's top-left corner is: after the row titles and below the column titles.
+    origin: (usize, usize),
 }
 
 impl Sheet {
     const GAP: usize = 4;
+    const INK: [u8; 3] = [0; 3];
 
-    fn new(cell: (usize, usize), columns: usize, rows: usize) -> Self {
+    /// A white sheet of `columns` cells of size `cell` by a row per entry of `row_titles`, the
+    /// titles `(first column, columns spanned, text)` centred above their columns and `legend`
+    /// below the cells.
+    fn new(cell: (usize, usize), columns: usize, column_titles: &[(usize, usize, String)], row_titles: &[String], legend: &str) -> Self {
         let (w, h) = cell;
-        let size = |n: usize, side: usize| (n * (side + Self::GAP) + Self::GAP) as u32;
-        Sheet { image: image::RgbImage::from_pixel(size(columns, w), size(rows, h), image::Rgb([255; 3])), cell }
+        let line = text::HEIGHT + Self::GAP;
+        let left = row_titles.iter().map(|t| text::width(t) + Self::GAP).max().unwrap_or(0);
+        let origin = (left + Self::GAP, line + Self::GAP);
+        let size = |n: usize, side: usize| n * (side + Self::GAP);
+        let (width, height) = (origin.0 + size(columns, w), origin.1 + size(row_titles.len(), h) + line);
+        let mut image = image::RgbImage::from_pixel(width as u32, height as u32, image::Rgb([255; 3]));
+        for (first, span, title) in column_titles {
+            let (x, span_width) = (origin.0 + first * (w + Self::GAP), span * (w + Self::GAP) - Self::GAP);
+            text::draw(&mut image, x + span_width.saturating_sub(text::width(title)) / 2, Self::GAP, title, Self::INK);
+        }
+        for (row, title) in row_titles.iter().enumerate() {
+            let y = origin.1 + row * (h + Self::GAP) + h.saturating_sub(text::HEIGHT) / 2;
+            text::draw(&mut image, Self::GAP, y, title, Self::INK);
+        }
+        text::draw(&mut image, origin.0, height - text::HEIGHT - Self::GAP / 2, legend, Self::INK);
+        Sheet { image, cell, origin }
+    }
+
+    /// The top-left corner of the cell at column `col` and row `row`.
+    fn corner(&self, col: usize, row: usize) -> (usize, usize) {
+        let (w, h) = self.cell;
+        (self.origin.0 + col * (w + Self::GAP), self.origin.1 + row * (h + Self::GAP))
     }
 
     /// Puts a picture of the cell's size, row-major RGB, at column `col` and row `row`.
     fn put(&mut self, col: usize, row: usize, rgb: Vec<[u8; 3]>) {
         let (w, h) = self.cell;
-        let (ox, oy) = (Self::GAP + col * (w + Self::GAP), Self::GAP + row * (h + Self::GAP));
+        let (ox, oy) = self.corner(col, row);
         for (i, p) in rgb.into_iter().enumerate().take(w * h) {
             self.image.put_pixel((ox + i % w) as u32, (oy + i / w) as u32, image::Rgb(p));
         }
     }
+
+    /// Writes `label` in the bottom-left corner of a cell, on a box of `background`.
+    fn label(&mut self, col: usize, row: usize, label: &str, colour: [u8; 3], background: [u8; 3]) {
+        let (x, y) = self.corner(col, row);
+        text::draw_boxed(&mut self.image, x + 1, y + self.cell.1 - text::HEIGHT - 3, label, colour, background);
+    }
 }
+
+/// A sheet's row titles: its light counts.
+fn row_titles(counts: &[usize]) -> Vec<String> {
+    counts.iter().map(|n| format!("{n} lights")).collect()
+}
+
+/// What the contact sheet's heatmaps show (crate::preview::heatmap).
+const HEATMAP_LEGEND: &str = "heatmaps: |render - reference|, black 0, red 5%, yellow 10% of the reference's mean";
+/// What the lights sheet shows (crate::overlay).
+const LIGHTS_LEGEND: &str = "each light's texels outlined, a cross where it points";
 
 /// How a report reads one number from a row.
 type Metric = fn(&Row) -> f64;

@@ -29,6 +29,7 @@ pub mod report;
 pub mod rig;
 pub mod sh;
 pub mod sphere;
+pub mod text;
 pub mod threshold;
 pub mod units;
 pub mod zonal;

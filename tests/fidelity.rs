@@ -9,6 +9,7 @@ use lightrig::methods::Method;
 use lightrig::metrics::Reference;
 use lightrig::pipeline::{extract, Budget, Params};
 use lightrig::units::luminance;
+use lightrig::text;
 
 fn sky() -> lightrig::input::Loaded {
     load(&shared_hdri("pmndrs-assets_sky.exr"), &LoadOptions::default()).unwrap()
@@ -110,13 +111,22 @@ fn compare_writes_its_report_plot_and_contact_sheet() {
         buf.clear();
     }
     assert_eq!(polylines, 3 * 5, "a line per method in each of the three panels");
-    let sheet = image::open(dir.path().join("contact.png")).unwrap();
+    // 11 columns (the reference, then each method's render and heatmap) by 2 rows of renders,
+    // after the row titles and between a line of column titles and a line of legend.
+    let sheet = image::open(dir.path().join("contact.png")).unwrap().to_rgb8();
     let (w, h) = lightrig::compare::PREVIEW;
-    assert_eq!(sheet.width() as usize, 11 * (w + 4) + 4);
-    assert_eq!(sheet.height() as usize, 2 * (h + 4) + 4);
+    let (left, line) = (text::width("16 lights") + 2 * 4, text::HEIGHT + 4);
+    assert_eq!(sheet.dimensions(), ((left + 11 * (w + 4)) as u32, (line + 4 + 2 * (h + 4) + line) as u32));
+    let kmeans_16 = rows.iter().find(|r| r["method"] == "kmeans" && r["lights_requested"] == 16).unwrap();
+    let occlusion = format!("occ {:.2}%", 100.0 * kmeans_16["metrics"]["occlusion"].as_f64().unwrap());
+    for label in ["reference", "sis", "median-cut", "importance", "4 lights", "16 lights", &occlusion] {
+        assert!(shows(&sheet, label), "{label:?} is not written on the contact sheet");
+    }
+    assert!(!shows(&sheet, "occ 100.00%"), "the search tells labels apart");
     // Where each method put its lights: the 512-wide map drawn 256 wide, 5 methods × 2 counts.
     let lights = image::open(dir.path().join("lights.png")).unwrap().to_rgb8();
-    assert_eq!(lights.dimensions(), (5 * (256 + 4) + 4, 2 * (128 + 4) + 4));
+    assert_eq!(lights.dimensions(), ((left + 5 * (256 + 4)) as u32, (line + 4 + 2 * (128 + 4) + line) as u32));
+    assert!(shows(&lights, "variance-min") && shows(&lights, "4 lights"));
     let outlined = lights.pixels().filter(|p| p.0 == [255, 200, 0]).count();
     assert!(outlined > 1000, "the rigs' cells are outlined: {outlined}");
 }
@@ -190,4 +200,15 @@ fn the_preview_of_a_lights_only_rig_approaches_the_reference() {
     };
     let (few, many) = (error(4), error(256));
     assert!(many < few && many < 0.03, "render error {few} at 4 lights, {many} at 256");
+}
+
+/// Whether `label` is written somewhere in `picture`, black on white, as crate::text draws it.
+fn shows(picture: &image::RgbImage, label: &str) -> bool {
+    let mut stamp = image::RgbImage::from_pixel(text::width(label) as u32, text::HEIGHT as u32, image::Rgb([255; 3]));
+    text::draw(&mut stamp, 0, 0, label, [0; 3]);
+    let (sw, sh) = stamp.dimensions();
+    (0..=picture.height().saturating_sub(sh)).any(|y| {
+        (0..=picture.width().saturating_sub(sw))
+            .any(|x| stamp.enumerate_pixels().all(|(dx, dy, p)| picture.get_pixel(x + dx, y + dy) == p))
+    })
 }

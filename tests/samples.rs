@@ -1,6 +1,6 @@
-//! samples/ holds the rigs made from samples/sunrise.exr in every format, and their picture on
-//! the map; this test fails when they are stale. Regenerate them with the command in README.md
-//! ("Samples").
+//! samples/ holds the rigs made from samples/sunrise.exr in every format, their picture on the
+//! map and `compare`'s contact sheet of the map; these tests fail when they are stale.
+//! Regenerate them with the commands in README.md ("Two commands", "Measuring fidelity").
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -9,6 +9,8 @@ const OUTPUTS: [&str; 7] =
     ["sunrise.rig.json", "sunrise.gltf", "sunrise.glb", "sunrise.usda", "sunrise.inc", "sunrise.py", "sunrise.xml"];
 /// The picture of the rig on its map (`--overlay`).
 const OVERLAY: &str = "sunrise.lights.png";
+/// `lightrig compare`'s contact sheet of the sample (its contact.png).
+const CONTACT_SHEET: &str = "sunrise.contact.png";
 
 #[test]
 fn samples_are_up_to_date() {
@@ -30,11 +32,26 @@ fn samples_are_up_to_date() {
         names
     };
     let fresh = names(dir.path());
-    let inputs = ["scene.pov", "sunrise.LICENSE.txt", "sunrise.exr"];
+    let inputs = ["scene.pov", "sunrise.LICENSE.txt", "sunrise.exr", CONTACT_SHEET];
     let committed: Vec<String> = names(&root.join("samples")).into_iter().filter(|n| !inputs.contains(&n.as_str())).collect();
     assert_eq!(fresh, committed, "samples/ is stale: regenerate the samples (README.md)");
     for name in &fresh {
         let same = std::fs::read(dir.path().join(name)).unwrap() == std::fs::read(root.join("samples").join(name)).unwrap();
         assert!(same, "samples/{name} is stale: regenerate the samples (README.md)");
     }
+}
+
+#[test]
+fn contact_sheet_is_up_to_date() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_lightrig"))
+        .current_dir(&root)
+        .args(["-q", "compare", "samples/sunrise.exr", "-o"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let same = std::fs::read(dir.path().join("contact.png")).unwrap() == std::fs::read(root.join("samples").join(CONTACT_SHEET)).unwrap();
+    assert!(same, "samples/{CONTACT_SHEET} is stale: regenerate it (README.md, \"Measuring fidelity\")");
 }
