@@ -1,5 +1,5 @@
-//! Labels on the pictures `compare` writes: a 5 × 7 bitmap font (the shapes of the HD44780
-//! character generator's), so that a contact sheet says which method and light count each
+//! Labels on the pictures `compare` writes: a 5 × 7 bitmap font in the style of the HD44780
+//! character generator's, so that a contact sheet says which method and light count each
 //! picture is without a caption beside it.
 
 use image::{Rgb, RgbImage};
