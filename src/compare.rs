@@ -245,7 +245,7 @@ impl Report {
         let counts = self.counts();
         let methods = self.methods();
         let width = (PANEL.0 + MARGIN) * METRICS.len() as f64 + MARGIN;
-        let height = PANEL.1 + 2.0 * MARGIN + 20.0 * methods.len() as f64;
+        let height = PANEL.1 + 2.0 * MARGIN + 15.0 + 20.0 * methods.len() as f64;
         let mut w = Writer::new_with_indent(Vec::new(), b' ', 1);
         let (ws, hs) = (format!("{width}"), format!("{height}"));
         w.write_event(Event::Start(BytesStart::new("svg").with_attributes([
@@ -283,6 +283,7 @@ impl Report {
             for &n in &counts {
                 text(&mut w, px(n as f64), y0 + PANEL.1 + 15.0, &format!("{n}"), "middle")?;
             }
+            text(&mut w, x0 + PANEL.0 / 2.0, y0 + PANEL.1 + 32.0, "lights (log)", "middle")?;
             for decade in lo as i32..=hi as i32 {
                 text(&mut w, x0 - 4.0, py(10f64.powi(decade)) + 4.0, &format!("{}", 10f64.powi(decade)), "end")?;
             }
@@ -299,7 +300,7 @@ impl Report {
             }
         }
         for (k, m) in methods.iter().enumerate() {
-            let y = MARGIN + PANEL.1 + 40.0 + 20.0 * k as f64;
+            let y = MARGIN + PANEL.1 + 55.0 + 20.0 * k as f64;
             let (x1, y1, x2) = (format!("{MARGIN}"), format!("{y}"), format!("{}", MARGIN + 30.0));
             w.write_event(Event::Empty(BytesStart::new("line").with_attributes([
                 ("x1", x1.as_str()), ("y1", y1.as_str()), ("x2", x2.as_str()), ("y2", y1.as_str()),

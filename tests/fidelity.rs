@@ -101,16 +101,20 @@ fn compare_writes_its_report_plot_and_contact_sheet() {
     let svg = std::fs::read(dir.path().join("error.svg")).unwrap();
     let mut reader = quick_xml::Reader::from_reader(svg.as_slice());
     let mut buf = Vec::new();
-    let mut polylines = 0;
+    let (mut polylines, mut texts) = (0, Vec::new());
     loop {
         match reader.read_event_into(&mut buf).expect("well-formed SVG") {
             quick_xml::events::Event::Eof => break,
             quick_xml::events::Event::Empty(e) if e.name().as_ref() == b"polyline" => polylines += 1,
+            quick_xml::events::Event::Text(t) => texts.push(String::from_utf8(t.to_vec()).unwrap()),
             _ => {}
         }
         buf.clear();
     }
     assert_eq!(polylines, 3 * 5, "a line per method in each of the three panels");
+    let count = |label: &str| texts.iter().filter(|t| t.as_str() == label).count();
+    assert_eq!(count("lights (log)"), 3, "each panel's axis is titled: {texts:?}");
+    assert_eq!(count("occlusion error, % (log)") + count("kmeans") + count("16"), 1 + 1 + 3);
     // 11 columns (the reference, then each method's render and heatmap) by 2 rows of renders,
     // after the row titles and between a line of column titles and a line of legend.
     let sheet = image::open(dir.path().join("contact.png")).unwrap().to_rgb8();
