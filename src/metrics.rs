@@ -121,16 +121,169 @@ pub(crate) struct Sources {
 
 impl Sources {
     fn unshadowed(&self, n: DVec3) -> f64 {
-        let n = n.as_vec3();
-        self.dirs.iter().zip(&self.energy).map(|(d, e)| (e * n.dot(*d).max(0.0)) as f64).sum()
+        self.unshadowed_of(n, 0..self.dirs.len())
     }
 
     pub(crate) fn occluded(&self, case: &OcclusionCase) -> f64 {
+        self.occluded_of(case, 0..self.dirs.len())
+    }
+
+    /// E(n) of the sources in `range`: Σ e·max(0, n·d).
+    fn unshadowed_of(&self, n: DVec3, range: std::ops::Range<usize>) -> f64 {
+        let n = n.as_vec3();
+        self.dirs[range.clone()].iter().zip(&self.energy[range]).map(|(d, e)| (e * n.dot(*d).max(0.0)) as f64).sum()
+    }
+
+    /// E(n) of the sources in `range` outside the case's cap.
+    fn occluded_of(&self, case: &OcclusionCase, range: std::ops::Range<usize>) -> f64 {
         let (n, axis, c) = (case.normal.as_vec3(), case.axis.as_vec3(), case.cos_radius as f32);
-        self.dirs
+        self.dirs[range.clone()]
             .iter()
-            .zip(&self.energy)
+            .zip(&self.energy[range])
             .map(|(d, e)| if axis.dot(*d) > c { 0.0 } else { (e * n.dot(*d).max(0.0)) as f64 })
+            .sum()
+    }
+}
+
+/// A map's texels as [`Sources`], grouped in tiles of the lat-long grid that each carry Σ eₜdₜ
+/// and a cone bounding their directions. A tile wholly in front of a normal and wholly outside
+/// a cap adds n·Σ eₜdₜ, one wholly behind it or inside the cap nothing, and only the others (the
+/// tiles across the horizon or the cap's rim) are summed texel by texel, as [`Sources`] does.
+/// Every texel is still counted (the sum is exact, in another order): summing every texel for
+/// each of the 6562 normals and cases took 3.4 s on a 1K map and 136 s on a 4K one, where the
+/// texels (134 MB) no longer stayed in cache.
+struct TiledSources {
+    texels: Sources,
+    tiles: Vec<Tile>,
+}
+
+/// A tile of [`TiledSources`].
+struct Tile {
+    /// Its texels are `texels[start..end]`.
+    start: usize,
+    end: usize,
+    /// Σ eₜdₜ.
+    sum: DVec3,
+    /// The unit axis of the cone.
+    axis: DVec3,
+    /// The cone's angular radius, widened by [`CONE_MARGIN`], with its cos and sin.
+    radius: f64,
+    cos_radius: f64,
+    sin_radius: f64,
+}
+
+/// Tiles across a map's width (a 1K map's tiles are 4 × 4 texels, a 4K map's 16 × 16).
+const TILES_ACROSS: usize = 256;
+/// Widening of each tile's cone, in radians: far beyond the f32 rounding of the texel test, so a
+/// tile the bounds decide agrees with every one of its texels.
+const CONE_MARGIN: f64 = 1e-4;
+
+impl Tile {
+    /// Whether every texel faces `n` (n·d > 0), faces away (n·d ≤ 0), or either.
+    fn facing(&self, n: DVec3) -> Option<bool> {
+        // ∠(n, d) ≤ ∠(n, axis) + ρ: all in front when ∠(n, axis) < π/2 − ρ, i.e. n·axis > sin ρ.
+        let c = n.dot(self.axis);
+        let bound = if self.cos_radius > 0.0 { self.sin_radius } else { f64::INFINITY };
+        if c > bound {
+            Some(true)
+        } else if c < -bound {
+            Some(false)
+        } else {
+            None
+        }
+    }
+
+    /// Whether every texel is inside `cap` (its axis, angular radius r, cos r and sin r), outside
+    /// it, or either.
+    fn inside(&self, (axis, r, cos_r, sin_r): (DVec3, f64, f64, f64)) -> Option<bool> {
+        // ∠(axis, d) lies within ∠(axis, tile axis) ± ρ: all outside when ∠ ≥ r + ρ, all inside
+        // when ∠ < r − ρ, compared as cosines while the angles stay within [0, π].
+        let c = axis.dot(self.axis);
+        if r + self.radius <= std::f64::consts::PI && c <= cos_r * self.cos_radius - sin_r * self.sin_radius {
+            Some(false)
+        } else if self.radius <= r && c > cos_r * self.cos_radius + sin_r * self.sin_radius {
+            Some(true)
+        } else {
+            None
+        }
+    }
+}
+
+impl TiledSources {
+    /// Every texel of `map` with light in it, in tiles of about `grid.width / tiles_across`
+    /// texels square.
+    fn new(map: &EnvMap, tiles_across: usize) -> Self {
+        let grid = map.grid;
+        let side = grid.width.div_ceil(tiles_across).max(1);
+        let (across, down) = (grid.width.div_ceil(side), grid.height.div_ceil(side));
+        // Tile rows side by side, then joined in order.
+        let rows: Vec<TiledSources> = (0..down)
+            .into_par_iter()
+            .map(|ty| {
+                let mut row = TiledSources { texels: Sources { dirs: Vec::new(), energy: Vec::new() }, tiles: Vec::new() };
+                for tx in 0..across {
+                    let start = row.texels.dirs.len();
+                    let (mut sum, mut plain) = (DVec3::ZERO, DVec3::ZERO);
+                    for y in ty * side..((ty + 1) * side).min(grid.height) {
+                        for x in tx * side..((tx + 1) * side).min(grid.width) {
+                            let i = grid.index(x, y);
+                            let e = map.texel_energy(i);
+                            if e > 0.0 {
+                                let (d, e) = (map.table().dir_of(i).as_vec3(), e as f32);
+                                sum += d.as_dvec3() * e as f64;
+                                plain += d.as_dvec3();
+                                row.texels.dirs.push(d);
+                                row.texels.energy.push(e);
+                            }
+                        }
+                    }
+                    let dirs = &row.texels.dirs[start..];
+                    if dirs.is_empty() {
+                        continue;
+                    }
+                    let axis = plain.try_normalize().unwrap_or(DVec3::Z);
+                    // The widest angle from the axis, from the chord (accurate at small angles).
+                    let radius = dirs.iter().map(|d| 2.0 * ((d.as_dvec3() - axis).length() / 2.0).min(1.0).asin()).fold(0.0, f64::max);
+                    let radius = (radius + CONE_MARGIN).min(std::f64::consts::PI);
+                    let (sin_radius, cos_radius) = radius.sin_cos();
+                    row.tiles.push(Tile { start, end: start + dirs.len(), sum, axis, radius, cos_radius, sin_radius });
+                }
+                row
+            })
+            .collect();
+        let mut all = TiledSources { texels: Sources { dirs: Vec::new(), energy: Vec::new() }, tiles: Vec::new() };
+        for row in rows {
+            let offset = all.texels.dirs.len();
+            all.tiles.extend(row.tiles.into_iter().map(|t| Tile { start: t.start + offset, end: t.end + offset, ..t }));
+            all.texels.dirs.extend(row.texels.dirs);
+            all.texels.energy.extend(row.texels.energy);
+        }
+        all
+    }
+
+    /// Σ eₜ·max(0, n·dₜ) over every texel.
+    fn unshadowed(&self, n: DVec3) -> f64 {
+        self.tiles
+            .iter()
+            .map(|t| match t.facing(n) {
+                Some(true) => n.dot(t.sum),
+                Some(false) => 0.0,
+                None => self.texels.unshadowed_of(n, t.start..t.end),
+            })
+            .sum()
+    }
+
+    /// The same over the texels outside the case's cap.
+    fn occluded(&self, case: &OcclusionCase) -> f64 {
+        let r = case.cos_radius.clamp(-1.0, 1.0).acos();
+        let cap = (case.axis, r, case.cos_radius, r.sin());
+        self.tiles
+            .iter()
+            .map(|t| match (t.facing(case.normal), t.inside(cap)) {
+                (Some(false), _) | (_, Some(true)) => 0.0,
+                (Some(true), Some(false)) => case.normal.dot(t.sum),
+                _ => self.texels.occluded_of(case, t.start..t.end),
+            })
             .sum()
     }
 }
@@ -148,16 +301,7 @@ impl Reference {
     /// Measures `map` with the metrics' own normals and cases (every texel with light in it is
     /// a source).
     pub fn new(map: &EnvMap) -> Self {
-        let grid = map.grid;
-        let (mut dirs, mut energy) = (Vec::new(), Vec::new());
-        for i in 0..grid.len() {
-            let y = map.texel_energy(i);
-            if y > 0.0 {
-                dirs.push(map.table().dir_of(i).as_vec3());
-                energy.push(y as f32);
-            }
-        }
-        let sources = Sources { dirs, energy };
+        let sources = TiledSources::new(map, TILES_ACROSS);
         let (normals, cases) = (crate::exporters::residual::fibonacci_sphere(NORMALS), occlusion_cases());
         let unshadowed = normals.par_iter().map(|&n| sources.unshadowed(n)).collect();
         let occluded = cases.par_iter().map(|c| sources.occluded(c)).collect();
@@ -430,6 +574,43 @@ mod tests {
         };
         let (ours, theirs) = (shape_error(&|i| halton.values[i * step]), shape_error(&|i| few[i]));
         assert!(ours < 1e-2 && ours < theirs / 2.0, "Halton {ours}, pseudo-random {theirs}");
+    }
+
+    #[test]
+    fn tiles_sum_every_texel_of_the_map() {
+        // A dim sky, a bright sun across the seam and texels with no light (which tiles skip),
+        // in tiles of 8 × 8 texels: the tiled sums are the texel-by-texel ones.
+        let (w, h) = (128, 64);
+        let pixels = (0..w * h)
+            .map(|i| {
+                let (x, y) = (i % w, i / w);
+                let sun = if !(2..=125).contains(&x) && (20..23).contains(&y) { 5e4 } else { 0.0 };
+                let dark = if (40..60).contains(&x) && y > 50 { 0.0 } else { 1.0 };
+                [(0.2 + (i * 37 % 11) as f32 * 0.1) * dark + sun; 3]
+            })
+            .collect();
+        let map = EnvMap::new(w, h, pixels);
+        let tiled = TiledSources::new(&map, 16);
+        let texels = TiledSources::new(&map, w).texels; // tiles of one texel: every texel in turn
+        assert!(tiled.tiles.len() < 16 * 8 + 1 && tiled.texels.dirs.len() == texels.dirs.len());
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-6 * b.abs().max(1e-3);
+        let normals = crate::exporters::residual::fibonacci_sphere(NORMALS);
+        assert!(normals.iter().all(|&n| close(tiled.unshadowed(n), texels.unshadowed(n))));
+        let cases = occlusion_cases();
+        let (mut decided, mut visited) = (0, 0);
+        for case in &cases {
+            let (a, b) = (tiled.occluded(case), texels.occluded(case));
+            assert!(close(a, b), "{case:?}: {a} tiled, {b} texel by texel");
+            let r = case.cos_radius.acos();
+            for t in &tiled.tiles {
+                match (t.facing(case.normal), t.inside((case.axis, r, case.cos_radius, r.sin()))) {
+                    (Some(false), _) | (_, Some(true)) | (Some(true), Some(false)) => decided += 1,
+                    _ => visited += 1,
+                }
+            }
+        }
+        // Most tiles are decided by their bounds, even these 22° ones: that is the speed.
+        assert!(decided > 2 * visited, "{decided} tiles decided, {visited} visited");
     }
 
     #[test]
