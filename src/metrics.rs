@@ -114,6 +114,7 @@ pub(crate) fn cases_from(seed: u64, count: usize) -> Vec<OcclusionCase> {
 }
 
 /// Distant luminous sources: directions and luminance energies.
+#[derive(Default)]
 pub(crate) struct Sources {
     pub(crate) dirs: Vec<Vec3>,
     pub(crate) energy: Vec<f32>,
@@ -152,6 +153,7 @@ impl Sources {
 /// Every texel is still counted (the sum is exact, in another order): summing every texel for
 /// each of the 6562 normals and cases took 3.4 s on a 1K map and 136 s on a 4K one, where the
 /// texels (134 MB) no longer stayed in cache.
+#[derive(Default)]
 struct TiledSources {
     texels: Sources,
     tiles: Vec<Tile>,
@@ -178,6 +180,23 @@ const TILES_ACROSS: usize = 256;
 /// tile the bounds decide agrees with every one of its texels.
 const CONE_MARGIN: f64 = 1e-4;
 
+/// An occlusion case's cap as the tiles' bounds read it: its axis and angular radius r, with
+/// cos r and sin r.
+#[derive(Clone, Copy)]
+struct Cap {
+    axis: DVec3,
+    radius: f64,
+    cos_radius: f64,
+    sin_radius: f64,
+}
+
+impl Cap {
+    fn of(case: &OcclusionCase) -> Self {
+        let radius = case.cos_radius.clamp(-1.0, 1.0).acos();
+        Cap { axis: case.axis, radius, cos_radius: case.cos_radius, sin_radius: radius.sin() }
+    }
+}
+
 impl Tile {
     /// Whether every texel faces `n` (n·d > 0), faces away (n·d ≤ 0), or either.
     fn facing(&self, n: DVec3) -> Option<bool> {
@@ -193,18 +212,35 @@ impl Tile {
         }
     }
 
-    /// Whether every texel is inside `cap` (its axis, angular radius r, cos r and sin r), outside
-    /// it, or either.
-    fn inside(&self, (axis, r, cos_r, sin_r): (DVec3, f64, f64, f64)) -> Option<bool> {
-        // ∠(axis, d) lies within ∠(axis, tile axis) ± ρ: all outside when ∠ ≥ r + ρ, all inside
-        // when ∠ < r − ρ, compared as cosines while the angles stay within [0, π].
-        let c = axis.dot(self.axis);
-        if r + self.radius <= std::f64::consts::PI && c <= cos_r * self.cos_radius - sin_r * self.sin_radius {
+    /// Whether every texel is inside `cap`, outside it, or either.
+    fn inside(&self, cap: Cap) -> Option<bool> {
+        // ∠(cap axis, d) lies within ∠(cap axis, tile axis) ± ρ: all outside when ∠ ≥ r + ρ, all
+        // inside when ∠ < r − ρ, compared as cosines while the angles stay within [0, π].
+        let c = cap.axis.dot(self.axis);
+        let (cos_sum, cos_difference) = (
+            cap.cos_radius * self.cos_radius - cap.sin_radius * self.sin_radius,
+            cap.cos_radius * self.cos_radius + cap.sin_radius * self.sin_radius,
+        );
+        if cap.radius + self.radius <= std::f64::consts::PI && c <= cos_sum {
             Some(false)
-        } else if self.radius <= r && c > cos_r * self.cos_radius + sin_r * self.sin_radius {
+        } else if self.radius <= cap.radius && c > cos_difference {
             Some(true)
         } else {
             None
+        }
+    }
+
+    /// The tile's Σ eₜ·max(0, n·dₜ) when its bounds decide it.
+    fn unshadowed(&self, n: DVec3) -> Option<f64> {
+        self.facing(n).map(|front| if front { n.dot(self.sum) } else { 0.0 })
+    }
+
+    /// The same over the texels outside `cap`, when the bounds decide it.
+    fn occluded(&self, n: DVec3, cap: Cap) -> Option<f64> {
+        match (self.facing(n), self.inside(cap)) {
+            (Some(false), _) | (_, Some(true)) => Some(0.0),
+            (Some(true), Some(false)) => Some(n.dot(self.sum)),
+            _ => None,
         }
     }
 }
@@ -220,7 +256,7 @@ impl TiledSources {
         let rows: Vec<TiledSources> = (0..down)
             .into_par_iter()
             .map(|ty| {
-                let mut row = TiledSources { texels: Sources { dirs: Vec::new(), energy: Vec::new() }, tiles: Vec::new() };
+                let mut row = TiledSources::default();
                 for tx in 0..across {
                     let start = row.texels.dirs.len();
                     let (mut sum, mut plain) = (DVec3::ZERO, DVec3::ZERO);
@@ -251,7 +287,7 @@ impl TiledSources {
                 row
             })
             .collect();
-        let mut all = TiledSources { texels: Sources { dirs: Vec::new(), energy: Vec::new() }, tiles: Vec::new() };
+        let mut all = TiledSources::default();
         for row in rows {
             let offset = all.texels.dirs.len();
             all.tiles.extend(row.tiles.into_iter().map(|t| Tile { start: t.start + offset, end: t.end + offset, ..t }));
@@ -263,28 +299,13 @@ impl TiledSources {
 
     /// Σ eₜ·max(0, n·dₜ) over every texel.
     fn unshadowed(&self, n: DVec3) -> f64 {
-        self.tiles
-            .iter()
-            .map(|t| match t.facing(n) {
-                Some(true) => n.dot(t.sum),
-                Some(false) => 0.0,
-                None => self.texels.unshadowed_of(n, t.start..t.end),
-            })
-            .sum()
+        self.tiles.iter().map(|t| t.unshadowed(n).unwrap_or_else(|| self.texels.unshadowed_of(n, t.start..t.end))).sum()
     }
 
     /// The same over the texels outside the case's cap.
     fn occluded(&self, case: &OcclusionCase) -> f64 {
-        let r = case.cos_radius.clamp(-1.0, 1.0).acos();
-        let cap = (case.axis, r, case.cos_radius, r.sin());
-        self.tiles
-            .iter()
-            .map(|t| match (t.facing(case.normal), t.inside(cap)) {
-                (Some(false), _) | (_, Some(true)) => 0.0,
-                (Some(true), Some(false)) => case.normal.dot(t.sum),
-                _ => self.texels.occluded_of(case, t.start..t.end),
-            })
-            .sum()
+        let cap = Cap::of(case);
+        self.tiles.iter().map(|t| t.occluded(case.normal, cap).unwrap_or_else(|| self.texels.occluded_of(case, t.start..t.end))).sum()
     }
 }
 
@@ -601,11 +622,10 @@ mod tests {
         for case in &cases {
             let (a, b) = (tiled.occluded(case), texels.occluded(case));
             assert!(close(a, b), "{case:?}: {a} tiled, {b} texel by texel");
-            let r = case.cos_radius.acos();
             for t in &tiled.tiles {
-                match (t.facing(case.normal), t.inside((case.axis, r, case.cos_radius, r.sin()))) {
-                    (Some(false), _) | (_, Some(true)) | (Some(true), Some(false)) => decided += 1,
-                    _ => visited += 1,
+                match t.occluded(case.normal, Cap::of(case)) {
+                    Some(_) => decided += 1,
+                    None => visited += 1,
                 }
             }
         }
