@@ -331,23 +331,26 @@ impl Sheet {
     /// titles `(first column, columns spanned, text)` centred above their columns and `legend`
     /// below the cells.
     fn new(cell: (usize, usize), columns: usize, column_titles: &[(usize, usize, String)], row_titles: &[String], legend: &str) -> Self {
-        let (w, h) = cell;
         let line = text::HEIGHT + Self::GAP;
         let left = row_titles.iter().map(|t| text::width(t) + Self::GAP).max().unwrap_or(0);
         let origin = (left + Self::GAP, line + Self::GAP);
-        let size = |n: usize, side: usize| n * (side + Self::GAP);
-        let (width, height) = (origin.0 + size(columns, w), origin.1 + size(row_titles.len(), h) + line);
-        let mut image = image::RgbImage::from_pixel(width as u32, height as u32, image::Rgb([255; 3]));
+        let mut sheet = Sheet { image: image::RgbImage::new(0, 0), cell, origin };
+        // The corner of the cell past the last column and row: the sheet's width, and the top of the
+        // legend's line.
+        let (width, below) = sheet.corner(columns, row_titles.len());
+        let height = below + line;
+        sheet.image = image::RgbImage::from_pixel(width as u32, height as u32, image::Rgb([255; 3]));
+        let (w, h) = cell;
         for (first, span, title) in column_titles {
-            let (x, span_width) = (origin.0 + first * (w + Self::GAP), span * (w + Self::GAP) - Self::GAP);
-            text::draw(&mut image, x + span_width.saturating_sub(text::width(title)) / 2, Self::GAP, title, Self::INK);
+            let (x, span_width) = (sheet.corner(*first, 0).0, span * (w + Self::GAP) - Self::GAP);
+            text::draw(&mut sheet.image, x + span_width.saturating_sub(text::width(title)) / 2, Self::GAP, title, Self::INK);
         }
         for (row, title) in row_titles.iter().enumerate() {
-            let y = origin.1 + row * (h + Self::GAP) + h.saturating_sub(text::HEIGHT) / 2;
-            text::draw(&mut image, Self::GAP, y, title, Self::INK);
+            let y = sheet.corner(0, row).1 + h.saturating_sub(text::HEIGHT) / 2;
+            text::draw(&mut sheet.image, Self::GAP, y, title, Self::INK);
         }
-        text::draw(&mut image, origin.0, height - text::HEIGHT - Self::GAP / 2, legend, Self::INK);
-        Sheet { image, cell, origin }
+        text::draw(&mut sheet.image, origin.0, height - text::HEIGHT - Self::GAP / 2, legend, Self::INK);
+        sheet
     }
 
     /// The top-left corner of the cell at column `col` and row `row`.
