@@ -38,7 +38,7 @@ pub enum Command {
     /// Example: lightrig export sunrise.rig.json -o sunrise.gltf
     Export(ExportArgs),
     /// Measure every method at several light counts on one map (report.json, report.md,
-    /// error.svg in DIR).
+    /// error.svg, contact.png and lights.png in DIR).
     ///
     /// Example: lightrig compare samples/sunrise.exr --lights 16,64,256 -o compare/
     Compare(CompareArgs),

@@ -85,6 +85,13 @@ fn compare_writes_its_report_plot_and_contact_sheet() {
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // `compare --help` names every file it writes.
+    let help = std::process::Command::new(env!("CARGO_BIN_EXE_lightrig")).args(["compare", "--help"]).output().unwrap();
+    let help = String::from_utf8(help.stdout).unwrap();
+    for file in std::fs::read_dir(dir.path()).unwrap() {
+        let name = file.unwrap().file_name().into_string().unwrap();
+        assert!(help.contains(&name), "`compare --help` does not name {name}:\n{help}");
+    }
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("report.json")).unwrap()).unwrap();
     let rows = report["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 5 * 2);
