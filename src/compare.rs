@@ -144,8 +144,8 @@ impl Report {
         let _ = writeln!(
             s,
             "\ncontact.png: one row per light count; the reference render, then each method's render \
-             (labelled with its occlusion error) and its error heatmap (labelled with the render error; \
-             black 0, red 5%, yellow 10% of the reference's mean)."
+             (labelled with its occlusion error) and its error heatmap (labelled with the render error; {}).",
+            preview::heatmap_scale()
         );
         let _ = writeln!(
             s,
@@ -197,7 +197,7 @@ impl Report {
         let titles: Vec<(usize, usize, String)> = std::iter::once((0, 1, "reference".to_string()))
             .chain(methods.iter().enumerate().map(|(k, m)| (1 + 2 * k, 2, m.clone())))
             .collect();
-        let mut sheet = Sheet::new(PREVIEW, 1 + 2 * methods.len(), &titles, &row_titles(&counts), HEATMAP_LEGEND);
+        let mut sheet = Sheet::new(PREVIEW, 1 + 2 * methods.len(), &titles, &row_titles(&counts), &format!("heatmaps: |render - reference|, {}", preview::heatmap_scale()));
         let grey = |img: &Image| preview::to_srgb(img, white).into_iter().map(|v| [v; 3]).collect::<Vec<_>>();
         for (row, &n) in counts.iter().enumerate() {
             sheet.put(0, row, grey(reference));
@@ -380,8 +380,6 @@ fn row_titles(counts: &[usize]) -> Vec<String> {
     counts.iter().map(|n| format!("{n} lights")).collect()
 }
 
-/// What the contact sheet's heatmaps show (crate::preview::heatmap).
-const HEATMAP_LEGEND: &str = "heatmaps: |render - reference|, black 0, red 5%, yellow 10% of the reference's mean";
 /// What the lights sheet shows (crate::overlay).
 const LIGHTS_LEGEND: &str = "each light's texels outlined, a cross where it points";
 

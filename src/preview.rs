@@ -183,14 +183,24 @@ pub fn to_srgb(image: &Image, white: f32) -> Vec<u8> {
         .collect()
 }
 
-/// An error heatmap as RGB: |a − b| / mean(b), black at 0, red at 5%, yellow at 10% and over.
+/// The error at which a heatmap turns yellow, relative to the reference's mean; red at half.
+pub const HEATMAP_FULL_SCALE: f64 = 0.10;
+
+/// What a heatmap's colours mean, for the pictures' legends and reports.
+pub fn heatmap_scale() -> String {
+    let percent = 100.0 * HEATMAP_FULL_SCALE;
+    format!("black 0, red {}%, yellow {}% of the reference's mean", percent / 2.0, percent)
+}
+
+/// An error heatmap as RGB: |a − b| / mean(b), black at 0, red at half [`HEATMAP_FULL_SCALE`],
+/// yellow at it and over.
 pub fn heatmap(a: &Image, b: &Image) -> Vec<[u8; 3]> {
     let mean = b.pixels.iter().map(|&v| v as f64).sum::<f64>() / b.pixels.len() as f64;
     a.pixels
         .iter()
         .zip(&b.pixels)
         .map(|(&x, &y)| {
-            let e = if mean > 0.0 { ((x - y).abs() as f64 / mean / 0.10).clamp(0.0, 1.0) } else { 0.0 };
+            let e = if mean > 0.0 { ((x - y).abs() as f64 / mean / HEATMAP_FULL_SCALE).clamp(0.0, 1.0) } else { 0.0 };
             let r = (2.0 * e).min(1.0);
             let g = (2.0 * e - 1.0).max(0.0);
             [(r * 255.0) as u8, (g * 255.0) as u8, 0]
