@@ -1,5 +1,6 @@
 //! Command-line interface, with clap's derive API: `lightrig extract`, `lightrig info`.
 
+use crate::metrics::Cases;
 use crate::input::Projection;
 use crate::output::FileSet;
 use crate::pipeline::{DEFAULT_LAMBDA, DEFAULT_LIGHTS};
@@ -70,6 +71,18 @@ pub struct CompareArgs {
     /// missing shadows.
     #[arg(long)]
     pub soft: bool,
+    /// Measure occlusion over N cases instead of the metric's own 4000: another draw from the
+    /// same distribution, of --occlusion-seed. 4000 cases rarely meet a small sun, so at 16
+    /// lights a figure moves by several per cent from one draw to another; 262144 cases measure
+    /// the expected error to about 1% (four seeds on a sun map at 16 lights: 4.86–4.94%), at
+    /// 20–30 s more on the shared maps.
+    #[arg(long, value_name = "N", default_value_t = Cases::PUBLISHED.count as u64,
+          value_parser = clap::value_parser!(u64).range(1..=1 << 24))]
+    pub occlusion_cases: u64,
+    /// Seed of the occlusion cases' generator (SplitMix64). With the metric's own seed, the
+    /// first 4000 cases are the metric's own.
+    #[arg(long, value_name = "S", default_value_t = Cases::PUBLISHED.seed)]
+    pub occlusion_seed: u64,
     /// The output folder (created if missing).
     #[arg(short, long, value_name = "DIR")]
     pub output: PathBuf,

@@ -5,7 +5,7 @@
 use crate::error::{Error, Result};
 use crate::input::Loaded;
 use crate::methods::Method;
-use crate::metrics::{Metrics, Reference};
+use crate::metrics::{Cases, Metrics, Reference};
 use crate::pipeline::{extract_with_texels, Budget, Params};
 use crate::preview::{self, Image};
 use crate::text;
@@ -46,6 +46,8 @@ pub struct Report {
     pub reference_seconds: f64,
     /// Whether the rigs' previews spread each light over its own texels (crate::preview).
     pub soft: bool,
+    /// The occlusion cases measured with.
+    pub cases: Cases,
     /// Every method × light count, methods in the order given.
     pub rows: Vec<Row>,
     /// The preview renders: the reference, then each row's, in row order.
@@ -56,19 +58,24 @@ pub struct Report {
     pub overlays: Vec<image::RgbImage>,
 }
 
-/// Runs every method at every light count on `loaded`, previewing the rigs with point lights or,
-/// `soft`, each light spread over its own texels. `stage` is told what runs, rig by rig.
+/// Runs every method at every light count on `loaded`, measuring occlusion over `cases` and
+/// previewing the rigs with point lights or, `soft`, each light spread over its own texels.
+/// `stage` is told what runs, rig by rig.
 pub fn compare(
     loaded: &Loaded,
     methods: &[Method],
     counts: &[usize],
     base: &Params,
+    cases: Cases,
     soft: bool,
     stage: &(dyn Fn(&str) + Sync),
 ) -> Result<Report> {
+    if cases.count == 0 {
+        return Err(Error::invalid("the occlusion metric needs at least one case"));
+    }
     stage("measuring the map");
     let start = Instant::now();
-    let reference = Reference::new(&loaded.map);
+    let reference = Reference::with_cases(&loaded.map, cases);
     let reference_image = preview::render_reference(&loaded.map, PREVIEW.0, PREVIEW.1);
     let reference_seconds = start.elapsed().as_secs_f64();
     let mut rows = Vec::new();
@@ -99,7 +106,7 @@ pub fn compare(
             overlays.push(crate::overlay::draw(&loaded.map, &rig, &texels, OVERLAY_WIDTH));
         }
     }
-    Ok(Report { map: loaded.source.path.clone(), reference_seconds, soft, rows, renders, overlays })
+    Ok(Report { map: loaded.source.path.clone(), reference_seconds, soft, cases, rows, renders, overlays })
 }
 
 impl Report {
@@ -154,6 +161,16 @@ impl Report {
         );
         if self.soft {
             let _ = writeln!(s, "\nThe rigs' previews are soft: each light spread over its own texels.");
+        }
+        if self.cases != Cases::PUBLISHED {
+            let _ = writeln!(
+                s,
+                "\nOcclusion is measured over {} cases of seed {}, not the metric's own {}: another draw \
+                 of the same distribution.",
+                self.cases.count,
+                self.cases.seed,
+                Cases::PUBLISHED.count
+            );
         }
         let _ = writeln!(s, "\nThe map's side of the metrics took {:.2} s.", self.reference_seconds);
         s

@@ -544,7 +544,7 @@ mod tests {
         let lights = |cells: &[Cell]| -> Vec<(DVec3, f64)> {
             cells.iter().map(|c| crate::partition::source_of(&points, c)).map(|(d, e)| (d.as_dvec3(), e)).collect()
         };
-        let cases = metrics::cases_from(0x5eed, 20000);
+        let cases = metrics::Cases { seed: 0x5eed, count: 20000 }.draw();
         let (before, after) = (occlusion_error(&map, &lights(&cells), &cases), occlusion_error(&map, &lights(descended), &cases));
         assert!(after < 0.99 * before, "occlusion error {before} before the descent, {after} after");
     }

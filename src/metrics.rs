@@ -91,26 +91,51 @@ fn radical_inverse(mut i: u64, base: u64) -> f64 {
     value
 }
 
-/// The fixed occlusion cases.
-pub fn occlusion_cases() -> Vec<OcclusionCase> {
-    cases_from(SEED, OCCLUSION_CASES)
+/// Which occlusion cases a [`Reference`] measures with: the metric's own
+/// ([`Cases::PUBLISHED`]), or another draw from the same distribution. 4000 cases rarely meet a
+/// sun of a few texels, so at 16 lights a rig's figure moves by several per cent from one draw
+/// to the next; 2^18 cases measure the expected error to about 1% (pmndrs-assets_sky at 16
+/// lights, seeds 97–100: 4.86–4.94%).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Cases {
+    /// Seed of the generator (SplitMix64).
+    pub seed: u64,
+    /// How many (normal, cap) pairs.
+    pub count: usize,
 }
 
-/// `count` occlusion cases drawn from the stream of `seed`.
-pub(crate) fn cases_from(seed: u64, count: usize) -> Vec<OcclusionCase> {
-    let mut rng = SplitMix64(seed);
-    (0..count)
-        .map(|_| {
-            let normal = rng.next_dir();
-            let mut axis = rng.next_dir();
-            if axis.dot(normal) < 0.0 {
-                axis = -axis;
-            }
-            let (lo, hi) = CAP_RADII_DEGREES;
-            let radius = (lo + (hi - lo) * rng.next_f64()).to_radians();
-            OcclusionCase { normal, axis, cos_radius: radius.cos() }
-        })
-        .collect()
+impl Cases {
+    /// The metric's own cases, the ones every published figure is measured on.
+    pub const PUBLISHED: Cases = Cases { seed: SEED, count: OCCLUSION_CASES };
+
+    /// The cases themselves: each a uniform normal, an axis uniform on the normal's hemisphere
+    /// and a radius uniform in 5°..60°, drawn in that order from the seed's stream.
+    pub fn draw(self) -> Vec<OcclusionCase> {
+        let mut rng = SplitMix64(self.seed);
+        (0..self.count)
+            .map(|_| {
+                let normal = rng.next_dir();
+                let mut axis = rng.next_dir();
+                if axis.dot(normal) < 0.0 {
+                    axis = -axis;
+                }
+                let (lo, hi) = CAP_RADII_DEGREES;
+                let radius = (lo + (hi - lo) * rng.next_f64()).to_radians();
+                OcclusionCase { normal, axis, cos_radius: radius.cos() }
+            })
+            .collect()
+    }
+}
+
+impl Default for Cases {
+    fn default() -> Self {
+        Cases::PUBLISHED
+    }
+}
+
+/// The fixed occlusion cases.
+pub fn occlusion_cases() -> Vec<OcclusionCase> {
+    Cases::PUBLISHED.draw()
 }
 
 /// Distant luminous sources: directions and luminance energies.
@@ -322,8 +347,13 @@ impl Reference {
     /// Measures `map` with the metrics' own normals and cases (every texel with light in it is
     /// a source).
     pub fn new(map: &EnvMap) -> Self {
+        Self::with_cases(map, Cases::PUBLISHED)
+    }
+
+    /// [`Reference::new`] with other occlusion cases.
+    pub fn with_cases(map: &EnvMap, cases: Cases) -> Self {
         let sources = TiledSources::new(map, TILES_ACROSS);
-        let (normals, cases) = (crate::exporters::residual::fibonacci_sphere(NORMALS), occlusion_cases());
+        let (normals, cases) = (crate::exporters::residual::fibonacci_sphere(NORMALS), cases.draw());
         let unshadowed = normals.par_iter().map(|&n| sources.unshadowed(n)).collect();
         let occluded = cases.par_iter().map(|c| sources.occluded(c)).collect();
         Reference { normals, cases, unshadowed, occluded, energy: map.energy() }
@@ -548,6 +578,11 @@ mod tests {
         assert!(mean.length() < 0.05);
         // Fixed forever: the first case does not move.
         assert_eq!(occlusion_cases()[0].normal, cases[0].normal);
+        // More cases of the same seed continue the same stream; another seed is another draw.
+        let more = Cases { count: 2 * OCCLUSION_CASES, ..Cases::PUBLISHED }.draw();
+        assert!(cases.iter().zip(&more).all(|(a, b)| a.normal == b.normal && a.axis == b.axis && a.cos_radius == b.cos_radius));
+        let other = Cases { seed: 99, ..Cases::PUBLISHED }.draw();
+        assert!(cases.iter().zip(&other).all(|(a, b)| a.normal != b.normal));
     }
 
     #[test]
@@ -569,7 +604,7 @@ mod tests {
         let energy: f64 = map.energy.iter().map(|&e| e as f64).sum();
         let expected = (cross(&rig, &rig) - 2.0 * cross(&rig, &map) + cross(&map, &map)) / (energy * energy);
 
-        let cases = cases_from(SEED ^ 1, 100_000);
+        let cases = Cases { seed: SEED ^ 1, count: 100_000 }.draw();
         let (rig_side, map_side): (Vec<f64>, Vec<f64>) = cases.par_iter().map(|c| (rig.occluded(c), map.occluded(c))).unzip();
         let sampled = relative_rmse(&rig_side, &map_side).powi(2);
         assert!((expected / sampled - 1.0).abs() < 0.02, "kernel {expected} vs cases {sampled}");

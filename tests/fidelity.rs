@@ -190,6 +190,43 @@ fn compare_soft_says_so_previews_partitions_exactly_and_logs_each_rig() {
 }
 
 #[test]
+fn compare_measures_occlusion_over_another_draw_when_asked() {
+    let run = |extra: &[&str]| {
+        let dir = tempfile::tempdir().unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightrig"))
+            .args(["-q", "compare", shared_hdri("pmndrs-assets_warehouse.exr").to_str().unwrap()])
+            .args(["--methods", "kmeans", "--lights", "16"])
+            .args(extra)
+            .arg("-o")
+            .arg(dir.path())
+            .output()
+            .unwrap();
+        (out, dir)
+    };
+    let refused = run(&["--occlusion-cases", "0"]);
+    assert_eq!(refused.0.status.code(), Some(2), "{}", String::from_utf8_lossy(&refused.0.stderr));
+    assert_eq!(std::fs::read_dir(refused.1.path()).unwrap().count(), 0, "nothing written");
+
+    let report = |extra: &[&str]| {
+        let (out, dir) = run(extra);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let json: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("report.json")).unwrap()).unwrap();
+        (json, std::fs::read_to_string(dir.path().join("report.md")).unwrap())
+    };
+    let (published, published_md) = report(&[]);
+    let (held_out, held_out_md) = report(&["--occlusion-cases", "65536", "--occlusion-seed", "99"]);
+    assert_eq!(published["cases"]["count"], 4000);
+    assert_eq!((held_out["cases"]["count"].as_u64(), held_out["cases"]["seed"].as_u64()), (Some(65536), Some(99)));
+    assert!(!published_md.contains("Occlusion is measured over"), "{published_md}");
+    assert!(held_out_md.contains("Occlusion is measured over 65536 cases of seed 99"), "{held_out_md}");
+    // The same rig: unshadowed error alike, occlusion another estimate of the same expectation.
+    let metric = |r: &serde_json::Value, key: &str| r["rows"][0]["metrics"][key].as_f64().unwrap();
+    assert_eq!(metric(&published, "unshadowed"), metric(&held_out, "unshadowed"));
+    let (p, q) = (metric(&published, "occlusion"), metric(&held_out, "occlusion"));
+    assert!(p != q && (p - q).abs() < 0.1 * q, "published {p}, held out {q}");
+}
+
+#[test]
 fn target_error_finds_the_smallest_light_count() {
     let loaded = sky();
     let base = Params { method: Method::MedianCut, ..Params::default() };
