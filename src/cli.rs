@@ -1,7 +1,8 @@
-//! Command-line interface, with clap's derive API: `lightrig extract`, `lightrig info`.
+//! Command-line interface, with clap's derive API: `lightrig extract`, `export`, `compare` and
+//! `info`.
 
-use crate::metrics::Cases;
 use crate::input::Projection;
+use crate::metrics::Cases;
 use crate::output::FileSet;
 use crate::pipeline::{DEFAULT_LAMBDA, DEFAULT_LIGHTS};
 use clap::{Args, Parser, Subcommand};

@@ -1,6 +1,7 @@
 //! `lightrig compare`: every method at every light count on one map, measured with the same
-//! metrics (crate::metrics), reported as JSON, Markdown and an SVG plot of error against light
-//! count.
+//! metrics (crate::metrics), reported as JSON, Markdown, an SVG plot of error against light
+//! count and two contact sheets: the preview renders with their error heatmaps, and each rig
+//! drawn on the map.
 
 use crate::error::{Error, Result};
 use crate::input::Loaded;
@@ -214,7 +215,8 @@ impl Report {
         let titles: Vec<(usize, usize, String)> = std::iter::once((0, 1, "reference".to_string()))
             .chain(methods.iter().enumerate().map(|(k, m)| (1 + 2 * k, 2, m.clone())))
             .collect();
-        let mut sheet = Sheet::new(PREVIEW, 1 + 2 * methods.len(), &titles, &row_titles(&counts), &format!("heatmaps: |render - reference|, {}", preview::heatmap_scale()));
+        let legend = format!("heatmaps: |render - reference|, {}", preview::heatmap_scale());
+        let mut sheet = Sheet::new(PREVIEW, 1 + 2 * methods.len(), &titles, &row_titles(&counts), &legend);
         let grey = |img: &Image| preview::to_srgb(img, white).into_iter().map(|v| [v; 3]).collect::<Vec<_>>();
         for (row, &n) in counts.iter().enumerate() {
             sheet.put(0, row, grey(reference));

@@ -127,12 +127,6 @@ impl Cases {
     }
 }
 
-impl Default for Cases {
-    fn default() -> Self {
-        Cases::PUBLISHED
-    }
-}
-
 /// The fixed occlusion cases.
 pub fn occlusion_cases() -> Vec<OcclusionCase> {
     Cases::PUBLISHED.draw()
