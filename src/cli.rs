@@ -76,9 +76,10 @@ pub struct CompareArgs {
     /// same distribution, of --occlusion-seed. 4000 cases rarely meet a small sun, so at 16
     /// lights a figure moves by several per cent from one draw to another; 262144 cases measure
     /// the expected error to about 1% (four seeds on a sun map at 16 lights: 4.86–4.94%), at
-    /// 20–30 s more on the shared maps.
+    /// 20–30 s more on the shared maps. At most 1048576 (each case is measured against every
+    /// texel group of the map, so time grows with N).
     #[arg(long, value_name = "N", default_value_t = Cases::PUBLISHED.count as u64,
-          value_parser = clap::value_parser!(u64).range(1..=1 << 24))]
+          value_parser = clap::value_parser!(u64).range(1..=1 << 20))]
     pub occlusion_cases: u64,
     /// Seed of the occlusion cases' generator (SplitMix64). With the metric's own seed, the
     /// first 4000 cases are the metric's own.

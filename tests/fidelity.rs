@@ -203,9 +203,11 @@ fn compare_measures_occlusion_over_another_draw_when_asked() {
             .unwrap();
         (out, dir)
     };
-    let refused = run(&["--occlusion-cases", "0"]);
-    assert_eq!(refused.0.status.code(), Some(2), "{}", String::from_utf8_lossy(&refused.0.stderr));
-    assert_eq!(std::fs::read_dir(refused.1.path()).unwrap().count(), 0, "nothing written");
+    for count in ["0", "2000000"] {
+        let refused = run(&["--occlusion-cases", count]);
+        assert_eq!(refused.0.status.code(), Some(2), "{}", String::from_utf8_lossy(&refused.0.stderr));
+        assert_eq!(std::fs::read_dir(refused.1.path()).unwrap().count(), 0, "nothing written");
+    }
 
     let report = |extra: &[&str]| {
         let (out, dir) = run(extra);
