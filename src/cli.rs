@@ -72,12 +72,12 @@ pub struct CompareArgs {
     /// missing shadows.
     #[arg(long)]
     pub soft: bool,
-    /// Measure occlusion over N cases instead of the metric's own 4000: another draw from the
-    /// same distribution, of --occlusion-seed. 4000 cases rarely meet a small sun, so at 16
-    /// lights a figure moves by several per cent from one draw to another; 262144 cases measure
-    /// the expected error to about 1% (four seeds on a sun map at 16 lights: 4.86–4.94%), at
-    /// 20–30 s more on the shared maps. At most 1048576 (each case is measured against every
-    /// texel group of the map, so time grows with N).
+    /// Measure occlusion over N cases of --occlusion-seed instead of the metric's own 4000.
+    ///
+    /// They are another draw from the same distribution. 4000 cases rarely meet a small sun,
+    /// so at 16 lights a figure moves by several per cent from one draw to another; 262144
+    /// cases measure the expected error to about 1% (four seeds on a sun map at 16 lights:
+    /// 4.86–4.94%), at 20–30 s more on the shared maps. At most 1048576: time grows with N.
     #[arg(long, value_name = "N", default_value_t = Cases::PUBLISHED.count as u64,
           value_parser = clap::value_parser!(u64).range(1..=1 << 20))]
     pub occlusion_cases: u64,
