@@ -127,11 +127,6 @@ impl Cases {
     }
 }
 
-/// The fixed occlusion cases.
-pub fn occlusion_cases() -> Vec<OcclusionCase> {
-    Cases::PUBLISHED.draw()
-}
-
 /// Distant luminous sources: directions and luminance energies.
 #[derive(Default)]
 pub(crate) struct Sources {
@@ -562,7 +557,7 @@ mod tests {
 
     #[test]
     fn occlusion_cases_follow_their_definition() {
-        let cases = occlusion_cases();
+        let cases = Cases::PUBLISHED.draw();
         assert_eq!(cases.len(), OCCLUSION_CASES);
         assert!(cases.iter().all(|c| c.axis.dot(c.normal) >= 0.0));
         let radii: Vec<f64> = cases.iter().map(|c| c.cos_radius.acos().to_degrees()).collect();
@@ -571,7 +566,7 @@ mod tests {
         let mean = cases.iter().fold(DVec3::ZERO, |a, c| a + c.normal) / cases.len() as f64;
         assert!(mean.length() < 0.05);
         // Fixed forever: the first case does not move.
-        assert_eq!(occlusion_cases()[0].normal, cases[0].normal);
+        assert_eq!(Cases::PUBLISHED.draw()[0].normal, cases[0].normal);
         // More cases of the same seed continue the same stream; another seed is another draw.
         let more = Cases { count: 2 * OCCLUSION_CASES, ..Cases::PUBLISHED }.draw();
         assert!(cases.iter().zip(&more).all(|(a, b)| a.normal == b.normal && a.axis == b.axis && a.cos_radius == b.cos_radius));
@@ -646,7 +641,7 @@ mod tests {
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-6 * b.abs().max(1e-3);
         let normals = crate::exporters::residual::fibonacci_sphere(NORMALS);
         assert!(normals.iter().all(|&n| close(tiled.unshadowed(n), texels.unshadowed(n))));
-        let cases = occlusion_cases();
+        let cases = Cases::PUBLISHED.draw();
         let (mut decided, mut visited) = (0, 0);
         for case in &cases {
             let (a, b) = (tiled.occluded(case), texels.occluded(case));
