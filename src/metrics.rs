@@ -565,8 +565,13 @@ mod tests {
         // Uniform normals: the mean is near the origin.
         let mean = cases.iter().fold(DVec3::ZERO, |a, c| a + c.normal) / cases.len() as f64;
         assert!(mean.length() < 0.05);
-        // Fixed forever: the first case does not move.
-        assert_eq!(Cases::PUBLISHED.draw()[0].normal, cases[0].normal);
+        // Fixed forever: the first case is what an independent SplitMix64 of the seed gives
+        // (checked in Python), to the last bits trigonometry may round differently.
+        let first = &cases[0];
+        let near = |a: DVec3, b: [f64; 3]| (a - DVec3::from_array(b)).length() < 1e-12;
+        assert!(near(first.normal, [0.34057669892161013, -0.3877121645676339, 0.8565551877129336]), "{first:?}");
+        assert!(near(first.axis, [-0.7778207746033411, -0.2198346379769132, 0.5887848287286435]), "{first:?}");
+        assert!((first.cos_radius - 0.6747248298562492).abs() < 1e-12, "{first:?}");
         // More cases of the same seed continue the same stream; another seed is another draw.
         let more = Cases { count: 2 * OCCLUSION_CASES, ..Cases::PUBLISHED }.draw();
         assert!(cases.iter().zip(&more).all(|(a, b)| a.normal == b.normal && a.axis == b.axis && a.cos_radius == b.cos_radius));
