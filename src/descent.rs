@@ -33,6 +33,17 @@
 //! lower J by their exact change. (Screening the rounded descent's failed rounds too only adds
 //! rounds of little gain: blender-data_sunrise at 256 lights, 0.22 → 0.82 s, for nothing
 //! measurable.)
+//!
+//! Moving points cannot move a light: where two neighbouring lights share what one would do
+//! almost as well and a third stands for more than one should, the descent stays. So after it
+//! comes split and merge, as SMEM does for mixture models (Ueda, Nakano, Ghahramani and Hinton
+//! 2000): one cell is cut in two across its principal axis and two neighbouring cells are
+//! merged, the light count unchanged. Of the [`SPLIT_MERGE_PAIRS`] cuts that lower J most and
+//! as many merges that raise it least, the combinations are ranked by their exact J; the best
+//! [`SPLIT_MERGE_TRIALS`] are tried in turn, the cells they touch and their neighbours
+//! descending on the rounded kernel, and the first that ends with a lower J on the kept cusp is
+//! kept. Most such exchanges raise J before the descent settles them, so ranking alone would
+//! keep none. After the last, both descents run again over every cell.
 
 use crate::metrics;
 use crate::partition::{Cell, Point};
@@ -52,6 +63,13 @@ pub const SMALL_MOVE: f64 = 0.01;
 /// How many of a round's largest first-order moves the descent on the kept cusp tries by their
 /// exact change of J.
 pub const SCREENED: usize = 64;
+/// At most this many split-and-merge exchanges (16 lights take 0–4 on the shared maps, 256
+/// take up to 20 on the studio map).
+pub const SPLIT_MERGES: usize = 32;
+/// How many of the best cuts, and of the best merges, split and merge pairs up.
+pub const SPLIT_MERGE_PAIRS: usize = 6;
+/// How many of the exchanges ranked best are descended before split and merge stops.
+pub const SPLIT_MERGE_TRIALS: usize = 3;
 
 /// Whether the descent's kernel keeps the occlusion kernel's cusp at zero or rounds it off.
 #[derive(Clone, Copy)]
@@ -231,6 +249,36 @@ struct Points {
     neighbours: Vec<[u32; 4]>,
 }
 
+impl Points {
+    /// The points of every component, component `c`'s from `offsets[c]` on, with their
+    /// neighbours on the working grid (as [`descend`] takes them).
+    fn new(points: &[Vec<Point>], blocks: &[Vec<u32>], (blocks_wide, blocks_high): (usize, usize), offsets: &[usize]) -> Self {
+        let mut owner = vec![u32::MAX; blocks_wide * blocks_high];
+        for (c, blocks) in blocks.iter().enumerate() {
+            for (p, &b) in blocks.iter().enumerate() {
+                owner[b as usize] = (offsets[c] + p) as u32;
+            }
+        }
+        Points {
+            dir: points.iter().flatten().map(|p| p.dir).collect(),
+            energy: points.iter().flatten().map(|p| p.energy).collect(),
+            neighbours: blocks
+                .iter()
+                .enumerate()
+                .flat_map(|(c, blocks)| blocks.iter().map(move |&b| (c, b)))
+                .map(|(c, b)| {
+                    let (x, y) = (b as usize % blocks_wide, b as usize / blocks_wide);
+                    let in_component = |q: u32| (q != u32::MAX && (offsets[c]..offsets[c + 1]).contains(&(q as usize))).then_some(q);
+                    let at = |x: usize, y: usize| in_component(owner[y * blocks_wide + x]).unwrap_or(u32::MAX);
+                    let up = if y > 0 { at(x, y - 1) } else { u32::MAX };
+                    let down = if y + 1 < blocks_high { at(x, y + 1) } else { u32::MAX };
+                    [at((x + 1) % blocks_wide, y), at((x + blocks_wide - 1) % blocks_wide, y), up, down]
+                })
+                .collect(),
+        }
+    }
+}
+
 /// The label of a point in no cell.
 const NONE: u32 = u32::MAX;
 
@@ -254,29 +302,7 @@ pub fn descend(
     if lights < 2 {
         return cells;
     }
-    let mut owner = vec![u32::MAX; blocks_wide * blocks_high];
-    for (c, blocks) in blocks.iter().enumerate() {
-        for (p, &b) in blocks.iter().enumerate() {
-            owner[b as usize] = (offsets[c] + p) as u32;
-        }
-    }
-    let flat = Points {
-        dir: points.iter().flatten().map(|p| p.dir).collect(),
-        energy: points.iter().flatten().map(|p| p.energy).collect(),
-        neighbours: blocks
-            .iter()
-            .enumerate()
-            .flat_map(|(c, blocks)| blocks.iter().map(move |&b| (c, b)))
-            .map(|(c, b)| {
-                let (x, y) = (b as usize % blocks_wide, b as usize / blocks_wide);
-                let in_component = |q: u32| (q != u32::MAX && (offsets[c]..offsets[c + 1]).contains(&(q as usize))).then_some(q);
-                let at = |x: usize, y: usize| in_component(owner[y * blocks_wide + x]).unwrap_or(u32::MAX);
-                let up = if y > 0 { at(x, y - 1) } else { u32::MAX };
-                let down = if y + 1 < blocks_high { at(x, y + 1) } else { u32::MAX };
-                [at((x + 1) % blocks_wide, y), at((x + blocks_wide - 1) % blocks_wide, y), up, down]
-            })
-            .collect(),
-    };
+    let flat = Points::new(points, blocks, (blocks_wide, blocks_high), &offsets);
     // Points of a component without lights (their energy is the residual's) belong to none.
     let mut label = vec![NONE; total];
     for (c, cells) in cells.iter().enumerate() {
@@ -288,19 +314,10 @@ pub fn descend(
     }
 
     let mut sums = Sums::of(&flat, &label, lights);
-    let (rounded, kept) = (map.field.through(map.field.kernel()), map.field.through(&map.kept));
-    for (field, screen) in [(rounded, false), (kept, true)] {
-        for _ in 0..ROUNDS {
-            let now = objective(field, &sums, None);
-            let moves = proposals(&flat, &label, &sums, &now);
-            let moves = if screen { screened(field, &flat, &sums, &now, &label, &moves[..moves.len().min(SCREENED)]) } else { moves };
-            let taken = take_moves(field, &flat, &sums, &now, &label, moves);
-            let Some((next, moves)) = taken else { break };
-            for &(p, to, _) in &moves {
-                label[p as usize] = to;
-            }
-            sums = next;
-        }
+    let fields = Fields { rounded: map.field.through(map.field.kernel()), kept: map.field.through(&map.kept) };
+    fields.descend(&flat, &mut label, &mut sums);
+    if split_and_merge(fields, &flat, &light_offsets, &mut label, &mut sums) {
+        fields.descend(&flat, &mut label, &mut sums);
     }
 
     // Back to cells, members ascending; a centre that left its cell is replaced by the member
@@ -336,14 +353,191 @@ pub fn descend(
         .collect()
 }
 
+/// The map side through the kernel with its cusp rounded off and kept (module notes).
+#[derive(Clone, Copy)]
+struct Fields<'a> {
+    rounded: zonal::Through<'a>,
+    kept: zonal::Through<'a>,
+}
+
+impl Fields<'_> {
+    /// Both descents, every light's points free to move.
+    fn descend(self, points: &Points, label: &mut [u32], sums: &mut Sums) {
+        settle(self.rounded, false, points, label, sums, None);
+        settle(self.kept, true, points, label, sums, None);
+    }
+}
+
+/// Rounds of the descent on `field` until one fails to lower J or [`ROUNDS`] have run; only
+/// points of the `active` lights move (all when None), and with `screen` each round takes only
+/// the moves that lower J by their exact change.
+fn settle(field: zonal::Through, screen: bool, points: &Points, label: &mut [u32], sums: &mut Sums, active: Option<&[bool]>) {
+    // Only points with a neighbour in another cell can move; a round changes that only for the
+    // points it moves and their neighbours.
+    let on_boundary = |label: &[u32], p: u32| {
+        let own = label[p as usize];
+        own != NONE && points.neighbours[p as usize].iter().any(|&q| q != u32::MAX && label[q as usize] != own)
+    };
+    let mut boundary: Vec<u32> = (0..label.len() as u32).into_par_iter().filter(|&p| on_boundary(label, p)).collect();
+    let mut now = objective(field, sums, None);
+    for _ in 0..ROUNDS {
+        let moves = proposals(points, label, sums, &now, &boundary, active);
+        let moves = if screen { screened(field, points, sums, &now, label, &moves[..moves.len().min(SCREENED)]) } else { moves };
+        let Some((next, after, moves)) = take_moves(field, points, sums, &now, label, moves) else { break };
+        for &(p, to, _) in &moves {
+            label[p as usize] = to;
+        }
+        (*sums, now) = (next, after);
+        let moved = moves.iter().flat_map(|&(p, _, _)| std::iter::once(p).chain(points.neighbours[p as usize]));
+        boundary.extend(moved.filter(|&q| q != u32::MAX));
+        boundary.par_sort_unstable();
+        boundary.dedup();
+        boundary.retain(|&p| on_boundary(label, p));
+    }
+}
+
+/// Split-and-merge exchanges (module notes) while one lowers J on the kept cusp; whether any
+/// was kept.
+fn split_and_merge(fields: Fields, points: &Points, light_offsets: &[usize], label: &mut [u32], sums: &mut Sums) -> bool {
+    let mut exchanged = false;
+    for _ in 0..SPLIT_MERGES {
+        let now = objective(fields.kept, sums, None);
+        let settled = exchanges(fields.kept, points, light_offsets, label, sums, &now).into_iter().find_map(|moves| {
+            let mut next_sums = sums.moved(points, label, &moves);
+            let mut next = label.to_vec();
+            for &(p, to, _) in &moves {
+                next[p as usize] = to;
+            }
+            // The lights the exchange changed, and their neighbours.
+            let mut changed = vec![false; sums.energy.len()];
+            for &(p, to, _) in &moves {
+                changed[label[p as usize] as usize] = true;
+                changed[to as usize] = true;
+            }
+            let mut active = changed.clone();
+            for (p, &l) in next.iter().enumerate().filter(|&(_, &l)| l != NONE && changed[l as usize]) {
+                for &q in points.neighbours[p].iter().filter(|&&q| q != u32::MAX && next[q as usize] != NONE && next[q as usize] != l) {
+                    active[next[q as usize] as usize] = true;
+                }
+            }
+            settle(fields.rounded, false, points, &mut next, &mut next_sums, Some(&active));
+            (objective(fields.kept, &next_sums, None).value < now.value).then_some((next, next_sums))
+        });
+        let Some((next, next_sums)) = settled else { break };
+        label.copy_from_slice(&next);
+        *sums = next_sums;
+        exchanged = true;
+    }
+    exchanged
+}
+
+/// The split-and-merge exchanges worth a trial, best first by their exact J: each as the moves
+/// that merge one cell into its neighbour and give the freed light one side of a cut cell.
+fn exchanges(field: zonal::Through, points: &Points, light_offsets: &[usize], label: &[u32], sums: &Sums, now: &Objective) -> Vec<Vec<Move>> {
+    let lights = sums.energy.len();
+    let dirs = sums.dirs();
+    let mut members: Vec<Vec<u32>> = vec![Vec::new(); lights];
+    for (p, &l) in label.iter().enumerate().filter(|&(_, &l)| l != NONE) {
+        members[l as usize].push(p as u32);
+    }
+    let energy_and_sum = |of: &[u32]| {
+        of.iter().fold((0.0, DVec3::ZERO), |(e, w), &p| {
+            let (pe, pd) = (points.energy[p as usize], points.dir[p as usize].as_dvec3());
+            (e + pe, w + pd * pe.max(0.0))
+        })
+    };
+
+    // Each cell cut through its direction, across the principal axis of its points' energy
+    // about it in the tangent plane, by the change of J.
+    let mut cuts: Vec<(f64, usize, Vec<u32>)> = (0..lights)
+        .into_par_iter()
+        .filter_map(|c| {
+            let d = dirs[c];
+            let (t1, t2) = d.any_orthonormal_pair();
+            let (mut xx, mut xy, mut yy) = (0.0, 0.0, 0.0);
+            for &p in &members[c] {
+                let (q, e) = (points.dir[p as usize].as_dvec3() - d, points.energy[p as usize].max(0.0));
+                let (x, y) = (q.dot(t1), q.dot(t2));
+                (xx, xy, yy) = (xx + e * x * x, xy + e * x * y, yy + e * y * y);
+            }
+            let angle = 0.5 * (2.0 * xy).atan2(xx - yy);
+            let axis = t1 * angle.cos() + t2 * angle.sin();
+            let side: Vec<u32> = members[c].iter().copied().filter(|&p| (points.dir[p as usize].as_dvec3() - d).dot(axis) > 0.0).collect();
+            let (e2, w2) = energy_and_sum(&side);
+            let (e1, w1) = (sums.energy[c] - e2, sums.weighted[c] - w2);
+            if !(e1 > 0.0 && e2 > 0.0) {
+                return None;
+            }
+            let change = replaced(field, sums, &dirs, now, &[c], &[(e1, w1.try_normalize()?), (e2, w2.try_normalize()?)]);
+            Some((change, c, side))
+        })
+        .collect();
+    let mut pairs: Vec<(usize, usize)> = Vec::new();
+    for (p, &l) in label.iter().enumerate().filter(|&(_, &l)| l != NONE) {
+        for &q in points.neighbours[p].iter().filter(|&&q| q != u32::MAX && label[q as usize] != NONE && label[q as usize] > l) {
+            pairs.push((l as usize, label[q as usize] as usize));
+        }
+    }
+    pairs.sort_unstable();
+    pairs.dedup();
+    let mut merges: Vec<(f64, usize, usize)> = pairs
+        .into_par_iter()
+        .filter_map(|(a, b)| {
+            let merged = (sums.energy[a] + sums.energy[b], (sums.weighted[a] + sums.weighted[b]).try_normalize()?);
+            Some((replaced(field, sums, &dirs, now, &[a, b], &[merged]), a, b))
+        })
+        .collect();
+    cuts.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    merges.sort_by(|x, y| x.0.total_cmp(&y.0).then((x.1, x.2).cmp(&(y.1, y.2))));
+
+    // A cut and a merge of cells in one component (its lights are its own), b merged into a
+    // and its light given the cut's side.
+    let component = |l: usize| light_offsets.partition_point(|&o| o <= l);
+    let mut ranked: Vec<(f64, Vec<Move>)> = cuts
+        .iter()
+        .take(SPLIT_MERGE_PAIRS)
+        .flat_map(|(_, c, side)| merges.iter().take(SPLIT_MERGE_PAIRS).map(move |&(_, a, b)| (*c, side, a, b)))
+        .filter(|&(c, _, a, b)| c != a && c != b && component(c) == component(a))
+        .collect::<Vec<_>>()
+        .into_par_iter()
+        .map(|(_, side, a, b)| {
+            let moves: Vec<Move> = members[b].iter().map(|&p| (p, a as u32, 0.0)).chain(side.iter().map(|&p| (p, b as u32, 0.0))).collect();
+            (objective(field, &sums.moved(points, label, &moves), Some((sums, now))).value, moves)
+        })
+        .collect();
+    ranked.sort_by(|x, y| x.0.total_cmp(&y.0).then_with(|| x.1[0].0.cmp(&y.1[0].0)));
+    ranked.into_iter().take(SPLIT_MERGE_TRIALS).map(|(_, moves)| moves).collect()
+}
+
+/// The change of J when the lights `gone` give way to lights of the given energies and
+/// directions: their terms of J, Σᵢ Eᵢ (2 Σ_{j∉gone} EⱼKᵢⱼ − 2hᵢ) + Σᵢⱼ EᵢEⱼKᵢⱼ over i, j
+/// among them, after less before.
+fn replaced(field: zonal::Through, sums: &Sums, dirs: &[DVec3], now: &Objective, gone: &[usize], new: &[(f64, DVec3)]) -> f64 {
+    let kernel = |a: DVec3, b: DVec3| field.kernel().at((a - b).length()).0;
+    let terms = |lights: &[(f64, DVec3, f64)]| -> f64 {
+        lights
+            .iter()
+            .map(|&(e, d, h)| {
+                let others: f64 = (0..dirs.len()).filter(|o| !gone.contains(o)).map(|o| sums.energy[o] * kernel(d, dirs[o])).sum();
+                e * (2.0 * others - 2.0 * h) + lights.iter().map(|&(f, g, _)| e * f * kernel(d, g)).sum::<f64>()
+            })
+            .sum()
+    };
+    let before: Vec<(f64, DVec3, f64)> = gone.iter().map(|&i| (sums.energy[i], dirs[i], now.h[i].0)).collect();
+    let after: Vec<(f64, DVec3, f64)> = new.iter().map(|&(e, d)| (e, d, field.at(d).0)).collect();
+    terms(&after) - terms(&before)
+}
+
 /// The largest `moves`, then the largest half, quarter, … until J, evaluated afresh, falls:
-/// the sums after them and the moves taken.
-fn take_moves(field: zonal::Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], mut moves: Vec<Move>) -> Option<(Sums, Vec<Move>)> {
+/// the sums and J after them, and the moves taken.
+fn take_moves(field: zonal::Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], mut moves: Vec<Move>) -> Option<(Sums, Objective, Vec<Move>)> {
     while !moves.is_empty() {
         let next = sums.moved(points, label, &moves);
-        let kept = next.count.iter().zip(&next.energy).all(|(&n, &e)| n > 0 && e > 0.0);
-        if kept && objective(field, &next, Some((sums, now))).value < now.value {
-            return Some((next, moves));
+        if next.count.iter().zip(&next.energy).all(|(&n, &e)| n > 0 && e > 0.0) {
+            let after = objective(field, &next, Some((sums, now)));
+            if after.value < now.value {
+                return Some((next, after, moves));
+            }
         }
         moves.truncate(moves.len() / 2);
     }
@@ -352,30 +546,15 @@ fn take_moves(field: zonal::Through, points: &Points, sums: &Sums, now: &Objecti
 
 /// Of `moves`, those that lower J on their own, by their exact change of J, largest first.
 fn screened(field: zonal::Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], moves: &[Move]) -> Vec<Move> {
-    let lights = sums.energy.len();
     let dirs = sums.dirs();
-    let kernel = |a: DVec3, b: DVec3| field.kernel().at((a - b).length()).0;
-    // The terms of J with light a or b: Σ_{i∈{a,b}} Eᵢ (2 Σ_{j∉{a,b}} EⱼKᵢⱼ − 2hᵢ) + Σ_{i,j∈{a,b}} EᵢEⱼKᵢⱼ.
-    let terms = |[a, b]: [usize; 2], pair: [(f64, DVec3, f64); 2]| -> f64 {
-        let mut j = 0.0;
-        for &(e, d, h) in &pair {
-            let others: f64 = (0..lights).filter(|&o| o != a && o != b).map(|o| sums.energy[o] * kernel(d, dirs[o])).sum();
-            j += e * (2.0 * others - 2.0 * h) + pair.iter().map(|&(f, g, _)| e * f * kernel(d, g)).sum::<f64>();
-        }
-        j
-    };
     let mut kept: Vec<Move> = moves
         .par_iter()
         .filter_map(|&(p, to, _)| {
             let (from, to_light) = (label[p as usize] as usize, to as usize);
             let (e, w) = (points.energy[p as usize], points.dir[p as usize].as_dvec3() * points.energy[p as usize].max(0.0));
-            let after = |energy: f64, weighted: DVec3| {
-                let d = weighted.try_normalize().unwrap_or(DVec3::Z);
-                (energy, d, field.at(d).0)
-            };
-            let before = [from, to_light].map(|l| (sums.energy[l], dirs[l], now.h[l].0));
-            let after = [after(sums.energy[from] - e, sums.weighted[from] - w), after(sums.energy[to_light] + e, sums.weighted[to_light] + w)];
-            let change = terms([from, to_light], after) - terms([from, to_light], before);
+            let light = |energy: f64, weighted: DVec3| (energy, weighted.try_normalize().unwrap_or(DVec3::Z));
+            let after = [light(sums.energy[from] - e, sums.weighted[from] - w), light(sums.energy[to_light] + e, sums.weighted[to_light] + w)];
+            let change = replaced(field, sums, &dirs, now, &[from, to_light], &after);
             (change < 0.0).then_some((p, to, -change))
         })
         .collect();
@@ -383,35 +562,34 @@ fn screened(field: zonal::Through, points: &Points, sums: &Sums, now: &Objective
     kept
 }
 
-/// Every boundary point's best move, one direction per pair of cells, largest gain first.
-fn proposals(points: &Points, label: &[u32], sums: &Sums, now: &Objective) -> Vec<Move> {
+/// The best move of every point on the `boundary` of its cell (of the `active` lights' points
+/// only, when given), one direction per pair of cells, largest gain first.
+fn proposals(points: &Points, label: &[u32], sums: &Sums, now: &Objective, boundary: &[u32], active: Option<&[bool]>) -> Vec<Move> {
     let cost = |l: usize, p: usize| now.by_energy[l] + now.by_point[l].dot(points.dir[p].as_dvec3());
-    let mut moves: Vec<Move> = (0..label.len())
-        .into_par_iter()
-        .filter_map(|p| {
-            let e = points.energy[p];
-            if e <= 0.0 || label[p] == NONE {
-                return None;
+    let best_move = |p: usize| -> Option<Move> {
+        let e = points.energy[p];
+        if e <= 0.0 || label[p] == NONE || active.is_some_and(|active| !active[label[p] as usize]) {
+            return None;
+        }
+        let own = label[p] as usize;
+        let here = cost(own, p);
+        let mut best: Option<Move> = None;
+        for &q in &points.neighbours[p] {
+            if q == u32::MAX {
+                continue;
             }
-            let own = label[p] as usize;
-            let here = cost(own, p);
-            let mut best: Option<Move> = None;
-            for &q in &points.neighbours[p] {
-                if q == u32::MAX {
-                    continue;
-                }
-                let to = label[q as usize] as usize;
-                if to == own || e > SMALL_MOVE * sums.energy[own].min(sums.energy[to]) {
-                    continue;
-                }
-                let gain = e * (here - cost(to, p));
-                if gain > 0.0 && best.is_none_or(|b| gain > b.2) {
-                    best = Some((p as u32, to as u32, gain));
-                }
+            let to = label[q as usize] as usize;
+            if to == own || e > SMALL_MOVE * sums.energy[own].min(sums.energy[to]) {
+                continue;
             }
-            best
-        })
-        .collect();
+            let gain = e * (here - cost(to, p));
+            if gain > 0.0 && best.is_none_or(|b| gain > b.2) {
+                best = Some((p as u32, to as u32, gain));
+            }
+        }
+        best
+    };
+    let mut moves: Vec<Move> = boundary.par_iter().filter_map(|&p| best_move(p as usize)).collect();
     // The gain proposed from each cell to each neighbouring cell: a cell has few neighbours, so
     // a short list per cell.
     let mut by_pair: Vec<Vec<(u32, f64)>> = vec![Vec::new(); sums.energy.len()];
@@ -514,6 +692,53 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn split_and_merge_moves_lights_the_descent_cannot_and_keeps_a_partition() {
+        let map = map();
+        let grid = map.grid;
+        let points = texel_points(&map);
+        // A start that gives the sun and the window no more lights than the dim ground: 24
+        // strips of longitude, which the descent only reshapes.
+        let strips = 24;
+        let cells: Vec<Cell> = (0..strips)
+            .map(|i| {
+                let members: Vec<u32> = (0..grid.len() as u32).filter(|&t| (t as usize % grid.width) * strips / grid.width == i).collect();
+                Cell { centre: members[0], members }
+            })
+            .collect();
+        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
+        let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
+        let flat = Points::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), &[0, points.len()]);
+        let mut label = vec![NONE; points.len()];
+        for (i, cell) in cells.iter().enumerate() {
+            for &p in &cell.members {
+                label[p as usize] = i as u32;
+            }
+        }
+        let mut sums = Sums::of(&flat, &label, cells.len());
+        let fields = Fields { rounded: side.field.through(side.field.kernel()), kept: side.field.through(&side.kept) };
+        fields.descend(&flat, &mut label, &mut sums);
+        let descended = label.clone();
+        let j = objective(fields.kept, &sums, None).value;
+
+        assert!(split_and_merge(fields, &flat, &[0, cells.len()], &mut label, &mut sums), "no exchange kept");
+        assert!(objective(fields.kept, &sums, None).value < j);
+        // Still a labelling of every point into as many non-empty cells, with its sums.
+        assert!(label.iter().all(|&l| (l as usize) < cells.len()));
+        let fresh = Sums::of(&flat, &label, cells.len());
+        assert!((0..cells.len()).all(|l| fresh.count[l] == sums.count[l] && sums.count[l] > 0));
+        assert!((0..cells.len()).all(|l| (fresh.energy[l] - sums.energy[l]).abs() <= 1e-9 * sums.energy[l]));
+
+        // Lower on the metric's cases it never saw, too (6.83% → 6.01%).
+        let lights = |label: &[u32]| -> Vec<(DVec3, f64)> {
+            let sums = Sums::of(&flat, label, cells.len());
+            (0..cells.len()).map(|l| (sums.dir(l), sums.energy[l])).collect()
+        };
+        let cases = metrics::Cases { seed: 0x5eed, count: 20000 }.draw();
+        let (before, after) = (occlusion_error(&map, &lights(&descended), &cases), occlusion_error(&map, &lights(&label), &cases));
+        assert!(after < 0.95 * before, "occlusion error {before} after the descent, {after} after split and merge");
     }
 
     #[test]
