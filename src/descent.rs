@@ -372,16 +372,18 @@ impl Fields<'_> {
 /// points of the `active` lights move (all when None), and with `screen` each round takes only
 /// the moves that lower J by their exact change.
 fn settle(field: zonal::Through, screen: bool, points: &Points, label: &mut [u32], sums: &mut Sums, active: Option<&[bool]>) {
-    // Only points with a neighbour in another cell can move; a round changes that only for the
-    // points it moves and their neighbours.
+    // Only points of active lights with a neighbour in another cell can move; a round changes
+    // that only for the points it moves and their neighbours.
     let on_boundary = |label: &[u32], p: u32| {
         let own = label[p as usize];
-        own != NONE && points.neighbours[p as usize].iter().any(|&q| q != u32::MAX && label[q as usize] != own)
+        own != NONE
+            && active.is_none_or(|active| active[own as usize])
+            && points.neighbours[p as usize].iter().any(|&q| q != u32::MAX && label[q as usize] != own)
     };
     let mut boundary: Vec<u32> = (0..label.len() as u32).into_par_iter().filter(|&p| on_boundary(label, p)).collect();
     let mut now = objective(field, sums, None);
     for _ in 0..ROUNDS {
-        let moves = proposals(points, label, sums, &now, &boundary, active);
+        let moves = proposals(points, label, sums, &now, &boundary);
         let moves = if screen { screened(field, points, sums, &now, label, &moves[..moves.len().min(SCREENED)]) } else { moves };
         let Some((next, after, moves)) = take_moves(field, points, sums, &now, label, moves) else { break };
         for &(p, to, _) in &moves {
@@ -421,7 +423,7 @@ fn split_and_merge(fields: Fields, points: &Points, light_offsets: &[usize], lab
                 }
             }
             settle(fields.rounded, false, points, &mut next, &mut next_sums, Some(&active));
-            (objective(fields.kept, &next_sums, None).value < now.value).then_some((next, next_sums))
+            (objective(fields.kept, &next_sums, Some((sums, &now))).value < now.value).then_some((next, next_sums))
         });
         let Some((next, next_sums)) = settled else { break };
         label.copy_from_slice(&next);
@@ -431,8 +433,9 @@ fn split_and_merge(fields: Fields, points: &Points, light_offsets: &[usize], lab
     exchanged
 }
 
-/// The split-and-merge exchanges worth a trial, best first by their exact J: each as the moves
-/// that merge one cell into its neighbour and give the freed light one side of a cut cell.
+/// The split-and-merge exchanges worth a trial, best first by their exact change of J: each as
+/// the moves that merge one cell into its neighbour and give the freed light one side of a cut
+/// cell.
 fn exchanges(field: zonal::Through, points: &Points, light_offsets: &[usize], label: &[u32], sums: &Sums, now: &Objective) -> Vec<Vec<Move>> {
     let lights = sums.energy.len();
     let dirs = sums.dirs();
@@ -500,9 +503,12 @@ fn exchanges(field: zonal::Through, points: &Points, light_offsets: &[usize], la
         .filter(|&(c, _, a, b)| c != a && c != b && component(c) == component(a))
         .collect::<Vec<_>>()
         .into_par_iter()
-        .map(|(_, side, a, b)| {
+        .filter_map(|(c, side, a, b)| {
             let moves: Vec<Move> = members[b].iter().map(|&p| (p, a as u32, 0.0)).chain(side.iter().map(|&p| (p, b as u32, 0.0))).collect();
-            (objective(field, &sums.moved(points, label, &moves), Some((sums, now))).value, moves)
+            let next = sums.moved(points, label, &moves);
+            let after = [a, b, c].map(|l| Some((next.energy[l], next.weighted[l].try_normalize()?)));
+            let after = [after[0]?, after[1]?, after[2]?];
+            Some((replaced(field, sums, &dirs, now, &[a, b, c], &after), moves))
         })
         .collect();
     ranked.sort_by(|x, y| x.0.total_cmp(&y.0).then_with(|| x.1[0].0.cmp(&y.1[0].0)));
@@ -562,13 +568,13 @@ fn screened(field: zonal::Through, points: &Points, sums: &Sums, now: &Objective
     kept
 }
 
-/// The best move of every point on the `boundary` of its cell (of the `active` lights' points
-/// only, when given), one direction per pair of cells, largest gain first.
-fn proposals(points: &Points, label: &[u32], sums: &Sums, now: &Objective, boundary: &[u32], active: Option<&[bool]>) -> Vec<Move> {
+/// The best move of every point of `boundary` (points with a neighbour in another cell), one
+/// direction per pair of cells, largest gain first.
+fn proposals(points: &Points, label: &[u32], sums: &Sums, now: &Objective, boundary: &[u32]) -> Vec<Move> {
     let cost = |l: usize, p: usize| now.by_energy[l] + now.by_point[l].dot(points.dir[p].as_dvec3());
     let best_move = |p: usize| -> Option<Move> {
         let e = points.energy[p];
-        if e <= 0.0 || label[p] == NONE || active.is_some_and(|active| !active[label[p] as usize]) {
+        if e <= 0.0 {
             return None;
         }
         let own = label[p] as usize;
