@@ -1,5 +1,5 @@
 //! Stage 4c, descent: moves points across cell boundaries while the error the metrics expect
-//! falls.
+//! falls, then whole lights, by split and merge.
 //!
 //! Lloyd refinement (crate::refine) minimises a distortion, which is not what the fidelity
 //! metrics measure. Both metrics' expectations are maximum mean discrepancies between the
@@ -63,8 +63,8 @@ pub const SMALL_MOVE: f64 = 0.01;
 /// How many of a round's largest first-order moves the descent on the kept cusp tries by their
 /// exact change of J.
 pub const SCREENED: usize = 64;
-/// At most this many split-and-merge exchanges (16 lights take 0–4 on the shared maps, 256
-/// take up to 20 on the studio map).
+/// At most this many split-and-merge exchanges. The shared maps take 0–4 at 16 lights, 0–10 at
+/// 64 and 0–32 at 256 (pmndrs-assets_esplanade, which finds none more with a cap of 64).
 pub const SPLIT_MERGES: usize = 32;
 /// How many of the best cuts, and of the best merges, split and merge pairs up.
 pub const SPLIT_MERGE_PAIRS: usize = 6;
