@@ -6,8 +6,9 @@
 //! ambient for a rig's SH residual). No sampling, so differences are the rig's error, not noise.
 //!
 //! The reference lights the scene from every texel of the map, area-downsampled to at most
-//! 256×128 with its energy conserved exactly. A rig's lights are points, or, soft, each spread
-//! over its own texels the same way.
+//! 256×128 with its energy conserved exactly, each pooled texel at its texels' energy-weighted
+//! mean direction. A rig's lights are points, or, soft, each spread over its own texels the same
+//! way.
 
 use crate::input::EnvMap;
 use crate::rig::Rig;
@@ -112,7 +113,7 @@ fn render(width: usize, height: usize, lights: &Lights, ambient: &(dyn Fn(DVec3)
 
 /// The scene lit by every texel of `map`, downsampled to at most 256×128 with energy conserved.
 pub fn render_reference(map: &EnvMap, width: usize, height: usize) -> Image {
-    render(width, height, &downsampled(map, 0..map.grid.len(), 1.0), &|_| 0.0)
+    render(width, height, &Pooling::of(map).sources(map, 0..map.grid.len(), 1.0), &|_| 0.0)
 }
 
 /// The scene lit by `rig`: its lights with shadows, its SH residual as unshadowed ambient.
@@ -130,6 +131,7 @@ pub fn render_rig(rig: &Rig, width: usize, height: usize) -> Image {
 /// their energy and downsampled as the reference is, so that what is left against the reference
 /// is the residual's missing shadows and, for importance samples, their weights.
 pub fn render_rig_soft(rig: &Rig, map: &EnvMap, texels: &[Vec<u32>], width: usize, height: usize) -> Image {
+    let pooling = Pooling::of(map);
     let lights: Lights = rig
         .lights
         .par_iter()
@@ -137,27 +139,55 @@ pub fn render_rig_soft(rig: &Rig, map: &EnvMap, texels: &[Vec<u32>], width: usiz
         .flat_map_iter(|(light, texels)| {
             let own: f64 = texels.iter().map(|&t| map.texel_energy(t as usize)).sum();
             let scale = if own > 0.0 { luminance(light.irradiance) / own } else { 0.0 };
-            downsampled(map, texels.iter().map(|&t| t as usize), scale)
+            pooling.sources(map, texels.iter().map(|&t| t as usize), scale)
         })
         .collect();
     render(width, height, &lights, &residual_ambient(rig))
 }
 
-/// Sources of the `texels` of `map` (Y·Ω each, times `scale`), pooled into the texels of the
-/// map downsampled to at most 256 wide: one source per pooled texel, at its centre.
-fn downsampled(map: &EnvMap, texels: impl Iterator<Item = usize>, scale: f64) -> Lights {
-    let grid = map.grid;
-    let factor = (grid.width / 256).max(1);
-    let small = LatLong::new(grid.width / factor, (grid.height / factor).max(1));
-    let mut energy = vec![0.0f64; small.len()];
-    for i in texels {
-        let (x, y) = (i % grid.width, i / grid.width);
-        energy[(y / factor).min(small.height - 1) * small.width + (x / factor).min(small.width - 1)] += map.texel_energy(i);
+/// The map downsampled to at most 256 wide, and each pooled texel's direction: the
+/// energy-weighted mean of its texels', as a light's is. (At the pooled texel's centre a lamp 5°
+/// above the horizon moved by up to half a pooled texel, and the plane's irradiance from it by
+/// 14%: on blender-data_studio and blender-data_sunrise the reference came out 1% darker than
+/// Cycles' render of the map, and the point-light previews' render error at 256 lights on the
+/// sunrise 1.25% instead of 0.35%.)
+struct Pooling {
+    factor: usize,
+    small: LatLong,
+    dirs: Vec<Vec3>,
+}
+
+impl Pooling {
+    fn of(map: &EnvMap) -> Self {
+        let grid = map.grid;
+        let factor = (grid.width / 256).max(1);
+        let small = LatLong::new(grid.width / factor, (grid.height / factor).max(1));
+        let mut weighted = vec![DVec3::ZERO; small.len()];
+        let mut pooling = Pooling { factor, small, dirs: Vec::new() };
+        for i in 0..grid.len() {
+            weighted[pooling.pooled(map, i)] += map.table().dir_of(i) * map.texel_energy(i).max(0.0);
+        }
+        pooling.dirs = (0..small.len())
+            .map(|t| crate::partition::direction_of(weighted[t], small.texel_dir(t % small.width, t / small.width)))
+            .collect();
+        pooling
     }
-    (0..small.len())
-        .filter(|&t| energy[t] > 0.0)
-        .map(|t| (small.texel_dir(t % small.width, t / small.width).as_vec3(), (energy[t] * scale) as f32))
-        .collect()
+
+    /// The pooled texel that holds texel `i` of `map`.
+    fn pooled(&self, map: &EnvMap, i: usize) -> usize {
+        let (x, y) = (i % map.grid.width, i / map.grid.width);
+        (y / self.factor).min(self.small.height - 1) * self.small.width + (x / self.factor).min(self.small.width - 1)
+    }
+
+    /// Sources of the `texels` of `map` (Y·Ω each, times `scale`): one per pooled texel, at its
+    /// direction, so that the sources of a partition of the map sum to the reference's.
+    fn sources(&self, map: &EnvMap, texels: impl Iterator<Item = usize>, scale: f64) -> Lights {
+        let mut energy = vec![0.0f64; self.small.len()];
+        for i in texels {
+            energy[self.pooled(map, i)] += map.texel_energy(i);
+        }
+        (0..self.small.len()).filter(|&t| energy[t] > 0.0).map(|t| (self.dirs[t], (energy[t] * scale) as f32)).collect()
+    }
 }
 
 /// The irradiance of `rig`'s SH residual, the ambient no shadow blocks.
@@ -222,6 +252,20 @@ mod tests {
         // side, light from +X leaves a shadow on the plane at −X.
         let image = render(64, 48, &vec![(Vec3::new(1.0, 0.0, 0.3).normalize(), 3.0)], &|_| 0.0);
         assert!(image.pixels.iter().filter(|&&v| v == 0.0).count() > 100, "a shadow and an unlit side");
+    }
+
+    #[test]
+    fn the_reference_puts_a_low_lamp_where_its_texels_are() {
+        // A 1024 × 512 map (pooled 4 × 4) dark but for a lamp of one texel 5.4° above the
+        // horizon, at a corner of its pooled texel: the reference is the lamp as a point light
+        // at its texel's direction. At the pooled texel's centre the lamp sat 0.5° lower.
+        let grid = LatLong::new(1024, 512);
+        let lamp = 240 * grid.width + 100;
+        let pixels = (0..grid.len()).map(|i| if i == lamp { [5000.0; 3] } else { [0.0; 3] }).collect();
+        let map = EnvMap::new(grid.width, grid.height, pixels);
+        let reference = render_reference(&map, 48, 48);
+        let point = render(48, 48, &vec![(map.table().dir_of(lamp).as_vec3(), map.texel_energy(lamp) as f32)], &|_| 0.0);
+        assert!(relative_error(&reference, &point) < 1e-4, "{}", relative_error(&reference, &point));
     }
 
     #[test]
