@@ -14,6 +14,12 @@ TARGET = (0.0, 0.0, 0.6)
 FOV_DEG = 40.0  # horizontal = vertical: square images
 SIZE = 96
 BLOCK = 8
+# Half the side of the ground plane in the renderers that cannot make it infinite (Cycles,
+# Mitsuba). POV-Ray's plane and lightrig's preview are infinite; at 100, light from up to 1.15°
+# below the horizon passed under the edge to the sphere, and on blender-data_studio (lamps just
+# above the horizon, a bright floor below it) the Cycles reference was 0.96% brighter than an
+# infinite plane's, which the POV-Ray round trip compares with. At 10^4 the gap is 0.01°.
+GROUND_HALF_SIZE = 1.0e4
 
 
 def pov_from_rig(v):

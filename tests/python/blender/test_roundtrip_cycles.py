@@ -43,7 +43,7 @@ def build_scene():
     bpy.ops.mesh.primitive_uv_sphere_add(segments=96, ring_count=48, radius=canon.SPHERE_RADIUS, location=canon.SPHERE_CENTRE)
     bpy.ops.object.shade_smooth()
     bpy.context.object.data.materials.append(material)
-    bpy.ops.mesh.primitive_plane_add(size=200.0)
+    bpy.ops.mesh.primitive_plane_add(size=2.0 * canon.GROUND_HALF_SIZE)
     bpy.context.object.data.materials.append(material)
     camera = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
     camera.data.sensor_fit = "HORIZONTAL"

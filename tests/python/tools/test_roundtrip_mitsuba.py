@@ -41,7 +41,7 @@ def scene_xml(emitters, samples, seed):
     <bsdf type="diffuse" id="white"><rgb name="reflectance" value="{canon.ALBEDO}"/></bsdf>
     <shape type="sphere"><point name="center" x="{centre[0]}" y="{centre[1]}" z="{centre[2]}"/>
         <float name="radius" value="{canon.SPHERE_RADIUS}"/><ref id="white"/></shape>
-    <shape type="rectangle"><transform name="to_world"><rotate x="1" angle="-90"/><scale value="100"/></transform>
+    <shape type="rectangle"><transform name="to_world"><rotate x="1" angle="-90"/><scale value="{canon.GROUND_HALF_SIZE}"/></transform>
         <ref id="white"/></shape>
     {emitters}
 </scene>"""
