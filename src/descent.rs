@@ -1,5 +1,5 @@
 //! Stage 4c, descent: moves points across cell boundaries while the error the metrics expect
-//! falls, then whole lights, by split and merge.
+//! falls.
 //!
 //! Lloyd refinement (crate::refine) minimises a distortion, which is not what the fidelity
 //! metrics measure. Both metrics' expectations are maximum mean discrepancies between the
@@ -33,17 +33,6 @@
 //! lower J by their exact change. (Screening the rounded descent's failed rounds too only adds
 //! rounds of little gain: blender-data_sunrise at 256 lights, 0.22 → 0.82 s, for nothing
 //! measurable.)
-//!
-//! Moving points cannot move a light: where two neighbouring lights share what one would do
-//! almost as well and a third stands for more than one should, the descent stays. So after it
-//! comes split and merge, as SMEM does for mixture models (Ueda, Nakano, Ghahramani and Hinton
-//! 2000): one cell is cut in two across its principal axis and two neighbouring cells are
-//! merged, the light count unchanged. Of the [`SPLIT_MERGE_PAIRS`] cuts that lower J most and
-//! as many merges that raise it least, the combinations are ranked by their exact J; the best
-//! [`SPLIT_MERGE_TRIALS`] are tried in turn, the cells they touch and their neighbours
-//! descending on the rounded kernel, and the first that ends with a lower J on the kept cusp is
-//! kept. Most such exchanges raise J before the descent settles them, so ranking alone would
-//! keep none. After the last, both descents run again over every cell.
 
 use crate::metrics;
 use crate::partition::{Cell, Point};
@@ -63,13 +52,6 @@ pub const SMALL_MOVE: f64 = 0.01;
 /// How many of a round's largest first-order moves the descent on the kept cusp tries by their
 /// exact change of J.
 pub const SCREENED: usize = 64;
-/// At most this many split-and-merge exchanges. The shared maps take 0–4 at 16 lights, 0–10 at
-/// 64 and 0–32 at 256 (pmndrs-assets_esplanade, which finds none more with a cap of 64).
-pub const SPLIT_MERGES: usize = 32;
-/// How many of the best cuts, and of the best merges, split and merge pairs up.
-pub const SPLIT_MERGE_PAIRS: usize = 6;
-/// How many of the exchanges ranked best are descended before split and merge stops.
-pub const SPLIT_MERGE_TRIALS: usize = 3;
 
 /// Whether the descent's kernel keeps the occlusion kernel's cusp at zero or rounds it off.
 #[derive(Clone, Copy)]
@@ -314,10 +296,9 @@ pub fn descend(
     }
 
     let mut sums = Sums::of(&flat, &label, lights);
-    let fields = Fields { rounded: map.field.through(map.field.kernel()), kept: map.field.through(&map.kept) };
-    fields.descend(&flat, &mut label, &mut sums);
-    if split_and_merge(fields, &flat, &light_offsets, &mut label, &mut sums) {
-        fields.descend(&flat, &mut label, &mut sums);
+    let (rounded, kept) = (map.field.through(map.field.kernel()), map.field.through(&map.kept));
+    for (field, screen) in [(rounded, false), (kept, true)] {
+        settle(field, screen, &flat, &mut label, &mut sums);
     }
 
     // Back to cells, members ascending; a centre that left its cell is replaced by the member
@@ -353,32 +334,14 @@ pub fn descend(
         .collect()
 }
 
-/// The map side through the kernel with its cusp rounded off and kept (module notes).
-#[derive(Clone, Copy)]
-struct Fields<'a> {
-    rounded: zonal::Through<'a>,
-    kept: zonal::Through<'a>,
-}
-
-impl Fields<'_> {
-    /// Both descents, every light's points free to move.
-    fn descend(self, points: &Points, label: &mut [u32], sums: &mut Sums) {
-        settle(self.rounded, false, points, label, sums, None);
-        settle(self.kept, true, points, label, sums, None);
-    }
-}
-
-/// Rounds of the descent on `field` until one fails to lower J or [`ROUNDS`] have run; only
-/// points of the `active` lights move (all when None), and with `screen` each round takes only
-/// the moves that lower J by their exact change.
-fn settle(field: zonal::Through, screen: bool, points: &Points, label: &mut [u32], sums: &mut Sums, active: Option<&[bool]>) {
-    // Only points of active lights with a neighbour in another cell can move; a round changes
-    // that only for the points it moves and their neighbours.
+/// Rounds of the descent on `field` until one fails to lower J or [`ROUNDS`] have run; with
+/// `screen` each round takes only the moves that lower J by their exact change.
+fn settle(field: zonal::Through, screen: bool, points: &Points, label: &mut [u32], sums: &mut Sums) {
+    // Only points with a neighbour in another cell can move; a round changes that only for the
+    // points it moves and their neighbours.
     let on_boundary = |label: &[u32], p: u32| {
         let own = label[p as usize];
-        own != NONE
-            && active.is_none_or(|active| active[own as usize])
-            && points.neighbours[p as usize].iter().any(|&q| q != u32::MAX && label[q as usize] != own)
+        own != NONE && points.neighbours[p as usize].iter().any(|&q| q != u32::MAX && label[q as usize] != own)
     };
     let mut boundary: Vec<u32> = (0..label.len() as u32).into_par_iter().filter(|&p| on_boundary(label, p)).collect();
     let mut now = objective(field, sums, None);
@@ -396,123 +359,6 @@ fn settle(field: zonal::Through, screen: bool, points: &Points, label: &mut [u32
         boundary.dedup();
         boundary.retain(|&p| on_boundary(label, p));
     }
-}
-
-/// Split-and-merge exchanges (module notes) while one lowers J on the kept cusp; whether any
-/// was kept.
-fn split_and_merge(fields: Fields, points: &Points, light_offsets: &[usize], label: &mut [u32], sums: &mut Sums) -> bool {
-    let mut exchanged = false;
-    for _ in 0..SPLIT_MERGES {
-        let now = objective(fields.kept, sums, None);
-        let settled = exchanges(fields.kept, points, light_offsets, label, sums, &now).into_iter().find_map(|moves| {
-            let mut next_sums = sums.moved(points, label, &moves);
-            let mut next = label.to_vec();
-            for &(p, to, _) in &moves {
-                next[p as usize] = to;
-            }
-            // The lights the exchange changed, and their neighbours.
-            let mut changed = vec![false; sums.energy.len()];
-            for &(p, to, _) in &moves {
-                changed[label[p as usize] as usize] = true;
-                changed[to as usize] = true;
-            }
-            let mut active = changed.clone();
-            for (p, &l) in next.iter().enumerate().filter(|&(_, &l)| l != NONE && changed[l as usize]) {
-                for &q in points.neighbours[p].iter().filter(|&&q| q != u32::MAX && next[q as usize] != NONE && next[q as usize] != l) {
-                    active[next[q as usize] as usize] = true;
-                }
-            }
-            settle(fields.rounded, false, points, &mut next, &mut next_sums, Some(&active));
-            (objective(fields.kept, &next_sums, Some((sums, &now))).value < now.value).then_some((next, next_sums))
-        });
-        let Some((next, next_sums)) = settled else { break };
-        label.copy_from_slice(&next);
-        *sums = next_sums;
-        exchanged = true;
-    }
-    exchanged
-}
-
-/// The split-and-merge exchanges worth a trial, best first by their exact change of J: each as
-/// the moves that merge one cell into its neighbour and give the freed light one side of a cut
-/// cell.
-fn exchanges(field: zonal::Through, points: &Points, light_offsets: &[usize], label: &[u32], sums: &Sums, now: &Objective) -> Vec<Vec<Move>> {
-    let lights = sums.energy.len();
-    let dirs = sums.dirs();
-    let mut members: Vec<Vec<u32>> = vec![Vec::new(); lights];
-    for (p, &l) in label.iter().enumerate().filter(|&(_, &l)| l != NONE) {
-        members[l as usize].push(p as u32);
-    }
-    let energy_and_sum = |of: &[u32]| {
-        of.iter().fold((0.0, DVec3::ZERO), |(e, w), &p| {
-            let (pe, pd) = (points.energy[p as usize], points.dir[p as usize].as_dvec3());
-            (e + pe, w + pd * pe.max(0.0))
-        })
-    };
-
-    // Each cell cut through its direction, across the principal axis of its points' energy
-    // about it in the tangent plane, by the change of J.
-    let mut cuts: Vec<(f64, usize, Vec<u32>)> = (0..lights)
-        .into_par_iter()
-        .filter_map(|c| {
-            let d = dirs[c];
-            let (t1, t2) = d.any_orthonormal_pair();
-            let (mut xx, mut xy, mut yy) = (0.0, 0.0, 0.0);
-            for &p in &members[c] {
-                let (q, e) = (points.dir[p as usize].as_dvec3() - d, points.energy[p as usize].max(0.0));
-                let (x, y) = (q.dot(t1), q.dot(t2));
-                (xx, xy, yy) = (xx + e * x * x, xy + e * x * y, yy + e * y * y);
-            }
-            let angle = 0.5 * (2.0 * xy).atan2(xx - yy);
-            let axis = t1 * angle.cos() + t2 * angle.sin();
-            let side: Vec<u32> = members[c].iter().copied().filter(|&p| (points.dir[p as usize].as_dvec3() - d).dot(axis) > 0.0).collect();
-            let (e2, w2) = energy_and_sum(&side);
-            let (e1, w1) = (sums.energy[c] - e2, sums.weighted[c] - w2);
-            if !(e1 > 0.0 && e2 > 0.0) {
-                return None;
-            }
-            let change = replaced(field, sums, &dirs, now, &[c], &[(e1, w1.try_normalize()?), (e2, w2.try_normalize()?)]);
-            Some((change, c, side))
-        })
-        .collect();
-    let mut pairs: Vec<(usize, usize)> = Vec::new();
-    for (p, &l) in label.iter().enumerate().filter(|&(_, &l)| l != NONE) {
-        for &q in points.neighbours[p].iter().filter(|&&q| q != u32::MAX && label[q as usize] != NONE && label[q as usize] > l) {
-            pairs.push((l as usize, label[q as usize] as usize));
-        }
-    }
-    pairs.sort_unstable();
-    pairs.dedup();
-    let mut merges: Vec<(f64, usize, usize)> = pairs
-        .into_par_iter()
-        .filter_map(|(a, b)| {
-            let merged = (sums.energy[a] + sums.energy[b], (sums.weighted[a] + sums.weighted[b]).try_normalize()?);
-            Some((replaced(field, sums, &dirs, now, &[a, b], &[merged]), a, b))
-        })
-        .collect();
-    cuts.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-    merges.sort_by(|x, y| x.0.total_cmp(&y.0).then((x.1, x.2).cmp(&(y.1, y.2))));
-
-    // A cut and a merge of cells in one component (its lights are its own), b merged into a
-    // and its light given the cut's side.
-    let component = |l: usize| light_offsets.partition_point(|&o| o <= l);
-    let mut ranked: Vec<(f64, Vec<Move>)> = cuts
-        .iter()
-        .take(SPLIT_MERGE_PAIRS)
-        .flat_map(|(_, c, side)| merges.iter().take(SPLIT_MERGE_PAIRS).map(move |&(_, a, b)| (*c, side, a, b)))
-        .filter(|&(c, _, a, b)| c != a && c != b && component(c) == component(a))
-        .collect::<Vec<_>>()
-        .into_par_iter()
-        .filter_map(|(c, side, a, b)| {
-            let moves: Vec<Move> = members[b].iter().map(|&p| (p, a as u32, 0.0)).chain(side.iter().map(|&p| (p, b as u32, 0.0))).collect();
-            let next = sums.moved(points, label, &moves);
-            let after = [a, b, c].map(|l| Some((next.energy[l], next.weighted[l].try_normalize()?)));
-            let after = [after[0]?, after[1]?, after[2]?];
-            Some((replaced(field, sums, &dirs, now, &[a, b, c], &after), moves))
-        })
-        .collect();
-    ranked.sort_by(|x, y| x.0.total_cmp(&y.0).then_with(|| x.1[0].0.cmp(&y.1[0].0)));
-    ranked.into_iter().take(SPLIT_MERGE_TRIALS).map(|(_, moves)| moves).collect()
 }
 
 /// The change of J when the lights `gone` give way to lights of the given energies and
@@ -698,53 +544,6 @@ mod tests {
                 }
             }
         }
-    }
-
-    #[test]
-    fn split_and_merge_moves_lights_the_descent_cannot_and_keeps_a_partition() {
-        let map = map();
-        let grid = map.grid;
-        let points = texel_points(&map);
-        // A start that gives the sun and the window no more lights than the dim ground: 24
-        // strips of longitude, which the descent only reshapes.
-        let strips = 24;
-        let cells: Vec<Cell> = (0..strips)
-            .map(|i| {
-                let members: Vec<u32> = (0..grid.len() as u32).filter(|&t| (t as usize % grid.width) * strips / grid.width == i).collect();
-                Cell { centre: members[0], members }
-            })
-            .collect();
-        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
-        let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
-        let flat = Points::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), &[0, points.len()]);
-        let mut label = vec![NONE; points.len()];
-        for (i, cell) in cells.iter().enumerate() {
-            for &p in &cell.members {
-                label[p as usize] = i as u32;
-            }
-        }
-        let mut sums = Sums::of(&flat, &label, cells.len());
-        let fields = Fields { rounded: side.field.through(side.field.kernel()), kept: side.field.through(&side.kept) };
-        fields.descend(&flat, &mut label, &mut sums);
-        let descended = label.clone();
-        let j = objective(fields.kept, &sums, None).value;
-
-        assert!(split_and_merge(fields, &flat, &[0, cells.len()], &mut label, &mut sums), "no exchange kept");
-        assert!(objective(fields.kept, &sums, None).value < j);
-        // Still a labelling of every point into as many non-empty cells, with its sums.
-        assert!(label.iter().all(|&l| (l as usize) < cells.len()));
-        let fresh = Sums::of(&flat, &label, cells.len());
-        assert!((0..cells.len()).all(|l| fresh.count[l] == sums.count[l] && sums.count[l] > 0));
-        assert!((0..cells.len()).all(|l| (fresh.energy[l] - sums.energy[l]).abs() <= 1e-9 * sums.energy[l]));
-
-        // Lower on the metric's cases it never saw, too (6.83% → 6.01%).
-        let lights = |label: &[u32]| -> Vec<(DVec3, f64)> {
-            let sums = Sums::of(&flat, label, cells.len());
-            (0..cells.len()).map(|l| (sums.dir(l), sums.energy[l])).collect()
-        };
-        let cases = metrics::Cases { seed: 0x5eed, count: 20000 }.draw();
-        let (before, after) = (occlusion_error(&map, &lights(&descended), &cases), occlusion_error(&map, &lights(&label), &cases));
-        assert!(after < 0.95 * before, "occlusion error {before} after the descent, {after} after split and merge");
     }
 
     #[test]
