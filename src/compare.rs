@@ -77,7 +77,8 @@ pub fn compare(
     stage("measuring the map");
     let start = Instant::now();
     let reference = Reference::with_cases(&loaded.map, cases);
-    let reference_image = preview::render_reference(&loaded.map, PREVIEW.0, PREVIEW.1);
+    let pooled = preview::PooledMap::new(&loaded.map);
+    let reference_image = preview::render_reference(&pooled, PREVIEW.0, PREVIEW.1);
     let reference_seconds = start.elapsed().as_secs_f64();
     let mut rows = Vec::new();
     let mut renders = vec![reference_image.clone()];
@@ -91,7 +92,7 @@ pub fn compare(
             let seconds = start.elapsed().as_secs_f64();
             let (w, h) = PREVIEW;
             let image = if soft {
-                preview::render_rig_soft(&rig, &loaded.map, &texels, w, h)
+                preview::render_rig_soft(&rig, &pooled, &texels, w, h)
             } else {
                 preview::render_rig(&rig, w, h)
             };

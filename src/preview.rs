@@ -111,9 +111,9 @@ fn render(width: usize, height: usize, lights: &Lights, ambient: &(dyn Fn(DVec3)
     Image { width, height, pixels }
 }
 
-/// The scene lit by every texel of `map`, downsampled to at most 256×128 with energy conserved.
-pub fn render_reference(map: &EnvMap, width: usize, height: usize) -> Image {
-    render(width, height, &Pooling::of(map).sources(map, 0..map.grid.len(), 1.0), &|_| 0.0)
+/// The scene lit by every texel of the map, downsampled to at most 256×128 with energy conserved.
+pub fn render_reference(map: &PooledMap, width: usize, height: usize) -> Image {
+    render(width, height, &map.sources(0..map.map.grid.len(), 1.0), &|_| 0.0)
 }
 
 /// The scene lit by `rig`: its lights with shadows, its SH residual as unshadowed ambient.
@@ -126,12 +126,12 @@ pub fn render_rig(rig: &Rig, width: usize, height: usize) -> Image {
     render(width, height, &lights, &residual_ambient(rig))
 }
 
-/// The scene lit by `rig` with soft lights: each light's E spread over its own texels of `map`
+/// The scene lit by `rig` with soft lights: each light's E spread over its own texels of the map
 /// (`texels`, in the rig's order, from crate::pipeline::extract_with_texels) in proportion to
 /// their energy and downsampled as the reference is, so that what is left against the reference
 /// is the residual's missing shadows and, for importance samples, their weights.
-pub fn render_rig_soft(rig: &Rig, map: &EnvMap, texels: &[Vec<u32>], width: usize, height: usize) -> Image {
-    let pooling = Pooling::of(map);
+pub fn render_rig_soft(rig: &Rig, pooled: &PooledMap, texels: &[Vec<u32>], width: usize, height: usize) -> Image {
+    let map = pooled.map;
     let lights: Lights = rig
         .lights
         .par_iter()
@@ -139,52 +139,55 @@ pub fn render_rig_soft(rig: &Rig, map: &EnvMap, texels: &[Vec<u32>], width: usiz
         .flat_map_iter(|(light, texels)| {
             let own: f64 = texels.iter().map(|&t| map.texel_energy(t as usize)).sum();
             let scale = if own > 0.0 { luminance(light.irradiance) / own } else { 0.0 };
-            pooling.sources(map, texels.iter().map(|&t| t as usize), scale)
+            pooled.sources(texels.iter().map(|&t| t as usize), scale)
         })
         .collect();
     render(width, height, &lights, &residual_ambient(rig))
 }
 
-/// The map downsampled to at most 256 wide, and each pooled texel's direction: the
-/// energy-weighted mean of its texels', as a light's is. (At the pooled texel's centre a lamp 5°
+/// A map as the previews light with it: downsampled to at most 256 wide, each pooled texel at
+/// the energy-weighted mean of its texels' directions, as a light is. Made once per map: the
+/// reference and every soft preview share it. (At the pooled texel's centre a lamp 5°
 /// above the horizon moved by up to half a pooled texel, and the plane's irradiance from it by
 /// 14%: on blender-data_studio and blender-data_sunrise the reference came out 1% darker than
 /// Cycles' render of the map, and the point-light previews' render error at 256 lights on the
 /// sunrise 1.25% instead of 0.35%.)
-struct Pooling {
+pub struct PooledMap<'a> {
+    map: &'a EnvMap,
     factor: usize,
     small: LatLong,
     dirs: Vec<Vec3>,
 }
 
-impl Pooling {
-    fn of(map: &EnvMap) -> Self {
+impl<'a> PooledMap<'a> {
+    /// Pools `map`.
+    pub fn new(map: &'a EnvMap) -> Self {
         let grid = map.grid;
         let factor = (grid.width / 256).max(1);
         let small = LatLong::new(grid.width / factor, (grid.height / factor).max(1));
+        let mut pooled = PooledMap { map, factor, small, dirs: Vec::new() };
         let mut weighted = vec![DVec3::ZERO; small.len()];
-        let mut pooling = Pooling { factor, small, dirs: Vec::new() };
         for i in 0..grid.len() {
-            weighted[pooling.pooled(map, i)] += map.table().dir_of(i) * map.texel_energy(i).max(0.0);
+            weighted[pooled.pooled(i)] += map.table().dir_of(i) * map.texel_energy(i).max(0.0);
         }
-        pooling.dirs = (0..small.len())
+        pooled.dirs = (0..small.len())
             .map(|t| crate::partition::direction_of(weighted[t], small.texel_dir(t % small.width, t / small.width)))
             .collect();
-        pooling
+        pooled
     }
 
-    /// The pooled texel that holds texel `i` of `map`.
-    fn pooled(&self, map: &EnvMap, i: usize) -> usize {
-        let (x, y) = (i % map.grid.width, i / map.grid.width);
+    /// The pooled texel that holds texel `i` of the map.
+    fn pooled(&self, i: usize) -> usize {
+        let (x, y) = (i % self.map.grid.width, i / self.map.grid.width);
         (y / self.factor).min(self.small.height - 1) * self.small.width + (x / self.factor).min(self.small.width - 1)
     }
 
-    /// Sources of the `texels` of `map` (Y·Ω each, times `scale`): one per pooled texel, at its
+    /// Sources of the map's `texels` (Y·Ω each, times `scale`): one per pooled texel, at its
     /// direction, so that the sources of a partition of the map sum to the reference's.
-    fn sources(&self, map: &EnvMap, texels: impl Iterator<Item = usize>, scale: f64) -> Lights {
+    fn sources(&self, texels: impl Iterator<Item = usize>, scale: f64) -> Lights {
         let mut energy = vec![0.0f64; self.small.len()];
         for i in texels {
-            energy[self.pooled(map, i)] += map.texel_energy(i);
+            energy[self.pooled(i)] += self.map.texel_energy(i);
         }
         (0..self.small.len()).filter(|&t| energy[t] > 0.0).map(|t| (self.dirs[t], (energy[t] * scale) as f32)).collect()
     }
@@ -263,7 +266,7 @@ mod tests {
         let lamp = 240 * grid.width + 100;
         let pixels = (0..grid.len()).map(|i| if i == lamp { [5000.0; 3] } else { [0.0; 3] }).collect();
         let map = EnvMap::new(grid.width, grid.height, pixels);
-        let reference = render_reference(&map, 48, 48);
+        let reference = render_reference(&PooledMap::new(&map), 48, 48);
         let point = render(48, 48, &vec![(map.table().dir_of(lamp).as_vec3(), map.texel_energy(lamp) as f32)], &|_| 0.0);
         assert!(relative_error(&reference, &point) < 1e-4, "{}", relative_error(&reference, &point));
     }

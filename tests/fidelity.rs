@@ -148,13 +148,14 @@ fn soft_previews_leave_only_what_no_partition_can_shadow() {
     // is the reference (the sky map is 512 wide, so the pooling into 256 is exercised), however
     // the texels are shared out; what is left is the residual's missing shadows.
     use lightrig::pipeline::extract_with_texels;
-    use lightrig::preview::{relative_error, render_reference, render_rig, render_rig_soft};
+    use lightrig::preview::{relative_error, render_reference, render_rig, render_rig_soft, PooledMap};
     let loaded = sky();
     let (w, h) = lightrig::compare::PREVIEW;
-    let reference = render_reference(&loaded.map, w, h);
+    let pooled = PooledMap::new(&loaded.map);
+    let reference = render_reference(&pooled, w, h);
     let soft = |params: Params| {
         let (rig, texels) = extract_with_texels(&loaded, &params, &|_| {}).unwrap();
-        (render_rig_soft(&rig, &loaded.map, &texels, w, h), render_rig(&rig, w, h))
+        (render_rig_soft(&rig, &pooled, &texels, w, h), render_rig(&rig, w, h))
     };
     let (soft_16, point_16) = soft(Params { budget: Budget::Lights(16), ..Params::default() });
     assert!(relative_error(&soft_16, &reference) < 1e-4, "{}", relative_error(&soft_16, &reference));
@@ -243,7 +244,7 @@ fn target_error_finds_the_smallest_light_count() {
 #[test]
 fn the_preview_of_a_lights_only_rig_approaches_the_reference() {
     let loaded = sky();
-    let reference = lightrig::preview::render_reference(&loaded.map, 48, 36);
+    let reference = lightrig::preview::render_reference(&lightrig::preview::PooledMap::new(&loaded.map), 48, 36);
     let error = |n| {
         let rig = extract(&loaded, &Params { method: Method::Kmeans, budget: Budget::Lights(n), ..Params::default() }, &|_| {}).unwrap();
         lightrig::preview::relative_error(&lightrig::preview::render_rig(&rig, 48, 36), &reference)
