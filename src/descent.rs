@@ -1,5 +1,5 @@
 //! Stage 4c, descent: moves points across cell boundaries while the error the metrics expect
-//! falls.
+//! falls, then whole lights, by split and merge.
 //!
 //! Lloyd refinement (crate::refine) minimises a distortion, which is not what the fidelity
 //! metrics measure. Both metrics' expectations are maximum mean discrepancies between the
@@ -22,6 +22,16 @@
 //! crate::zonal makes h once per map instead, by spherical harmonics far from d and exactly
 //! near it, so that a round costs a few hundred kernel lookups per light.
 //!
+//! J also has a ground term, which the metrics do not: a rig lights scenes that stand on a
+//! floor, and a floor blocks every direction below the horizon, so a light across it must not
+//! carry energy from one side to the other. The term is [`GROUND_WEIGHT`] × the unshadowed
+//! metric's expectation with the lower hemisphere blocked: K gains the unshadowed kernel
+//! between two directions both above the horizon, and h the field of the map's points above
+//! it through that kernel (a second, low-degree transform: the kernel's harmonics fall as
+//! l⁻⁵). Without it split and merge (below) put 76.5% of blender-data_studio's energy above
+//! the horizon at 64 lights, where the map has 78.8%, and Mitsuba's round trip on it went 1.1%
+//! dark.
+//!
 //! The descent runs twice, first with the kernel's cusp at zero rounded off within one table step
 //! (0.45°), then with the cusp kept. Rounded, J is wrong where it matters: on blender-data_interior
 //! at 64 lights the descent ended at a J 6% below the squared error measured over 2^18 cases, with
@@ -33,6 +43,17 @@
 //! lower J by their exact change. (Screening the rounded descent's failed rounds too only adds
 //! rounds of little gain: blender-data_sunrise at 256 lights, 0.22 → 0.82 s, for nothing
 //! measurable.)
+//!
+//! Moving points cannot move a light: where two neighbouring lights share what one would do
+//! almost as well and a third stands for more than one should, the descent stays. So after it
+//! comes split and merge, as SMEM does for mixture models (Ueda, Nakano, Ghahramani and Hinton
+//! 2000): one cell is cut in two across its principal axis and two neighbouring cells are
+//! merged, the light count unchanged. Of the [`SPLIT_MERGE_PAIRS`] cuts that lower J most and
+//! as many merges that raise it least, the combinations are ranked by their exact J; the best
+//! [`SPLIT_MERGE_TRIALS`] are tried in turn, the cells they touch and their neighbours
+//! descending on the rounded kernel, and the first that ends with a lower J on the kept cusp is
+//! kept. Most such exchanges raise J before the descent settles them, so ranking alone would
+//! keep none. After the last, both descents run again over every cell.
 
 use crate::metrics;
 use crate::partition::{Cell, Point};
@@ -52,6 +73,21 @@ pub const SMALL_MOVE: f64 = 0.01;
 /// How many of a round's largest first-order moves the descent on the kept cusp tries by their
 /// exact change of J.
 pub const SCREENED: usize = 64;
+/// Weight of the ground's term beside the occlusion one. The least of those tried (0.03, 0.1,
+/// 0.25, 1) that keeps the horizon on the test map at 16 lights and up; on
+/// blender-data_interior at 16 lights 0.1, 0.25 and 1 end at 4.74, 4.83 and 4.96% occlusion
+/// error over 2^18 unpublished cases (4.72% without the term), on pmndrs-assets_sky 4.35, 5.00%
+/// for 0.1 and 0.25.
+pub const GROUND_WEIGHT: f64 = 0.1;
+/// The degree of the ground's field: the unshadowed kernel's harmonics fall as l⁻⁵.
+const GROUND_DEGREE: usize = 32;
+/// At most this many split-and-merge exchanges. The shared maps take 0–4 at 16 lights, 0–10 at
+/// 64 and 0–32 at 256 (pmndrs-assets_esplanade, which finds none more with a cap of 64).
+pub const SPLIT_MERGES: usize = 32;
+/// How many of the best cuts, and of the best merges, split and merge pairs up.
+pub const SPLIT_MERGE_PAIRS: usize = 6;
+/// How many of the exchanges ranked best are descended before split and merge stops.
+pub const SPLIT_MERGE_TRIALS: usize = 3;
 
 /// Whether the descent's kernel keeps the occlusion kernel's cusp at zero or rounds it off.
 #[derive(Clone, Copy)]
@@ -97,6 +133,8 @@ fn unshadowed_kernel(angle: f64) -> f64 {
 pub struct MapSide {
     field: zonal::Field,
     kept: zonal::Kernel,
+    ground: zonal::Field,
+    ground_weight: f64,
 }
 
 impl MapSide {
@@ -112,7 +150,7 @@ impl MapSide {
                 weighted[b as usize] += point.dir.as_dvec3() * e;
             }
         }
-        let dir = weighted
+        let dir: Vec<DVec3> = weighted
             .iter()
             .enumerate()
             .map(|(b, w)| {
@@ -123,10 +161,59 @@ impl MapSide {
             .collect();
         let rounded = zonal::Kernel::of(|a| kernel(a, Cusp::Rounded), blocks_high);
         let kept = rounded.with_near(|a| kernel(a, Cusp::Kept));
+        let above: Vec<f64> = energy.iter().zip(&dir).map(|(&e, d)| if above_ground(*d) { e } else { 0.0 }).collect();
+        let ground = zonal::Field::new(above, dir.clone(), blocks_wide, blocks_high, zonal::Kernel::of(unshadowed_kernel, GROUND_DEGREE));
         let field = zonal::Field::new(energy, dir, blocks_wide, blocks_high, rounded);
         // The two differ within one table step of zero.
         debug_assert!(2.0 / (metrics::occlusion_kernel_table().len() - 1) as f64 <= field.near_angle());
-        MapSide { field, kept }
+        MapSide { field, kept, ground, ground_weight: GROUND_WEIGHT }
+    }
+
+    /// The map side through the kernel with its cusp rounded off or kept, with the ground's term.
+    fn through(&self, cusp: Cusp) -> Through<'_> {
+        let kernel = match cusp {
+            Cusp::Rounded => self.field.kernel(),
+            Cusp::Kept => &self.kept,
+        };
+        Through { map: self.field.through(kernel), ground: &self.ground, ground_weight: self.ground_weight }
+    }
+}
+
+/// Whether the ground plane leaves direction `d` in view (the rig frame is +Z up).
+fn above_ground(d: DVec3) -> bool {
+    d.z > 0.0
+}
+
+/// J's kernel and h (module notes): the metrics' kernel through the map's field, plus
+/// [`GROUND_WEIGHT`] × the unshadowed kernel between directions both above the ground, with the
+/// field of the map above it.
+#[derive(Clone, Copy)]
+struct Through<'a> {
+    map: zonal::Through<'a>,
+    ground: &'a zonal::Field,
+    ground_weight: f64,
+}
+
+impl Through<'_> {
+    /// h and its gradient (in the tangent plane) at unit direction `d`.
+    fn at(&self, d: DVec3) -> (f64, DVec3) {
+        let (h, grad) = self.map.at(d);
+        if !above_ground(d) {
+            return (h, grad);
+        }
+        let (g, grad_g) = self.ground.at(d);
+        (h + self.ground_weight * g, grad + grad_g * self.ground_weight)
+    }
+
+    /// K between unit directions `a` and `b`, and its slope in the chord |a − b|.
+    fn kernel(&self, a: DVec3, b: DVec3) -> (f64, f64) {
+        let chord = (a - b).length();
+        let (k, slope) = self.map.kernel().at(chord);
+        if !(above_ground(a) && above_ground(b)) {
+            return (k, slope);
+        }
+        let (g, g_slope) = self.ground.kernel().at(chord);
+        (k + self.ground_weight * g, slope + self.ground_weight * g_slope)
     }
 }
 
@@ -187,7 +274,7 @@ struct Objective {
 
 /// J and its derivatives; h is taken from `before` for every light whose sums are the same
 /// there (a trial moves points of a few cells only).
-fn objective(field: zonal::Through, sums: &Sums, before: Option<(&Sums, &Objective)>) -> Objective {
+fn objective(field: Through, sums: &Sums, before: Option<(&Sums, &Objective)>) -> Objective {
     let lights = sums.energy.len();
     let dirs = sums.dirs();
     let terms: Vec<(f64, f64, DVec3, (f64, DVec3))> = (0..lights)
@@ -201,7 +288,7 @@ fn objective(field: zonal::Through, sums: &Sums, before: Option<(&Sums, &Objecti
             for j in 0..lights {
                 let diff = dirs[i] - dirs[j];
                 let chord = diff.length();
-                let (k, slope) = field.kernel().at(chord);
+                let (k, slope) = field.kernel(dirs[i], dirs[j]);
                 a += sums.energy[j] * k;
                 if chord > 0.0 {
                     grad_a += diff * (sums.energy[j] * slope / chord);
@@ -296,9 +383,10 @@ pub fn descend(
     }
 
     let mut sums = Sums::of(&flat, &label, lights);
-    let (rounded, kept) = (map.field.through(map.field.kernel()), map.field.through(&map.kept));
-    for (field, screen) in [(rounded, false), (kept, true)] {
-        settle(field, screen, &flat, &mut label, &mut sums);
+    let fields = Fields { rounded: map.through(Cusp::Rounded), kept: map.through(Cusp::Kept) };
+    fields.descend(&flat, &mut label, &mut sums);
+    if split_and_merge(fields, &flat, &light_offsets, &mut label, &mut sums) {
+        fields.descend(&flat, &mut label, &mut sums);
     }
 
     // Back to cells, members ascending; a centre that left its cell is replaced by the member
@@ -334,14 +422,32 @@ pub fn descend(
         .collect()
 }
 
-/// Rounds of the descent on `field` until one fails to lower J or [`ROUNDS`] have run; with
-/// `screen` each round takes only the moves that lower J by their exact change.
-fn settle(field: zonal::Through, screen: bool, points: &Points, label: &mut [u32], sums: &mut Sums) {
-    // Only points with a neighbour in another cell can move; a round changes that only for the
-    // points it moves and their neighbours.
+/// The map side through the kernel with its cusp rounded off and kept (module notes).
+#[derive(Clone, Copy)]
+struct Fields<'a> {
+    rounded: Through<'a>,
+    kept: Through<'a>,
+}
+
+impl Fields<'_> {
+    /// Both descents, every light's points free to move.
+    fn descend(self, points: &Points, label: &mut [u32], sums: &mut Sums) {
+        settle(self.rounded, false, points, label, sums, None);
+        settle(self.kept, true, points, label, sums, None);
+    }
+}
+
+/// Rounds of the descent on `field` until one fails to lower J or [`ROUNDS`] have run; only
+/// points of the `active` lights move (all when None), and with `screen` each round takes only
+/// the moves that lower J by their exact change.
+fn settle(field: Through, screen: bool, points: &Points, label: &mut [u32], sums: &mut Sums, active: Option<&[bool]>) {
+    // Only points of active lights with a neighbour in another cell can move; a round changes
+    // that only for the points it moves and their neighbours.
     let on_boundary = |label: &[u32], p: u32| {
         let own = label[p as usize];
-        own != NONE && points.neighbours[p as usize].iter().any(|&q| q != u32::MAX && label[q as usize] != own)
+        own != NONE
+            && active.is_none_or(|active| active[own as usize])
+            && points.neighbours[p as usize].iter().any(|&q| q != u32::MAX && label[q as usize] != own)
     };
     let mut boundary: Vec<u32> = (0..label.len() as u32).into_par_iter().filter(|&p| on_boundary(label, p)).collect();
     let mut now = objective(field, sums, None);
@@ -361,11 +467,128 @@ fn settle(field: zonal::Through, screen: bool, points: &Points, label: &mut [u32
     }
 }
 
+/// Split-and-merge exchanges (module notes) while one lowers J on the kept cusp; whether any
+/// was kept.
+fn split_and_merge(fields: Fields, points: &Points, light_offsets: &[usize], label: &mut [u32], sums: &mut Sums) -> bool {
+    let mut exchanged = false;
+    for _ in 0..SPLIT_MERGES {
+        let now = objective(fields.kept, sums, None);
+        let settled = exchanges(fields.kept, points, light_offsets, label, sums, &now).into_iter().find_map(|moves| {
+            let mut next_sums = sums.moved(points, label, &moves);
+            let mut next = label.to_vec();
+            for &(p, to, _) in &moves {
+                next[p as usize] = to;
+            }
+            // The lights the exchange changed, and their neighbours.
+            let mut changed = vec![false; sums.energy.len()];
+            for &(p, to, _) in &moves {
+                changed[label[p as usize] as usize] = true;
+                changed[to as usize] = true;
+            }
+            let mut active = changed.clone();
+            for (p, &l) in next.iter().enumerate().filter(|&(_, &l)| l != NONE && changed[l as usize]) {
+                for &q in points.neighbours[p].iter().filter(|&&q| q != u32::MAX && next[q as usize] != NONE && next[q as usize] != l) {
+                    active[next[q as usize] as usize] = true;
+                }
+            }
+            settle(fields.rounded, false, points, &mut next, &mut next_sums, Some(&active));
+            (objective(fields.kept, &next_sums, Some((sums, &now))).value < now.value).then_some((next, next_sums))
+        });
+        let Some((next, next_sums)) = settled else { break };
+        label.copy_from_slice(&next);
+        *sums = next_sums;
+        exchanged = true;
+    }
+    exchanged
+}
+
+/// The split-and-merge exchanges worth a trial, best first by their exact change of J: each as
+/// the moves that merge one cell into its neighbour and give the freed light one side of a cut
+/// cell.
+fn exchanges(field: Through, points: &Points, light_offsets: &[usize], label: &[u32], sums: &Sums, now: &Objective) -> Vec<Vec<Move>> {
+    let lights = sums.energy.len();
+    let dirs = sums.dirs();
+    let mut members: Vec<Vec<u32>> = vec![Vec::new(); lights];
+    for (p, &l) in label.iter().enumerate().filter(|&(_, &l)| l != NONE) {
+        members[l as usize].push(p as u32);
+    }
+    let energy_and_sum = |of: &[u32]| {
+        of.iter().fold((0.0, DVec3::ZERO), |(e, w), &p| {
+            let (pe, pd) = (points.energy[p as usize], points.dir[p as usize].as_dvec3());
+            (e + pe, w + pd * pe.max(0.0))
+        })
+    };
+
+    // Each cell cut through its direction, across the principal axis of its points' energy
+    // about it in the tangent plane, by the change of J.
+    let mut cuts: Vec<(f64, usize, Vec<u32>)> = (0..lights)
+        .into_par_iter()
+        .filter_map(|c| {
+            let d = dirs[c];
+            let (t1, t2) = d.any_orthonormal_pair();
+            let (mut xx, mut xy, mut yy) = (0.0, 0.0, 0.0);
+            for &p in &members[c] {
+                let (q, e) = (points.dir[p as usize].as_dvec3() - d, points.energy[p as usize].max(0.0));
+                let (x, y) = (q.dot(t1), q.dot(t2));
+                (xx, xy, yy) = (xx + e * x * x, xy + e * x * y, yy + e * y * y);
+            }
+            let angle = 0.5 * (2.0 * xy).atan2(xx - yy);
+            let axis = t1 * angle.cos() + t2 * angle.sin();
+            let side: Vec<u32> = members[c].iter().copied().filter(|&p| (points.dir[p as usize].as_dvec3() - d).dot(axis) > 0.0).collect();
+            let (e2, w2) = energy_and_sum(&side);
+            let (e1, w1) = (sums.energy[c] - e2, sums.weighted[c] - w2);
+            if !(e1 > 0.0 && e2 > 0.0) {
+                return None;
+            }
+            let change = replaced(field, sums, &dirs, now, &[c], &[(e1, w1.try_normalize()?), (e2, w2.try_normalize()?)]);
+            Some((change, c, side))
+        })
+        .collect();
+    let mut pairs: Vec<(usize, usize)> = Vec::new();
+    for (p, &l) in label.iter().enumerate().filter(|&(_, &l)| l != NONE) {
+        for &q in points.neighbours[p].iter().filter(|&&q| q != u32::MAX && label[q as usize] != NONE && label[q as usize] > l) {
+            pairs.push((l as usize, label[q as usize] as usize));
+        }
+    }
+    pairs.sort_unstable();
+    pairs.dedup();
+    let mut merges: Vec<(f64, usize, usize)> = pairs
+        .into_par_iter()
+        .filter_map(|(a, b)| {
+            let merged = (sums.energy[a] + sums.energy[b], (sums.weighted[a] + sums.weighted[b]).try_normalize()?);
+            Some((replaced(field, sums, &dirs, now, &[a, b], &[merged]), a, b))
+        })
+        .collect();
+    cuts.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    merges.sort_by(|x, y| x.0.total_cmp(&y.0).then((x.1, x.2).cmp(&(y.1, y.2))));
+
+    // A cut and a merge of cells in one component (its lights are its own), b merged into a
+    // and its light given the cut's side.
+    let component = |l: usize| light_offsets.partition_point(|&o| o <= l);
+    let mut ranked: Vec<(f64, Vec<Move>)> = cuts
+        .iter()
+        .take(SPLIT_MERGE_PAIRS)
+        .flat_map(|(_, c, side)| merges.iter().take(SPLIT_MERGE_PAIRS).map(move |&(_, a, b)| (*c, side, a, b)))
+        .filter(|&(c, _, a, b)| c != a && c != b && component(c) == component(a))
+        .collect::<Vec<_>>()
+        .into_par_iter()
+        .filter_map(|(c, side, a, b)| {
+            let moves: Vec<Move> = members[b].iter().map(|&p| (p, a as u32, 0.0)).chain(side.iter().map(|&p| (p, b as u32, 0.0))).collect();
+            let next = sums.moved(points, label, &moves);
+            let after = [a, b, c].map(|l| Some((next.energy[l], next.weighted[l].try_normalize()?)));
+            let after = [after[0]?, after[1]?, after[2]?];
+            Some((replaced(field, sums, &dirs, now, &[a, b, c], &after), moves))
+        })
+        .collect();
+    ranked.sort_by(|x, y| x.0.total_cmp(&y.0).then_with(|| x.1[0].0.cmp(&y.1[0].0)));
+    ranked.into_iter().take(SPLIT_MERGE_TRIALS).map(|(_, moves)| moves).collect()
+}
+
 /// The change of J when the lights `gone` give way to lights of the given energies and
 /// directions: their terms of J, Σᵢ Eᵢ (2 Σ_{j∉gone} EⱼKᵢⱼ − 2hᵢ) + Σᵢⱼ EᵢEⱼKᵢⱼ over i, j
 /// among them, after less before.
-fn replaced(field: zonal::Through, sums: &Sums, dirs: &[DVec3], now: &Objective, gone: &[usize], new: &[(f64, DVec3)]) -> f64 {
-    let kernel = |a: DVec3, b: DVec3| field.kernel().at((a - b).length()).0;
+fn replaced(field: Through, sums: &Sums, dirs: &[DVec3], now: &Objective, gone: &[usize], new: &[(f64, DVec3)]) -> f64 {
+    let kernel = |a: DVec3, b: DVec3| field.kernel(a, b).0;
     let terms = |lights: &[(f64, DVec3, f64)]| -> f64 {
         lights
             .iter()
@@ -382,7 +605,7 @@ fn replaced(field: zonal::Through, sums: &Sums, dirs: &[DVec3], now: &Objective,
 
 /// The largest `moves`, then the largest half, quarter, … until J, evaluated afresh, falls:
 /// the sums and J after them, and the moves taken.
-fn take_moves(field: zonal::Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], mut moves: Vec<Move>) -> Option<(Sums, Objective, Vec<Move>)> {
+fn take_moves(field: Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], mut moves: Vec<Move>) -> Option<(Sums, Objective, Vec<Move>)> {
     while !moves.is_empty() {
         let next = sums.moved(points, label, &moves);
         if next.count.iter().zip(&next.energy).all(|(&n, &e)| n > 0 && e > 0.0) {
@@ -397,7 +620,7 @@ fn take_moves(field: zonal::Through, points: &Points, sums: &Sums, now: &Objecti
 }
 
 /// Of `moves`, those that lower J on their own, by their exact change of J, largest first.
-fn screened(field: zonal::Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], moves: &[Move]) -> Vec<Move> {
+fn screened(field: Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], moves: &[Move]) -> Vec<Move> {
     let dirs = sums.dirs();
     let mut kept: Vec<Move> = moves
         .par_iter()
@@ -530,7 +753,7 @@ mod tests {
             })
             .collect();
         assert!(moves.len() > 50);
-        for field in [side.field.through(side.field.kernel()), side.field.through(&side.kept)] {
+        for field in [side.through(Cusp::Rounded), side.through(Cusp::Kept)] {
             let sums = Sums::of(&flat, &label, cells.len());
             let now = objective(field, &sums, None);
             let kept = screened(field, &flat, &sums, &now, &label, &moves);
@@ -547,6 +770,53 @@ mod tests {
     }
 
     #[test]
+    fn split_and_merge_moves_lights_the_descent_cannot_and_keeps_a_partition() {
+        let map = map();
+        let grid = map.grid;
+        let points = texel_points(&map);
+        // A start that gives the sun and the window no more lights than the dim ground: 24
+        // strips of longitude, which the descent only reshapes.
+        let strips = 24;
+        let cells: Vec<Cell> = (0..strips)
+            .map(|i| {
+                let members: Vec<u32> = (0..grid.len() as u32).filter(|&t| (t as usize % grid.width) * strips / grid.width == i).collect();
+                Cell { centre: members[0], members }
+            })
+            .collect();
+        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
+        let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
+        let flat = Points::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), &[0, points.len()]);
+        let mut label = vec![NONE; points.len()];
+        for (i, cell) in cells.iter().enumerate() {
+            for &p in &cell.members {
+                label[p as usize] = i as u32;
+            }
+        }
+        let mut sums = Sums::of(&flat, &label, cells.len());
+        let fields = Fields { rounded: side.through(Cusp::Rounded), kept: side.through(Cusp::Kept) };
+        fields.descend(&flat, &mut label, &mut sums);
+        let descended = label.clone();
+        let j = objective(fields.kept, &sums, None).value;
+
+        assert!(split_and_merge(fields, &flat, &[0, cells.len()], &mut label, &mut sums), "no exchange kept");
+        assert!(objective(fields.kept, &sums, None).value < j);
+        // Still a labelling of every point into as many non-empty cells, with its sums.
+        assert!(label.iter().all(|&l| (l as usize) < cells.len()));
+        let fresh = Sums::of(&flat, &label, cells.len());
+        assert!((0..cells.len()).all(|l| fresh.count[l] == sums.count[l] && sums.count[l] > 0));
+        assert!((0..cells.len()).all(|l| (fresh.energy[l] - sums.energy[l]).abs() <= 1e-9 * sums.energy[l]));
+
+        // Lower on the metric's cases it never saw, too (6.83% → 6.01%).
+        let lights = |label: &[u32]| -> Vec<(DVec3, f64)> {
+            let sums = Sums::of(&flat, label, cells.len());
+            (0..cells.len()).map(|l| (sums.dir(l), sums.energy[l])).collect()
+        };
+        let cases = metrics::Cases { seed: 0x5eed, count: 20000 }.draw();
+        let (before, after) = (occlusion_error(&map, &lights(&descended), &cases), occlusion_error(&map, &lights(&label), &cases));
+        assert!(after < 0.95 * before, "occlusion error {before} after the descent, {after} after split and merge");
+    }
+
+    #[test]
     fn descent_lowers_the_expected_error_and_keeps_a_partition() {
         let map = map();
         let grid = map.grid;
@@ -554,7 +824,8 @@ mod tests {
         let brightest = (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy)).unwrap();
         let cells = crate::refine::refine(&points, farthest_point_clusters(&points, brightest, Stop::Count(12)), crate::refine::ITERATIONS);
         let blocks: Vec<u32> = (0..grid.len() as u32).collect();
-        let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
+        // Without the ground's term, which the metric does not know (with it, 10.16% → 10.07%).
+        let side = MapSide { ground_weight: 0.0, ..MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height)) };
         let descended = descend(&side, std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), vec![cells.clone()]);
 
         // Still a partition of the same points into as many non-empty cells, members ascending,
@@ -577,5 +848,78 @@ mod tests {
         let cases = metrics::Cases { seed: 0x5eed, count: 20000 }.draw();
         let (before, after) = (occlusion_error(&map, &lights(&cells), &cases), occlusion_error(&map, &lights(descended), &cases));
         assert!(after < 0.99 * before, "occlusion error {before} before the descent, {after} after");
+    }
+
+    #[test]
+    fn the_ground_term_keeps_the_energy_on_its_side_of_the_horizon() {
+        // The test map's window straddles the horizon (rows 24–40 of 64) and its sky brightens
+        // upwards, so cells across the horizon lean either way.
+        let map = map();
+        let grid = map.grid;
+        let points = texel_points(&map);
+        let share_above = |of: &mut dyn Iterator<Item = (DVec3, f64)>| {
+            let (up, all) = of.fold((0.0, 0.0), |(up, all), (d, e)| (up + if above_ground(d) { e } else { 0.0 }, all + e));
+            up / all
+        };
+        let map_share = share_above(&mut points.iter().map(|p| (p.dir.as_dvec3(), p.energy)));
+        let brightest = (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy)).unwrap();
+        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
+        let with = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
+        let without = MapSide { ground_weight: 0.0, ..MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height)) };
+        for lights in [16, 24, 32] {
+            let cells = crate::refine::refine(&points, farthest_point_clusters(&points, brightest, Stop::Count(lights)), crate::refine::ITERATIONS);
+            let off = |side: &MapSide| {
+                let descended = descend(side, std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), vec![cells.clone()]);
+                let lights = descended[0].iter().map(|c| crate::partition::source_of(&points, c)).map(|(d, e)| (d.as_dvec3(), e));
+                (share_above(&mut lights.into_iter()) - map_share).abs()
+            };
+            // 1.0, 0.2 and 0.4% off with it; 5.2, 2.2 and 2.8% without. (At 8 and 12 lights the
+            // weight is too small to hold it: 6.0 and 4.1% off, against 7.1 and 7.5%.)
+            let (with, without) = (off(&with), off(&without));
+            assert!(with < 0.012 && without > 0.02, "{lights} lights: the share of energy above the horizon {with} off with the ground term, {without} without");
+        }
+    }
+
+    #[test]
+    fn the_ground_term_is_the_unshadowed_expectation_with_the_floor_blocking() {
+        // J with the term less J without it is, per the module notes, the weight × (1/4)⁻² ×
+        // the mean over normals n of E↑_rig(n)² − 2 E↑_rig(n) E↑_map(n), E↑ summing only
+        // directions above the horizon, each as E·max(0, n·d).
+        let map = map();
+        let grid = map.grid;
+        let points = texel_points(&map);
+        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
+        let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
+        let without = MapSide { ground_weight: 0.0, ..MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height)) };
+        let cells = farthest_point_clusters(&points, 0, Stop::Count(12));
+        let flat = Points { dir: points.iter().map(|p| p.dir).collect(), energy: points.iter().map(|p| p.energy).collect(), neighbours: vec![[u32::MAX; 4]; points.len()] };
+        let mut label = vec![NONE; points.len()];
+        for (i, cell) in cells.iter().enumerate() {
+            for &p in &cell.members {
+                label[p as usize] = i as u32;
+            }
+        }
+        let sums = Sums::of(&flat, &label, cells.len());
+        assert!(sums.dirs().iter().any(|d| d.z > 0.0) && sums.dirs().iter().any(|d| d.z < 0.0));
+        let normals = crate::exporters::residual::fibonacci_sphere(40962);
+        let above = |n: DVec3, sources: &mut dyn Iterator<Item = (DVec3, f64)>| -> f64 {
+            sources.filter(|(d, _)| above_ground(*d)).map(|(d, e)| e * n.dot(d).max(0.0)).sum()
+        };
+        let expected: f64 = normals
+            .iter()
+            .map(|n| {
+                let n = *n;
+                let rig = above(n, &mut (0..cells.len()).map(|l| (sums.dir(l), sums.energy[l])));
+                let map = above(n, &mut points.iter().map(|p| (p.dir.as_dvec3(), p.energy)));
+                rig * rig - 2.0 * rig * map
+            })
+            .sum::<f64>()
+            / normals.len() as f64
+            * 16.0
+            * GROUND_WEIGHT;
+        for cusp in [Cusp::Rounded, Cusp::Kept] {
+            let term = objective(side.through(cusp), &sums, None).value - objective(without.through(cusp), &sums, None).value;
+            assert!((term - expected).abs() <= 2e-3 * expected.abs(), "the ground term {term}, its expectation {expected}");
+        }
     }
 }

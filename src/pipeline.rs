@@ -313,8 +313,9 @@ impl Pooled {
 
 /// The seed method's lights: components above τ, cut by farthest-point clustering; in count
 /// mode refined by weighted Lloyd iterations (crate::refine), chosen between insertion weights
-/// by the validation measure, then descended on the metrics' expected error (crate::descent).
-/// Returns the lights, the number of components and how many got no light.
+/// by the validation measure, then descended on the metrics' expected error, with split and
+/// merge (crate::descent). Returns the lights, the number of components and how many got no
+/// light.
 fn sis_lights(
     map: &crate::input::EnvMap,
     threshold: &Threshold,
