@@ -27,8 +27,9 @@
 //! carry energy from one side to the other. The term is [`GROUND_WEIGHT`] × the unshadowed
 //! metric's expectation with the lower hemisphere blocked: K gains the unshadowed kernel
 //! between two directions both above the horizon, and h the field of the map's points above
-//! it through that kernel (a second, low-degree transform: the kernel's harmonics fall as
-//! l⁻⁵). Without it split and merge (below) put 76.5% of blender-data_studio's energy above
+//! it through that kernel: a second transform, of degree [`GROUND_DEGREE`], read without near
+//! sums, since that kernel is smooth (both sides of J take it band-limited, so J stays an MMD).
+//! Without the term split and merge (below) put 76.5% of blender-data_studio's energy above
 //! the horizon at 64 lights, where the map has 78.8%, and Mitsuba's round trip on it went 1.1%
 //! dark.
 //!
@@ -79,8 +80,9 @@ pub const SCREENED: usize = 64;
 /// error over 2^18 unpublished cases (4.72% without the term), on pmndrs-assets_sky 4.35, 5.00%
 /// for 0.1 and 0.25.
 pub const GROUND_WEIGHT: f64 = 0.1;
-/// The degree of the ground's field: the unshadowed kernel's harmonics fall as l⁻⁵.
-const GROUND_DEGREE: usize = 32;
+/// The degree of the ground's field: the unshadowed kernel's harmonics fall as l⁻⁵, and at
+/// this degree K_L is within 8.5e-6 of K(0) of it (6e-5 at 16).
+pub const GROUND_DEGREE: usize = 32;
 /// At most this many split-and-merge exchanges. The shared maps take 0–4 at 16 lights, 0–10 at
 /// 64 and 0–32 at 256 (pmndrs-assets_esplanade, which finds none more with a cap of 64).
 pub const SPLIT_MERGES: usize = 32;
@@ -201,7 +203,7 @@ impl Through<'_> {
         if !above_ground(d) {
             return (h, grad);
         }
-        let (g, grad_g) = self.ground.at(d);
+        let (g, grad_g) = self.ground.band_limited_at(d);
         (h + self.ground_weight * g, grad + grad_g * self.ground_weight)
     }
 
@@ -212,7 +214,7 @@ impl Through<'_> {
         if !(above_ground(a) && above_ground(b)) {
             return (k, slope);
         }
-        let (g, g_slope) = self.ground.kernel().at(chord);
+        let (g, g_slope) = self.ground.kernel().band_limited_at(chord);
         (k + self.ground_weight * g, slope + self.ground_weight * g_slope)
     }
 }

@@ -376,6 +376,60 @@ impl Field {
         Through { field: self, kernel }
     }
 
+    /// h at unit direction `d` from the transform alone, K_L ⋆ e, and its gradient (in the
+    /// tangent plane): for a kernel smooth enough that K_L is K (crate::descent's ground term).
+    pub fn band_limited_at(&self, d: DVec3) -> (f64, DVec3) {
+        let (h, gradient) = self.far(d, sphere::uv_from_dir(d), &[], &self.kernel, (0.0, DVec3::ZERO));
+        (h, gradient - d * gradient.dot(d))
+    }
+
+    /// `sums` plus K_L ⋆ e less the points `near` (at image coordinates `u, v` of `d`), and plus
+    /// its gradient, not yet projected onto the tangent plane at `d`.
+    fn far(&self, d: DVec3, (u, v): (f64, f64), near: &[usize], kernel: &Kernel, sums: (f64, DVec3)) -> (f64, DVec3) {
+        let (mut h, mut gradient) = sums;
+        // Far field: K_L ⋆ e less the near points, bilinear between the four cell centres around d;
+        // beyond the first or last row's centres the row across the pole (half a turn round)
+        // stands in for the missing one.
+        let (width, height) = (self.width, self.height);
+        let fx = u * width as f64 - 0.5;
+        let fy = v * height as f64 - 0.5;
+        let x0 = fx.floor();
+        let tx = fx - x0;
+        let x0 = (x0 as isize).rem_euclid(width as isize) as usize;
+        let x1 = (x0 + 1) % width;
+        let across = |x: usize| (x + width / 2) % width;
+        let (rows, ty) = if fy < 0.0 {
+            ([(0, across(x0), across(x1)), (0, x0, x1)], fy + 1.0)
+        } else if fy > (height - 1) as f64 {
+            ([(height - 1, x0, x1), (height - 1, across(x0), across(x1))], fy - (height - 1) as f64)
+        } else {
+            let y0 = (fy.floor() as usize).min(height.saturating_sub(2));
+            ([(y0, x0, x1), ((y0 + 1).min(height - 1), x0, x1)], fy - y0 as f64)
+        };
+        let [(ya, xa0, xa1), (yb, xb0, xb1)] = rows;
+        for (x, y, weight) in [(xa0, ya, (1.0 - tx) * (1.0 - ty)), (xa1, ya, tx * (1.0 - ty)), (xb0, yb, (1.0 - tx) * ty), (xb1, yb, tx * ty)] {
+            let cell = y * width + x;
+            let centre = sphere::dir_from_uv((x as f64 + 0.5) / width as f64, (y as f64 + 0.5) / height as f64);
+            let (mut far, mut near_gradient) = (self.value[cell], DVec3::ZERO);
+            for &t in near {
+                let p = self.dir[t];
+                let c = (p - centre).length();
+                let (k, slope) = kernel.band_limited_at(c);
+                far -= self.energy[t] * k;
+                if c > 0.0 {
+                    near_gradient += (centre - p) * (self.energy[t] * slope / c);
+                }
+            }
+            // Both gradients in the tangent plane at the cell centre, as the lattice's is.
+            let far_gradient = self.gradient[cell] - (near_gradient - centre * near_gradient.dot(centre));
+            // Half a first-order step from the centre: bilinear interpolation errs by −½ f''(d − c)²
+            // (weighted), steps from each centre by +½ f''(d − c)², so their mean is exact to second order.
+            h += weight * (far + 0.5 * far_gradient.dot(d - centre));
+            gradient += far_gradient * weight;
+        }
+        (h, gradient)
+    }
+
     /// The cells within [`NEAR_ROWS`] rows, and as many rows' widths of arc in longitude, of the
     /// cell at image coordinates `u, v`, wrapping in longitude.
     fn near(&self, u: f64, v: f64) -> Vec<usize> {
@@ -430,46 +484,7 @@ impl Through<'_> {
                 gradient += (d - p) * (field.energy[t] * slope / c);
             }
         }
-        // Far field: K_L ⋆ e less the near points, bilinear between the four cell centres around d;
-        // beyond the first or last row's centres the row across the pole (half a turn round)
-        // stands in for the missing one.
-        let (width, height) = (field.width, field.height);
-        let fx = u * width as f64 - 0.5;
-        let fy = v * height as f64 - 0.5;
-        let x0 = fx.floor();
-        let tx = fx - x0;
-        let x0 = (x0 as isize).rem_euclid(width as isize) as usize;
-        let x1 = (x0 + 1) % width;
-        let across = |x: usize| (x + width / 2) % width;
-        let (rows, ty) = if fy < 0.0 {
-            ([(0, across(x0), across(x1)), (0, x0, x1)], fy + 1.0)
-        } else if fy > (height - 1) as f64 {
-            ([(height - 1, x0, x1), (height - 1, across(x0), across(x1))], fy - (height - 1) as f64)
-        } else {
-            let y0 = (fy.floor() as usize).min(height.saturating_sub(2));
-            ([(y0, x0, x1), ((y0 + 1).min(height - 1), x0, x1)], fy - y0 as f64)
-        };
-        let [(ya, xa0, xa1), (yb, xb0, xb1)] = rows;
-        for (x, y, weight) in [(xa0, ya, (1.0 - tx) * (1.0 - ty)), (xa1, ya, tx * (1.0 - ty)), (xb0, yb, (1.0 - tx) * ty), (xb1, yb, tx * ty)] {
-            let cell = y * width + x;
-            let centre = sphere::dir_from_uv((x as f64 + 0.5) / width as f64, (y as f64 + 0.5) / height as f64);
-            let (mut far, mut near_gradient) = (field.value[cell], DVec3::ZERO);
-            for &t in &near {
-                let p = field.dir[t];
-                let c = (p - centre).length();
-                let (k, slope) = self.kernel.band_limited_at(c);
-                far -= field.energy[t] * k;
-                if c > 0.0 {
-                    near_gradient += (centre - p) * (field.energy[t] * slope / c);
-                }
-            }
-            // Both gradients in the tangent plane at the cell centre, as the lattice's is.
-            let far_gradient = field.gradient[cell] - (near_gradient - centre * near_gradient.dot(centre));
-            // Half a first-order step from the centre: bilinear interpolation errs by −½ f''(d − c)²
-            // (weighted), steps from each centre by +½ f''(d − c)², so their mean is exact to second order.
-            h += weight * (far + 0.5 * far_gradient.dot(d - centre));
-            gradient += far_gradient * weight;
-        }
+        let (h, gradient) = field.far(d, (u, v), &near, self.kernel, (h, gradient));
         (h, gradient - d * gradient.dot(d))
     }
 }
