@@ -842,7 +842,7 @@ mod tests {
         }
         assert_ne!(descended, &cells, "the descent moved nothing");
 
-        // The error it lowers is the metric's, measured on cases it never saw (10.16% → 9.96%
+        // The error it lowers is the metric's, measured on cases it never saw (10.16% → 9.99%
         // here; 2–10% lower on the shared maps at 16 lights).
         let lights = |cells: &[Cell]| -> Vec<(DVec3, f64)> {
             cells.iter().map(|c| crate::partition::source_of(&points, c)).map(|(d, e)| (d.as_dvec3(), e)).collect()
@@ -875,8 +875,8 @@ mod tests {
                 let lights = descended[0].iter().map(|c| crate::partition::source_of(&points, c)).map(|(d, e)| (d.as_dvec3(), e));
                 (share_above(&mut lights.into_iter()) - map_share).abs()
             };
-            // 1.0, 0.2 and 0.4% off with it; 5.2, 2.2 and 2.8% without. (At 8 and 12 lights the
-            // weight is too small to hold it: 6.0 and 4.1% off, against 7.1 and 7.5%.)
+            // 0.9, 0.3 and 0.4% off with it; 5.2, 2.2 and 2.8% without. (At 8 and 12 lights the
+            // weight is too small to hold it: 6.0 and 4.2% off, against 7.1 and 7.5%.)
             let (with, without) = (off(&with), off(&without));
             assert!(with < 0.012 && without > 0.02, "{lights} lights: the share of energy above the horizon {with} off with the ground term, {without} without");
         }
