@@ -207,9 +207,8 @@ impl Through<'_> {
         (h + self.ground_weight * g, grad + grad_g * self.ground_weight)
     }
 
-    /// K between unit directions `a` and `b`, and its slope in the chord |a − b|.
-    fn kernel(&self, a: DVec3, b: DVec3) -> (f64, f64) {
-        let chord = (a - b).length();
+    /// K between unit directions `a` and `b`, `chord` = |a − b| apart, and its slope in the chord.
+    fn kernel(&self, a: DVec3, b: DVec3, chord: f64) -> (f64, f64) {
         let (k, slope) = self.map.kernel().at(chord);
         if !(above_ground(a) && above_ground(b)) {
             return (k, slope);
@@ -231,9 +230,9 @@ impl Sums {
     fn of(points: &Points, label: &[u32], lights: usize) -> Self {
         let mut sums = Sums { energy: vec![0.0; lights], weighted: vec![DVec3::ZERO; lights], count: vec![0; lights] };
         for (p, &l) in label.iter().enumerate().filter(|&(_, &l)| l != NONE) {
-            let l = l as usize;
-            sums.energy[l] += points.energy[p];
-            sums.weighted[l] += points.dir[p].as_dvec3() * points.energy[p].max(0.0);
+            let (l, (e, d)) = (l as usize, points.source(p));
+            sums.energy[l] += e;
+            sums.weighted[l] += d;
             sums.count[l] += 1;
         }
         sums
@@ -244,7 +243,7 @@ impl Sums {
         let mut next = Sums { energy: self.energy.clone(), weighted: self.weighted.clone(), count: self.count.clone() };
         for &(p, to, _) in moves {
             let (p, from, to) = (p as usize, label[p as usize] as usize, to as usize);
-            let (e, d) = (points.energy[p], points.dir[p].as_dvec3() * points.energy[p].max(0.0));
+            let (e, d) = points.source(p);
             next.energy[from] -= e;
             next.energy[to] += e;
             next.weighted[from] -= d;
@@ -290,7 +289,7 @@ fn objective(field: Through, sums: &Sums, before: Option<(&Sums, &Objective)>) -
             for j in 0..lights {
                 let diff = dirs[i] - dirs[j];
                 let chord = diff.length();
-                let (k, slope) = field.kernel(dirs[i], dirs[j]);
+                let (k, slope) = field.kernel(dirs[i], dirs[j], chord);
                 a += sums.energy[j] * k;
                 if chord > 0.0 {
                     grad_a += diff * (sums.energy[j] * slope / chord);
@@ -347,6 +346,11 @@ impl Points {
                 })
                 .collect(),
         }
+    }
+
+    /// Point `p`'s energy and what it adds to its light's energy-weighted direction sum.
+    fn source(&self, p: usize) -> (f64, DVec3) {
+        (self.energy[p], self.dir[p].as_dvec3() * self.energy[p].max(0.0))
     }
 }
 
@@ -516,8 +520,8 @@ fn exchanges(field: Through, points: &Points, light_offsets: &[usize], label: &[
     }
     let energy_and_sum = |of: &[u32]| {
         of.iter().fold((0.0, DVec3::ZERO), |(e, w), &p| {
-            let (pe, pd) = (points.energy[p as usize], points.dir[p as usize].as_dvec3());
-            (e + pe, w + pd * pe.max(0.0))
+            let (pe, pw) = points.source(p as usize);
+            (e + pe, w + pw)
         })
     };
 
@@ -590,7 +594,7 @@ fn exchanges(field: Through, points: &Points, light_offsets: &[usize], label: &[
 /// directions: their terms of J, Σᵢ Eᵢ (2 Σ_{j∉gone} EⱼKᵢⱼ − 2hᵢ) + Σᵢⱼ EᵢEⱼKᵢⱼ over i, j
 /// among them, after less before.
 fn replaced(field: Through, sums: &Sums, dirs: &[DVec3], now: &Objective, gone: &[usize], new: &[(f64, DVec3)]) -> f64 {
-    let kernel = |a: DVec3, b: DVec3| field.kernel(a, b).0;
+    let kernel = |a: DVec3, b: DVec3| field.kernel(a, b, (a - b).length()).0;
     let terms = |lights: &[(f64, DVec3, f64)]| -> f64 {
         lights
             .iter()
@@ -628,7 +632,7 @@ fn screened(field: Through, points: &Points, sums: &Sums, now: &Objective, label
         .par_iter()
         .filter_map(|&(p, to, _)| {
             let (from, to_light) = (label[p as usize] as usize, to as usize);
-            let (e, w) = (points.energy[p as usize], points.dir[p as usize].as_dvec3() * points.energy[p as usize].max(0.0));
+            let (e, w) = points.source(p as usize);
             let light = |energy: f64, weighted: DVec3| (energy, weighted.try_normalize().unwrap_or(DVec3::Z));
             let after = [light(sums.energy[from] - e, sums.weighted[from] - w), light(sums.energy[to_light] + e, sums.weighted[to_light] + w)];
             let change = replaced(field, sums, &dirs, now, &[from, to_light], &after);
@@ -892,7 +896,6 @@ mod tests {
         let points = texel_points(&map);
         let blocks: Vec<u32> = (0..grid.len() as u32).collect();
         let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
-        let without = MapSide { ground_weight: 0.0, ..MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height)) };
         let cells = farthest_point_clusters(&points, 0, Stop::Count(12));
         let flat = Points { dir: points.iter().map(|p| p.dir).collect(), energy: points.iter().map(|p| p.energy).collect(), neighbours: vec![[u32::MAX; 4]; points.len()] };
         let mut label = vec![NONE; points.len()];
@@ -920,7 +923,8 @@ mod tests {
             * 16.0
             * GROUND_WEIGHT;
         for cusp in [Cusp::Rounded, Cusp::Kept] {
-            let term = objective(side.through(cusp), &sums, None).value - objective(without.through(cusp), &sums, None).value;
+            let with = side.through(cusp);
+            let term = objective(with, &sums, None).value - objective(Through { ground_weight: 0.0, ..with }, &sums, None).value;
             assert!((term - expected).abs() <= 2e-3 * expected.abs(), "the ground term {term}, its expectation {expected}");
         }
     }
