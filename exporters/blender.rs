@@ -7,7 +7,7 @@
 //! The rig travels as a JSON string literal parsed with `json.loads`: JSON string escapes are
 //! valid Python escapes, so nothing in a file name can become code.
 
-use super::{FormatInfo, residual, Exporter, Options, Written};
+use super::{residual, Exporter, FormatInfo, Options, Written};
 use crate::error::Result;
 use crate::rig::Rig;
 

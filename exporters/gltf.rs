@@ -43,14 +43,10 @@ impl Exporter for Gltf {
 
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
         let root = document(rig, options);
-        let json = gltf_json::serialize::to_vec_pretty(&root)
-            .map_err(|e| Error::invalid(format!("could not serialise glTF: {e}")))?;
+        let json = gltf_json::serialize::to_vec_pretty(&root).map_err(|e| Error::invalid(format!("could not serialise glTF: {e}")))?;
         let main = if self.binary {
-            let glb = gltf::binary::Glb {
-                header: gltf::binary::Header { magic: *b"glTF", version: 2, length: 0 },
-                json: json.into(),
-                bin: None,
-            };
+            let glb =
+                gltf::binary::Glb { header: gltf::binary::Header { magic: *b"glTF", version: 2, length: 0 }, json: json.into(), bin: None };
             glb.to_vec().map_err(|e| Error::invalid(format!("could not write GLB: {e}")))?
         } else {
             let mut json = json;
@@ -112,11 +108,7 @@ fn document(rig: &Rig, options: &Options) -> gltf_json::Root {
         ..Default::default()
     });
     gltf_json::Root {
-        asset: gltf_json::Asset {
-            generator: Some(rig.generator.clone()),
-            version: "2.0".into(),
-            ..Default::default()
-        },
+        asset: gltf_json::Asset { generator: Some(rig.generator.clone()), version: "2.0".into(), ..Default::default() },
         scene: Some(Index::new(0)),
         scenes: vec![gltf_json::Scene {
             name: Some("LightRig".into()),

@@ -7,7 +7,7 @@
 //! centre faces +Z; `rotate y 90` turns it to +X, where the rig's lat-long centre is
 //! (checked by evaluating the emitter in tests/python).
 
-use super::{FormatInfo, num, residual, Exporter, Options, Written};
+use super::{num, residual, Exporter, FormatInfo, Options, Written};
 use crate::error::{Error, Result};
 use crate::rig::Rig;
 use crate::units::mitsuba_travel_from_rig;
@@ -46,9 +46,7 @@ fn scene(rig: &Rig, residual_image: Option<&str>) -> std::io::Result<Vec<u8>> {
     w.write_event(Event::Start(BytesStart::new("scene").with_attributes([("version", "3.0.0")])))?;
     for light in &rig.lights {
         let travel = mitsuba_travel_from_rig(DVec3::from_array(light.direction));
-        w.write_event(Event::Start(
-            BytesStart::new("emitter").with_attributes([("type", "directional"), ("id", light.id.as_str())]),
-        ))?;
+        w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "directional"), ("id", light.id.as_str())])))?;
         let (x, y, z) = (num(travel.x), num(travel.y), num(travel.z));
         w.write_event(Event::Empty(BytesStart::new("vector").with_attributes([
             ("name", "direction"),
@@ -58,16 +56,12 @@ fn scene(rig: &Rig, residual_image: Option<&str>) -> std::io::Result<Vec<u8>> {
         ])))?;
         let e = light.irradiance;
         let value = format!("{}, {}, {}", num(e[0]), num(e[1]), num(e[2]));
-        w.write_event(Event::Empty(
-            BytesStart::new("rgb").with_attributes([("name", "irradiance"), ("value", value.as_str())]),
-        ))?;
+        w.write_event(Event::Empty(BytesStart::new("rgb").with_attributes([("name", "irradiance"), ("value", value.as_str())])))?;
         w.write_event(Event::End(BytesEnd::new("emitter")))?;
     }
     if let Some(image_name) = residual_image {
         w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "envmap"), ("id", "residual")])))?;
-        w.write_event(Event::Empty(
-            BytesStart::new("string").with_attributes([("name", "filename"), ("value", image_name)]),
-        ))?;
+        w.write_event(Event::Empty(BytesStart::new("string").with_attributes([("name", "filename"), ("value", image_name)])))?;
         w.write_event(Event::Start(BytesStart::new("transform").with_attributes([("name", "to_world")])))?;
         w.write_event(Event::Empty(BytesStart::new("rotate").with_attributes([("y", "1"), ("angle", "90")])))?;
         w.write_event(Event::End(BytesEnd::new("transform")))?;

@@ -103,11 +103,7 @@ impl Options {
     /// The name of the residual image beside the main file. Made only of `[A-Za-z0-9._-]`, so
     /// that it needs no escaping in any target (USD asset paths cannot escape `@`).
     pub fn residual_image_name(&self) -> String {
-        let safe: String = self
-            .stem
-            .chars()
-            .map(|c| if c.is_ascii_alphanumeric() || "._-".contains(c) { c } else { '_' })
-            .collect();
+        let safe: String = self.stem.chars().map(|c| if c.is_ascii_alphanumeric() || "._-".contains(c) { c } else { '_' }).collect();
         format!("{safe}.residual.exr")
     }
 }
@@ -162,11 +158,7 @@ pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter
     match format {
         Some(f) => by_name(f).ok_or_else(|| Error::invalid(format!("unknown format {f:?}; known: {}", names()))),
         None => by_extension(path).ok_or_else(|| {
-            Error::invalid(format!(
-                "{}: cannot tell the format from the extension; use --format ({})",
-                path.display(),
-                names()
-            ))
+            Error::invalid(format!("{}: cannot tell the format from the extension; use --format ({})", path.display(), names()))
         }),
     }
 }
@@ -187,5 +179,9 @@ pub fn add_to(files: &mut FileSet, path: &Path, rig: &Rig, exporter: &dyn Export
 /// Rust's `Display` for f64 is shortest round-trip and never uses an exponent.
 pub(crate) fn num(x: f64) -> String {
     let s = format!("{x}");
-    if s == "-0" { "0".into() } else { s }
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
 }

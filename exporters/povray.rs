@@ -9,7 +9,7 @@
 //! stands for, so their shadows are soft — or an HDR sky_sphere for radiosity scenes,
 //! mirrored with `scale <-1, 1, 1>` to match the rig's lat-long (REFERENCE.md).
 
-use super::{FormatInfo, num, residual, Exporter, Options, PovResidual, Written};
+use super::{num, residual, Exporter, FormatInfo, Options, PovResidual, Written};
 use crate::error::Result;
 use crate::rig::Rig;
 use crate::units::{disk_diameter_subtending, pov_colour_from_irradiance, pov_from_rig};

@@ -45,9 +45,8 @@ const PROJECTIONS: usize = 24;
 /// negatives, [`PROJECTIONS`] times.
 fn evaluate(rig: &Rig, grid: LatLong) -> Vec<[f64; 3]> {
     let r = &rig.residual;
-    let radiance_of = |coefficients: &[[f64; 3]], i: usize| {
-        sh::radiance(r.sh_order, coefficients, grid.texel_dir(i % grid.width, i / grid.width))
-    };
+    let radiance_of =
+        |coefficients: &[[f64; 3]], i: usize| sh::radiance(r.sh_order, coefficients, grid.texel_dir(i % grid.width, i / grid.width));
     let mut radiance: Vec<[f64; 3]> = (0..grid.len()).map(|i| radiance_of(&r.coefficients, i).map(|c| c.max(0.0))).collect();
     for _ in 0..PROJECTIONS {
         let current = sh::project_latlong(r.sh_order, grid, |x, y| radiance[grid.index(x, y)].map(|c| c as f32));
@@ -101,9 +100,7 @@ pub fn fill_lights(rig: &Rig, count: usize) -> Vec<Fill> {
         let (x, y) = (i % grid.width, i / grid.width);
         let d = grid.texel_dir(x, y);
         let omega = grid.texel_solid_angle(y);
-        let nearest = (0..count)
-            .max_by(|&a, &b| centres[a].dot(d).total_cmp(&centres[b].dot(d)).then(b.cmp(&a)))
-            .expect("count > 0");
+        let nearest = (0..count).max_by(|&a, &b| centres[a].dot(d).total_cmp(&centres[b].dot(d)).then(b.cmp(&a))).expect("count > 0");
         for c in 0..3 {
             energy[nearest][c] += l[c] * omega;
         }

@@ -11,12 +11,11 @@
 //! centre faces +Z and its top +Y (UsdLux), and rotateXYZ = (0, 90, 0) turns the centre to +X,
 //! which matches the rig frame's (and Blender's) lat-long (REFERENCE.md).
 
-use super::{FormatInfo, num, residual, Exporter, Options, UsdLights, Written};
+use super::{num, residual, Exporter, FormatInfo, Options, UsdLights, Written};
 use crate::error::Result;
 use crate::rig::Rig;
 use crate::units::{
-    gltf_from_rig, luminance_and_colour, sphere_light_radiance, sphere_radius_subtending, usd_sphere_diameter,
-    y_up_orientation_towards,
+    gltf_from_rig, luminance_and_colour, sphere_light_radiance, sphere_radius_subtending, usd_sphere_diameter, y_up_orientation_towards,
 };
 use glam::DVec3;
 use std::fmt::Write;

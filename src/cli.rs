@@ -61,8 +61,7 @@ pub struct CompareArgs {
     #[arg(long, value_name = "N,...", value_delimiter = ',', default_value = "16,64,256")]
     pub lights: Vec<usize>,
     /// Methods to compare.
-    #[arg(long, value_enum, value_name = "M,...", value_delimiter = ',',
-          default_value = "sis,median-cut,variance-min,kmeans,importance")]
+    #[arg(long, value_enum, value_name = "M,...", value_delimiter = ',', default_value = "sis,median-cut,variance-min,kmeans,importance")]
     pub methods: Vec<crate::methods::Method>,
     /// λ of the sis method's threshold τ = μ + λσ.
     #[arg(long, value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true)]

@@ -91,11 +91,7 @@ pub fn compare(
             let (rig, texels) = extract_with_texels(loaded, &params, &|_| {})?;
             let seconds = start.elapsed().as_secs_f64();
             let (w, h) = PREVIEW;
-            let image = if soft {
-                preview::render_rig_soft(&rig, &pooled, &texels, w, h)
-            } else {
-                preview::render_rig(&rig, w, h)
-            };
+            let image = if soft { preview::render_rig_soft(&rig, &pooled, &texels, w, h) } else { preview::render_rig(&rig, w, h) };
             rows.push(Row {
                 method: method.name().into(),
                 lights_requested: n,
@@ -147,7 +143,14 @@ impl Report {
             let _ = writeln!(
                 s,
                 "| {} | {} | {} | {:.2} | {:.3} | {:.4} | {:.4} | {:.4} |",
-                r.method, r.lights_requested, r.lights, 100.0 * r.render_error, r.seconds, e[0], e[1], e[2]
+                r.method,
+                r.lights_requested,
+                r.lights,
+                100.0 * r.render_error,
+                r.seconds,
+                e[0],
+                e[1],
+                e[2]
             );
         }
         let _ = writeln!(
@@ -278,13 +281,21 @@ impl Report {
         let rect = |w: &mut Writer<Vec<u8>>, x: f64, y: f64, wd: f64, ht: f64| {
             let (x, y, wd, ht) = (format!("{x}"), format!("{y}"), format!("{wd}"), format!("{ht}"));
             w.write_event(Event::Empty(BytesStart::new("rect").with_attributes([
-                ("x", x.as_str()), ("y", y.as_str()), ("width", wd.as_str()), ("height", ht.as_str()),
-                ("fill", "white"), ("stroke", "#888"),
+                ("x", x.as_str()),
+                ("y", y.as_str()),
+                ("width", wd.as_str()),
+                ("height", ht.as_str()),
+                ("fill", "white"),
+                ("stroke", "#888"),
             ])))
         };
         let text = |w: &mut Writer<Vec<u8>>, x: f64, y: f64, t: &str, anchor: &str| -> std::io::Result<()> {
             let (x, y) = (format!("{x:.1}"), format!("{y:.1}"));
-            w.write_event(Event::Start(BytesStart::new("text").with_attributes([("x", x.as_str()), ("y", y.as_str()), ("text-anchor", anchor)])))?;
+            w.write_event(Event::Start(BytesStart::new("text").with_attributes([
+                ("x", x.as_str()),
+                ("y", y.as_str()),
+                ("text-anchor", anchor),
+            ])))?;
             w.write_event(Event::Text(BytesText::new(t)))?;
             w.write_event(Event::End(BytesEnd::new("text")))
         };
@@ -315,7 +326,10 @@ impl Report {
                     .collect();
                 let points = points.join(" ");
                 w.write_event(Event::Empty(BytesStart::new("polyline").with_attributes([
-                    ("points", points.as_str()), ("fill", "none"), ("stroke", COLOURS[k % COLOURS.len()]), ("stroke-width", "2"),
+                    ("points", points.as_str()),
+                    ("fill", "none"),
+                    ("stroke", COLOURS[k % COLOURS.len()]),
+                    ("stroke-width", "2"),
                 ])))?;
             }
         }
@@ -323,8 +337,12 @@ impl Report {
             let y = MARGIN + PANEL.1 + 55.0 + 20.0 * k as f64;
             let (x1, y1, x2) = (format!("{MARGIN}"), format!("{y}"), format!("{}", MARGIN + 30.0));
             w.write_event(Event::Empty(BytesStart::new("line").with_attributes([
-                ("x1", x1.as_str()), ("y1", y1.as_str()), ("x2", x2.as_str()), ("y2", y1.as_str()),
-                ("stroke", COLOURS[k % COLOURS.len()]), ("stroke-width", "2"),
+                ("x1", x1.as_str()),
+                ("y1", y1.as_str()),
+                ("x2", x2.as_str()),
+                ("y2", y1.as_str()),
+                ("stroke", COLOURS[k % COLOURS.len()]),
+                ("stroke-width", "2"),
             ])))?;
             text(&mut w, MARGIN + 36.0, y + 4.0, m, "start")?;
         }
@@ -407,11 +425,8 @@ const LIGHTS_LEGEND: &str = "each light's texels outlined, a cross where it poin
 type Metric = fn(&Row) -> f64;
 
 /// The metrics a report shows, with their titles.
-const METRICS: [(&str, Metric); 3] = [
-    ("occlusion", |r| r.metrics.occlusion),
-    ("unshadowed irradiance", |r| r.metrics.unshadowed),
-    ("preview render", |r| r.render_error),
-];
+const METRICS: [(&str, Metric); 3] =
+    [("occlusion", |r| r.metrics.occlusion), ("unshadowed irradiance", |r| r.metrics.unshadowed), ("preview render", |r| r.render_error)];
 
 /// Most lights `--target-error` will try.
 pub const MAX_TARGET_LIGHTS: usize = 4096;
@@ -443,9 +458,7 @@ pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64) -> Result
         n *= 2;
     }
     let Some((mut hi, mut best)) = below else {
-        return Err(Error::invalid(format!(
-            "no rig of up to {MAX_TARGET_LIGHTS} lights reaches an occlusion error below {target}"
-        )));
+        return Err(Error::invalid(format!("no rig of up to {MAX_TARGET_LIGHTS} lights reaches an occlusion error below {target}")));
     };
     let mut lo = above; // known to miss the target (0: nothing below 1)
     while hi - lo > 1 {

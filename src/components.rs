@@ -24,11 +24,7 @@ pub fn find(map: &EnvMap, threshold: &Threshold) -> Vec<Component> {
     const UNSEEN: u32 = u32::MAX;
     const BELOW: u32 = u32::MAX - 1;
     let grid: LatLong = map.grid;
-    let mut label: Vec<u32> = map
-        .pixels
-        .iter()
-        .map(|&p| if threshold.is_above(p) { UNSEEN } else { BELOW })
-        .collect();
+    let mut label: Vec<u32> = map.pixels.iter().map(|&p| if threshold.is_above(p) { UNSEEN } else { BELOW }).collect();
     let mut components = Vec::new();
     let mut stack = Vec::new();
     let mut around = [0usize; 9];

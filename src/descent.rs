@@ -370,8 +370,18 @@ pub fn descend(
     (blocks_wide, blocks_high): (usize, usize),
     cells: Vec<Vec<Cell>>,
 ) -> Vec<Vec<Cell>> {
-    let offsets: Vec<usize> = std::iter::once(0).chain(points.iter().scan(0, |n, p| { *n += p.len(); Some(*n) })).collect();
-    let light_offsets: Vec<usize> = std::iter::once(0).chain(cells.iter().scan(0, |n, c| { *n += c.len(); Some(*n) })).collect();
+    let offsets: Vec<usize> = std::iter::once(0)
+        .chain(points.iter().scan(0, |n, p| {
+            *n += p.len();
+            Some(*n)
+        }))
+        .collect();
+    let light_offsets: Vec<usize> = std::iter::once(0)
+        .chain(cells.iter().scan(0, |n, c| {
+            *n += c.len();
+            Some(*n)
+        }))
+        .collect();
     let lights = *light_offsets.last().unwrap_or(&0);
     let total = *offsets.last().unwrap_or(&0);
     if lights < 2 {
@@ -611,7 +621,14 @@ fn replaced(field: Through, sums: &Sums, dirs: &[DVec3], now: &Objective, gone: 
 
 /// The largest `moves`, then the largest half, quarter, … until J, evaluated afresh, falls:
 /// the sums and J after them, and the moves taken.
-fn take_moves(field: Through, points: &Points, sums: &Sums, now: &Objective, label: &[u32], mut moves: Vec<Move>) -> Option<(Sums, Objective, Vec<Move>)> {
+fn take_moves(
+    field: Through,
+    points: &Points,
+    sums: &Sums,
+    now: &Objective,
+    label: &[u32],
+    mut moves: Vec<Move>,
+) -> Option<(Sums, Objective, Vec<Move>)> {
     while !moves.is_empty() {
         let next = sums.moved(points, label, &moves);
         if next.count.iter().zip(&next.energy).all(|(&n, &e)| n > 0 && e > 0.0) {
@@ -634,7 +651,8 @@ fn screened(field: Through, points: &Points, sums: &Sums, now: &Objective, label
             let (from, to_light) = (label[p as usize] as usize, to as usize);
             let (e, w) = points.source(p as usize);
             let light = |energy: f64, weighted: DVec3| (energy, weighted.try_normalize().unwrap_or(DVec3::Z));
-            let after = [light(sums.energy[from] - e, sums.weighted[from] - w), light(sums.energy[to_light] + e, sums.weighted[to_light] + w)];
+            let after =
+                [light(sums.energy[from] - e, sums.weighted[from] - w), light(sums.energy[to_light] + e, sums.weighted[to_light] + w)];
             let change = replaced(field, sums, &dirs, now, &[from, to_light], &after);
             (change < 0.0).then_some((p, to, -change))
         })
@@ -831,8 +849,12 @@ mod tests {
         let cells = crate::refine::refine(&points, farthest_point_clusters(&points, brightest, Stop::Count(12)), crate::refine::ITERATIONS);
         let blocks: Vec<u32> = (0..grid.len() as u32).collect();
         // Without the ground's term, which the metric does not know (with it, 10.16% → 10.07%).
-        let side = MapSide { ground_weight: 0.0, ..MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height)) };
-        let descended = descend(&side, std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), vec![cells.clone()]);
+        let side = MapSide {
+            ground_weight: 0.0,
+            ..MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height))
+        };
+        let descended =
+            descend(&side, std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), vec![cells.clone()]);
 
         // Still a partition of the same points into as many non-empty cells, members ascending,
         // each centre among its members.
@@ -871,18 +893,31 @@ mod tests {
         let brightest = (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy)).unwrap();
         let blocks: Vec<u32> = (0..grid.len() as u32).collect();
         let with = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
-        let without = MapSide { ground_weight: 0.0, ..MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height)) };
+        let without = MapSide {
+            ground_weight: 0.0,
+            ..MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height))
+        };
         for lights in [16, 24, 32] {
-            let cells = crate::refine::refine(&points, farthest_point_clusters(&points, brightest, Stop::Count(lights)), crate::refine::ITERATIONS);
+            let cells =
+                crate::refine::refine(&points, farthest_point_clusters(&points, brightest, Stop::Count(lights)), crate::refine::ITERATIONS);
             let off = |side: &MapSide| {
-                let descended = descend(side, std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), vec![cells.clone()]);
+                let descended = descend(
+                    side,
+                    std::slice::from_ref(&points),
+                    std::slice::from_ref(&blocks),
+                    (grid.width, grid.height),
+                    vec![cells.clone()],
+                );
                 let lights = descended[0].iter().map(|c| crate::partition::source_of(&points, c)).map(|(d, e)| (d.as_dvec3(), e));
                 (share_above(&mut lights.into_iter()) - map_share).abs()
             };
             // 0.9, 0.3 and 0.4% off with it; 5.2, 2.2 and 2.8% without. (At 8 and 12 lights the
             // weight is too small to hold it: 6.0 and 4.2% off, against 7.1 and 7.5%.)
             let (with, without) = (off(&with), off(&without));
-            assert!(with < 0.012 && without > 0.02, "{lights} lights: the share of energy above the horizon {with} off with the ground term, {without} without");
+            assert!(
+                with < 0.012 && without > 0.02,
+                "{lights} lights: the share of energy above the horizon {with} off with the ground term, {without} without"
+            );
         }
     }
 
@@ -897,7 +932,11 @@ mod tests {
         let blocks: Vec<u32> = (0..grid.len() as u32).collect();
         let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
         let cells = farthest_point_clusters(&points, 0, Stop::Count(12));
-        let flat = Points { dir: points.iter().map(|p| p.dir).collect(), energy: points.iter().map(|p| p.energy).collect(), neighbours: vec![[u32::MAX; 4]; points.len()] };
+        let flat = Points {
+            dir: points.iter().map(|p| p.dir).collect(),
+            energy: points.iter().map(|p| p.energy).collect(),
+            neighbours: vec![[u32::MAX; 4]; points.len()],
+        };
         let mut label = vec![NONE; points.len()];
         for (i, cell) in cells.iter().enumerate() {
             for &p in &cell.members {

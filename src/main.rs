@@ -4,7 +4,7 @@
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 use lightrig::batch::{self, MemoryBudget};
-use lightrig::cli::{Cli, CompareArgs, Command, ExportArgs, ExtractArgs, InfoArgs, MapArgs};
+use lightrig::cli::{Cli, Command, CompareArgs, ExportArgs, ExtractArgs, InfoArgs, MapArgs};
 use lightrig::input::{self, LoadOptions, Loaded};
 use lightrig::metrics::Cases;
 use lightrig::output::FileSet;
@@ -230,9 +230,8 @@ fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
     let loaded = input::load(&args.map, &load_options(&args.map_options))?;
     let base = Params { lambda: args.lambda, ..Params::default() };
     let cases = Cases { seed: args.occlusion_seed, count: args.occlusion_cases as usize };
-    let report =
-        lightrig::compare::compare(&loaded, &args.methods, &args.lights, &base, cases, args.soft, &|name| progress.stage(name))
-            .map_err(|e| e.in_file(&args.map))?;
+    let report = lightrig::compare::compare(&loaded, &args.methods, &args.lights, &base, cases, args.soft, &|name| progress.stage(name))
+        .map_err(|e| e.in_file(&args.map))?;
     progress.finish();
     std::fs::create_dir_all(&args.output).map_err(|e| Error::from(e).in_file(&args.output))?;
     let mut files = FileSet::default();

@@ -449,7 +449,11 @@ impl OcclusionKernel {
                     .iter()
                     .map(|&(n, a, facing, at_u)| {
                         let facing_v = n.dot(v);
-                        if facing_v > 0.0 { facing * facing_v * at_u.min(outside(a.dot(v))) } else { 0.0 }
+                        if facing_v > 0.0 {
+                            facing * facing_v * at_u.min(outside(a.dot(v)))
+                        } else {
+                            0.0
+                        }
                     })
                     .sum();
                 sum / count as f64 / (mean * mean)
@@ -537,7 +541,11 @@ pub(crate) fn relative_rmse(a: &[f64], b: &[f64]) -> f64 {
     let n = b.len() as f64;
     let mean = b.iter().sum::<f64>() / n;
     let rms = (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / n).sqrt();
-    if mean > 0.0 { rms / mean } else { 0.0 }
+    if mean > 0.0 {
+        rms / mean
+    } else {
+        0.0
+    }
 }
 
 /// How close a rig is to its map.
@@ -671,11 +679,7 @@ mod tests {
         let loaded_rig = {
             let bytes = crate::input::pfm::encode(w, h, &map.pixels);
             let loaded = crate::input::load_bytes(&bytes, "t.pfm", &Default::default()).unwrap();
-            let params = crate::pipeline::Params {
-                lambda: -1e9,
-                budget: crate::pipeline::Budget::Lights(w * h),
-                ..Default::default()
-            };
+            let params = crate::pipeline::Params { lambda: -1e9, budget: crate::pipeline::Budget::Lights(w * h), ..Default::default() };
             crate::pipeline::extract(&loaded, &params, &|_| {}).unwrap()
         };
         let reference = Reference::new(&map);

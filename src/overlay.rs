@@ -52,8 +52,7 @@ pub fn draw(map: &EnvMap, rig: &Rig, texels: &[Vec<u32>], max_width: usize) -> i
     };
     let pixels: Vec<[f64; 3]> = (0..width * height).map(|i| block_mean(i % width, i / width)).collect();
     // Reinhard eq. 1: the log-average luminance (δ keeps black pixels finite).
-    let log_average =
-        (pixels.iter().map(|&p| (1e-6 + luminance(p)).ln()).sum::<f64>() / pixels.len().max(1) as f64).exp();
+    let log_average = (pixels.iter().map(|&p| (1e-6 + luminance(p)).ln()).sum::<f64>() / pixels.len().max(1) as f64).exp();
     let scale = KEY / log_average;
     // Importance samples stand for the whole map: the texels between them are not residual.
     let has_residual = !rig.residual.is_empty();
@@ -69,8 +68,7 @@ pub fn draw(map: &EnvMap, rig: &Rig, texels: &[Vec<u32>], max_width: usize) -> i
             let dim = if own == u32::MAX && has_residual { RESIDUAL_DIM } else { 1.0 };
             let rgb = p.map(|c| srgb8((c * ratio * dim).max(0.0)));
             // An edge: a neighbour to the right (across the seam) or below in another light.
-            let edge = own != u32::MAX
-                && (owner_at((x + 1) % width, y) != own || (y + 1 < height && owner_at(x, y + 1) != own));
+            let edge = own != u32::MAX && (owner_at((x + 1) % width, y) != own || (y + 1 < height && owner_at(x, y + 1) != own));
             picture.put_pixel(x as u32, y as u32, image::Rgb(if edge { OUTLINE } else { rgb }));
         }
     }

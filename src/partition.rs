@@ -119,9 +119,9 @@ impl<'a> Clustering<'a> {
     /// largest d²·e^`weight` (0: the farthest, as Hochbaum–Shmoys).
     pub fn new(points: &'a [Point], first: usize, weight: f64) -> Self {
         let seed = points[first].dir;
-        let members = (0..points.len() as u32).map(|i| Member { index: i, dist2: (points[i as usize].dir - seed).length_squared() }).collect();
-        let pull: Vec<f64> =
-            points.iter().map(|p| if weight == 0.0 { 1.0 } else { p.energy.max(0.0).powf(weight) }).collect();
+        let members =
+            (0..points.len() as u32).map(|i| Member { index: i, dist2: (points[i as usize].dir - seed).length_squared() }).collect();
+        let pull: Vec<f64> = points.iter().map(|p| if weight == 0.0 { 1.0 } else { p.energy.max(0.0).powf(weight) }).collect();
         let clusters = vec![Cluster::new(first as u32, members, points, &pull)];
         Clustering { points, clusters, pull }
     }
@@ -308,10 +308,7 @@ pub fn share_lights(budget: usize, components: &[Vec<Point>], seeds: &[usize], w
             queue.push(Claim(priority, i));
         }
     }
-    clusterings
-        .into_iter()
-        .map(|c| c.map(Clustering::into_cells).unwrap_or_default())
-        .collect()
+    clusterings.into_iter().map(|c| c.map(Clustering::into_cells).unwrap_or_default()).collect()
 }
 
 #[cfg(test)]

@@ -6,8 +6,8 @@ use crate::descent::{self, MapSide};
 use crate::error::{Error, Result};
 use crate::input::Loaded;
 use crate::lights::Light;
-use crate::metrics::Validation;
 use crate::methods::{self, Method};
+use crate::metrics::Validation;
 use crate::partition::{self, Point, Stop};
 use crate::refine;
 use crate::rig::{Energy, Parameters, Residual, Rig, RigLight, FRAME, SCHEMA, SH_BASIS};
@@ -62,11 +62,7 @@ pub fn extract(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&str) + Sync)) 
 
 /// [`extract`], also giving each of the rig's lights the texels it stands for (in the rig's
 /// order), which the rig file only counts: what a soft preview (crate::preview) spreads it over.
-pub fn extract_with_texels(
-    loaded: &Loaded,
-    params: &Params,
-    stage: &(dyn Fn(&str) + Sync),
-) -> Result<(Rig, Vec<Vec<u32>>)> {
+pub fn extract_with_texels(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&str) + Sync)) -> Result<(Rig, Vec<Vec<u32>>)> {
     if params.sh_order > MAX_SH_ORDER {
         return Err(Error::invalid(format!("--sh-order must be at most {MAX_SH_ORDER}")));
     }
@@ -82,9 +78,7 @@ pub fn extract_with_texels(
     let exact = params.method != Method::Importance;
     let (mut lights, components, components_in_residual) = match (params.method, params.budget) {
         (Method::Sis, _) => sis_lights(map, &threshold, params.budget, stage)?,
-        (_, Budget::Epsilon(_)) => {
-            return Err(Error::invalid(format!("--epsilon is for the sis method, not {}", params.method.name())))
-        }
+        (_, Budget::Epsilon(_)) => return Err(Error::invalid(format!("--epsilon is for the sis method, not {}", params.method.name()))),
         (method, Budget::Lights(n)) => {
             stage(method.name());
             let clusters = match method {
@@ -113,15 +107,17 @@ pub fn extract_with_texels(
     }
     let residual_of = |x: usize, y: usize| {
         let i = grid.index(x, y);
-        if in_light[i] { [0.0; 3] } else { map.pixels[i] }
+        if in_light[i] {
+            [0.0; 3]
+        } else {
+            map.pixels[i]
+        }
     };
     let coefficients = sh::project_latlong(params.sh_order, grid, residual_of);
     let residual_energy = map.energy_of(residual_of);
 
     let map_energy = map.energy();
-    let light_energy = lights.iter().fold([0.0; 3], |a, l| {
-        [a[0] + l.irradiance[0], a[1] + l.irradiance[1], a[2] + l.irradiance[2]]
-    });
+    let light_energy = lights.iter().fold([0.0; 3], |a, l| [a[0] + l.irradiance[0], a[1] + l.irradiance[1], a[2] + l.irradiance[2]]);
     for c in (0..3).filter(|_| exact) {
         let sum = light_energy[c] + residual_energy[c];
         let scale = map_energy[c].abs().max(f64::MIN_POSITIVE);
@@ -166,12 +162,7 @@ pub fn extract_with_texels(
                 texels: l.texels.len(),
             })
             .collect(),
-        residual: Residual {
-            sh_order: params.sh_order,
-            basis: SH_BASIS.into(),
-            coefficients,
-            energy: residual_energy,
-        },
+        residual: Residual { sh_order: params.sh_order, basis: SH_BASIS.into(), coefficients, energy: residual_energy },
         energy: Energy { map: map_energy, lights: light_energy, residual: residual_energy },
         clamped: loaded.clamped,
     };
@@ -329,15 +320,10 @@ fn sis_lights(
     let block = map.grid.width.div_ceil(WORKING_WIDTH).max(1);
     let components = found.len();
     // Consumed: the texel lists live on in the pooled points only.
-    let (point_sets, pooled): (Vec<Vec<Point>>, Vec<Pooled>) =
-        found.into_par_iter().map(|c| Pooled::new(map, c.texels, block)).unzip();
+    let (point_sets, pooled): (Vec<Vec<Point>>, Vec<Pooled>) = found.into_par_iter().map(|c| Pooled::new(map, c.texels, block)).unzip();
     let seeds: Vec<usize> = point_sets
         .iter()
-        .map(|points| {
-            (0..points.len())
-                .max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy).then(b.cmp(&a)))
-                .unwrap_or(0)
-        })
+        .map(|points| (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy).then(b.cmp(&a))).unwrap_or(0))
         .collect();
     let cells = match budget {
         Budget::Epsilon(eps) => {

@@ -101,7 +101,11 @@ fn render(width: usize, height: usize, lights: &Lights, ambient: &(dyn Fn(DVec3)
                     .iter()
                     .map(|&(d, e)| {
                         let cos = s.normal.dot(d);
-                        if cos > 0.0 && !shadowed(&s, d) { e * cos } else { 0.0 }
+                        if cos > 0.0 && !shadowed(&s, d) {
+                            e * cos
+                        } else {
+                            0.0
+                        }
                     })
                     .sum();
                 ((ALBEDO / std::f64::consts::PI) * (direct as f64 + ambient(s.normal.as_dvec3()))) as f32
@@ -118,11 +122,7 @@ pub fn render_reference(map: &PooledMap, width: usize, height: usize) -> Image {
 
 /// The scene lit by `rig`: its lights with shadows, its SH residual as unshadowed ambient.
 pub fn render_rig(rig: &Rig, width: usize, height: usize) -> Image {
-    let lights: Lights = rig
-        .lights
-        .iter()
-        .map(|l| (DVec3::from_array(l.direction).as_vec3(), luminance(l.irradiance) as f32))
-        .collect();
+    let lights: Lights = rig.lights.iter().map(|l| (DVec3::from_array(l.direction).as_vec3(), luminance(l.irradiance) as f32)).collect();
     render(width, height, &lights, &residual_ambient(rig))
 }
 
@@ -202,18 +202,17 @@ fn residual_ambient(rig: &Rig) -> impl Fn(DVec3) -> f64 + Sync + '_ {
 /// Mean |a − b| over mean(b), over all pixels: the rendered-image error of the fidelity report.
 pub fn relative_error(a: &Image, b: &Image) -> f64 {
     let mean: f64 = b.pixels.iter().map(|&v| v as f64).sum::<f64>() / b.pixels.len() as f64;
-    let diff: f64 = a.pixels.iter().zip(&b.pixels).map(|(&x, &y)| (x as f64 - y as f64).abs()).sum::<f64>()
-        / b.pixels.len() as f64;
-    if mean > 0.0 { diff / mean } else { 0.0 }
+    let diff: f64 = a.pixels.iter().zip(&b.pixels).map(|(&x, &y)| (x as f64 - y as f64).abs()).sum::<f64>() / b.pixels.len() as f64;
+    if mean > 0.0 {
+        diff / mean
+    } else {
+        0.0
+    }
 }
 
 /// 8-bit sRGB grey of a luminance image, scaled so that `white` maps to 1.
 pub fn to_srgb(image: &Image, white: f32) -> Vec<u8> {
-    image
-        .pixels
-        .iter()
-        .map(|&v| crate::units::srgb8((v / white) as f64))
-        .collect()
+    image.pixels.iter().map(|&v| crate::units::srgb8((v / white) as f64)).collect()
 }
 
 /// The error at which a heatmap turns yellow, relative to the reference's mean; red at half.

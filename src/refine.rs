@@ -80,13 +80,11 @@ pub fn refine(points: &[Point], cells: Vec<Cell>, iterations: usize) -> Vec<Cell
             margin.fill(f32::NEG_INFINITY); // new candidate sets: look at every point
         } else {
             // How much √cost towards each centre can have changed: |p − c| ≤ 2 on the sphere.
-            let drift: Vec<f32> = (0..k)
-                .map(|c| root[c] * (centres[c] - previous_centres[c]).length() + 2.0 * (root[c] - previous_root[c]).abs())
-                .collect();
+            let drift: Vec<f32> =
+                (0..k).map(|c| root[c] * (centres[c] - previous_centres[c]).length() + 2.0 * (root[c] - previous_root[c]).abs()).collect();
             let rounding = MARGIN_ROUNDING * root.iter().copied().fold(1.0, f32::max);
-            let slack: Vec<f32> = (0..k)
-                .map(|c| drift[c] + near[c].iter().fold(drift[c], |m, &o| m.max(drift[o as usize])) + rounding)
-                .collect();
+            let slack: Vec<f32> =
+                (0..k).map(|c| drift[c] + near[c].iter().fold(drift[c], |m, &o| m.max(drift[o as usize])) + rounding).collect();
             margin.par_iter_mut().zip(&owner).for_each(|(m, &own)| *m -= slack[own as usize]);
         }
         let next: Vec<u32> = points
@@ -248,7 +246,11 @@ mod tests {
                         mean += points[i as usize].dir.as_dvec3() * points[i as usize].energy;
                     }
                     let mean = mean.normalize();
-                    e * c.members.iter().map(|&i| points[i as usize].energy * (points[i as usize].dir.as_dvec3() - mean).length()).sum::<f64>()
+                    e * c
+                        .members
+                        .iter()
+                        .map(|&i| points[i as usize].energy * (points[i as usize].dir.as_dvec3() - mean).length())
+                        .sum::<f64>()
                 })
                 .sum()
         };

@@ -14,7 +14,11 @@ fn az_el(d: [f64; 3]) -> (f64, f64) {
 }
 
 fn percent(part: f64, whole: f64) -> f64 {
-    if whole > 0.0 { 100.0 * part / whole } else { 0.0 }
+    if whole > 0.0 {
+        100.0 * part / whole
+    } else {
+        0.0
+    }
 }
 
 /// The summary `extract` prints: sizes, threshold, lights, the energy split and what was clamped.
@@ -40,11 +44,7 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
         }
     }
     if p.components_in_residual > 0 {
-        let _ = writeln!(
-            s,
-            "  {} of {} bright components got no light and stay in the residual",
-            p.components_in_residual, p.components
-        );
+        let _ = writeln!(s, "  {} of {} bright components got no light and stay in the residual", p.components_in_residual, p.components);
     }
     let e = &rig.energy;
     let (map_y, lights_y, residual_y) = (luminance(e.map), luminance(e.lights), luminance(e.residual));
@@ -56,9 +56,7 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
         e.map[2],
         percent(lights_y, map_y),
         percent(residual_y, map_y),
-        (0..3)
-            .map(|c| ((e.lights[c] + e.residual[c] - e.map[c]) / e.map[c].max(f64::MIN_POSITIVE)).abs())
-            .fold(0.0, f64::max)
+        (0..3).map(|c| ((e.lights[c] + e.residual[c] - e.map[c]) / e.map[c].max(f64::MIN_POSITIVE)).abs()).fold(0.0, f64::max)
     );
     let c = &rig.clamped;
     if c.pixels > 0 {
@@ -103,24 +101,11 @@ pub fn info(loaded: &Loaded, spots: usize) -> String {
     let _ = writeln!(s, "sha256      {}", src.sha256);
     let _ = writeln!(s, "energy      R {:.4}  G {:.4}  B {:.4}  (Σ L·Ω)", energy[0], energy[1], energy[2]);
     let c = &loaded.clamped;
-    let _ = writeln!(
-        s,
-        "clamped     {} pixels ({} non-finite), {:.4}% of the energy",
-        c.pixels,
-        c.non_finite,
-        100.0 * c.energy_fraction
-    );
+    let _ = writeln!(s, "clamped     {} pixels ({} non-finite), {:.4}% of the energy", c.pixels, c.non_finite, 100.0 * c.energy_fraction);
     let threshold = Threshold::measure(map, crate::pipeline::DEFAULT_LAMBDA);
-    let _ = writeln!(
-        s,
-        "luminance   μ {:.4}  σ {:.4}  τ(λ = {}) {:.4}",
-        threshold.mean, threshold.sigma, threshold.lambda, threshold.tau
-    );
-    let mut found: Vec<Light> = components::find(map, &threshold)
-        .into_iter()
-        .enumerate()
-        .map(|(i, c)| Light::from_texels(map, c.texels, i))
-        .collect();
+    let _ = writeln!(s, "luminance   μ {:.4}  σ {:.4}  τ(λ = {}) {:.4}", threshold.mean, threshold.sigma, threshold.lambda, threshold.tau);
+    let mut found: Vec<Light> =
+        components::find(map, &threshold).into_iter().enumerate().map(|(i, c)| Light::from_texels(map, c.texels, i)).collect();
     found.sort_by(Light::brightest_first);
     let _ = writeln!(s, "bright spots {} above τ; the brightest:", found.len());
     for spot in found.iter().take(spots) {

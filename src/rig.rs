@@ -130,19 +130,15 @@ impl Rig {
         struct Tag {
             schema: Option<serde_json::Value>,
         }
-        let tag: Tag = serde_json::from_slice(bytes)
-            .map_err(|e| Error::invalid(format!("not a rig file (JSON error: {e})")))?;
+        let tag: Tag = serde_json::from_slice(bytes).map_err(|e| Error::invalid(format!("not a rig file (JSON error: {e})")))?;
         match tag.schema {
             Some(serde_json::Value::String(s)) if s == SCHEMA => {}
             Some(other) => {
-                return Err(Error::unsupported(format!(
-                    "rig schema {other} is not supported (this lightrig reads \"{SCHEMA}\")"
-                )))
+                return Err(Error::unsupported(format!("rig schema {other} is not supported (this lightrig reads \"{SCHEMA}\")")))
             }
             None => return Err(Error::invalid("not a rig file: no \"schema\" field")),
         }
-        let rig: Rig = serde_json::from_slice(bytes)
-            .map_err(|e| Error::invalid(format!("invalid rig file: {e}")))?;
+        let rig: Rig = serde_json::from_slice(bytes).map_err(|e| Error::invalid(format!("invalid rig file: {e}")))?;
         rig.validate()?;
         Ok(rig)
     }

@@ -40,9 +40,8 @@ fn legendre_q(order: usize, z: f64, out: &mut [f64]) {
             out[m * stride + m + 1] = (2 * m + 1) as f64 * z * double_factorial;
         }
         for l in m + 2..=order {
-            out[m * stride + l] = ((2 * l - 1) as f64 * z * out[m * stride + l - 1]
-                - (l + m - 1) as f64 * out[m * stride + l - 2])
-                / (l - m) as f64;
+            out[m * stride + l] =
+                ((2 * l - 1) as f64 * z * out[m * stride + l - 1] - (l + m - 1) as f64 * out[m * stride + l - 2]) / (l - m) as f64;
         }
     }
 }
@@ -141,11 +140,7 @@ pub fn radiance(order: usize, coefficients: &[[f64; 3]], d: DVec3) -> [f64; 3] {
 /// Work is factored by row: Σ_x L·Re((x + iy)^m) = sin^m θ Σ_x L cos(mφ_x), so a texel costs
 /// 2·(order + 1) multiply-adds per channel. Rows are summed in order: the result does not depend
 /// on the thread count.
-pub fn project_latlong(
-    order: usize,
-    grid: crate::sphere::LatLong,
-    radiance_of: impl Fn(usize, usize) -> [f32; 3] + Sync,
-) -> Vec<[f64; 3]> {
+pub fn project_latlong(order: usize, grid: crate::sphere::LatLong, radiance_of: impl Fn(usize, usize) -> [f32; 3] + Sync) -> Vec<[f64; 3]> {
     use rayon::prelude::*;
     let stride = order + 1;
     let k = normalisation(order);

@@ -168,10 +168,7 @@ impl LatLong {
     /// Direction of the centre of texel `(x, y)`.
     #[must_use]
     pub fn texel_dir(&self, x: usize, y: usize) -> DVec3 {
-        dir_from_uv(
-            (x as f64 + 0.5) / self.width as f64,
-            (y as f64 + 0.5) / self.height as f64,
-        )
+        dir_from_uv((x as f64 + 0.5) / self.width as f64, (y as f64 + 0.5) / self.height as f64)
     }
 
     /// The mean direction over texel `(x, y)`, ∫ d dΩ / Ω, not normalised (its length is

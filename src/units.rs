@@ -55,7 +55,11 @@ pub fn pov_from_rig(d: DVec3) -> DVec3 {
 #[must_use]
 pub fn luminance_and_colour(rgb: [f64; 3]) -> (f64, [f64; 3]) {
     let y = luminance(rgb);
-    if y > 0.0 { (y, rgb.map(|c| c / y)) } else { (0.0, [1.0; 3]) }
+    if y > 0.0 {
+        (y, rgb.map(|c| c / y))
+    } else {
+        (0.0, [1.0; 3])
+    }
 }
 
 /// glTF KHR_lights_punctual directional light (colour, intensity) for irradiance E: colour is

@@ -407,7 +407,9 @@ impl Field {
             ([(y0, x0, x1), ((y0 + 1).min(height - 1), x0, x1)], fy - y0 as f64)
         };
         let [(ya, xa0, xa1), (yb, xb0, xb1)] = rows;
-        for (x, y, weight) in [(xa0, ya, (1.0 - tx) * (1.0 - ty)), (xa1, ya, tx * (1.0 - ty)), (xb0, yb, (1.0 - tx) * ty), (xb1, yb, tx * ty)] {
+        for (x, y, weight) in
+            [(xa0, ya, (1.0 - tx) * (1.0 - ty)), (xa1, ya, tx * (1.0 - ty)), (xb0, yb, (1.0 - tx) * ty), (xb1, yb, tx * ty)]
+        {
             let cell = y * width + x;
             let centre = sphere::dir_from_uv((x as f64 + 0.5) / width as f64, (y as f64 + 0.5) / height as f64);
             let (mut far, mut near_gradient) = (self.value[cell], DVec3::ZERO);
@@ -494,14 +496,14 @@ mod tests {
     use super::*;
     use crate::sphere::LatLong;
 
-/// The unit vectors of increasing polar angle and azimuth at direction `d`.
-fn tangents(d: DVec3) -> (DVec3, DVec3) {
-    let polar = d.z.clamp(-1.0, 1.0).acos();
-    let azimuth = d.y.atan2(d.x);
-    let (sp, cp) = polar.sin_cos();
-    let (sa, ca) = azimuth.sin_cos();
-    (DVec3::new(cp * ca, cp * sa, -sp), DVec3::new(-sa, ca, 0.0))
-}
+    /// The unit vectors of increasing polar angle and azimuth at direction `d`.
+    fn tangents(d: DVec3) -> (DVec3, DVec3) {
+        let polar = d.z.clamp(-1.0, 1.0).acos();
+        let azimuth = d.y.atan2(d.x);
+        let (sp, cp) = polar.sin_cos();
+        let (sa, ca) = azimuth.sin_cos();
+        (DVec3::new(cp * ca, cp * sa, -sp), DVec3::new(-sa, ca, 0.0))
+    }
 
     /// A kernel with a cusp at zero, as the occlusion kernel has.
     fn cusp(angle: f64) -> f64 {
@@ -552,7 +554,11 @@ fn tangents(d: DVec3) -> (DVec3, DVec3) {
             for tangent in [e_polar, e_azimuth] {
                 let step = 1e-4;
                 let numeric = (direct((d + tangent * step).normalize()) - direct((d - tangent * step).normalize())) / (2.0 * step);
-                assert!((gradient.dot(tangent) - numeric).abs() < 2e-3 * scale, "at ({u}, {v}): {} against {numeric}", gradient.dot(tangent));
+                assert!(
+                    (gradient.dot(tangent) - numeric).abs() < 2e-3 * scale,
+                    "at ({u}, {v}): {} against {numeric}",
+                    gradient.dot(tangent)
+                );
             }
         }
         assert!(worst < 3e-5, "worst relative error {worst}");

@@ -127,12 +127,12 @@ fn outputs_are_written_all_or_none() {
     let (rig_path, gltf, blocked) = (dir.path().join("rig.json"), dir.path().join("rig.gltf"), dir.path().join("lights.png"));
     std::fs::write(&rig_path, b"old").unwrap();
     std::fs::create_dir(&blocked).unwrap();
-    let args =
-        ["extract", path(&map), "-o", path(&rig_path), "-o", path(&gltf), "--overlay", path(&blocked), "--lights", "8"];
+    let args = ["extract", path(&map), "-o", path(&rig_path), "-o", path(&gltf), "--overlay", path(&blocked), "--lights", "8"];
     let out = lightrig(&args);
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     assert!(stderr(&out).contains("lights.png") && stderr(&out).contains("folder"), "{}", stderr(&out));
-    let mut left: Vec<String> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    let mut left: Vec<String> =
+        std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
     left.sort();
     assert_eq!(left, ["lights.png", "rig.json"], "only what was there before");
     assert_eq!(std::fs::read(&rig_path).unwrap(), b"old");

@@ -72,7 +72,8 @@ fn the_residual_image_and_fill_lights_carry_the_residual_energy_exactly() {
 fn an_empty_residual_gets_no_environment_light_and_no_image() {
     let options = Options { stem: "s".into(), pov_residual: PovResidual::Sky, ..Options::default() };
     // What each writer says when it lights with the residual image.
-    let environment = [("usda", "DomeLight"), ("mitsuba", "envmap"), ("povray", "sky_sphere"), ("blender", "RESIDUAL_IMAGE = \"s.residual.exr\"")];
+    let environment =
+        [("usda", "DomeLight"), ("mitsuba", "envmap"), ("povray", "sky_sphere"), ("blender", "RESIDUAL_IMAGE = \"s.residual.exr\"")];
     let (empty, full) = (sample_rig(), rig_with_residual());
     assert!(empty.residual.is_empty() && !full.residual.is_empty());
     for (name, marker) in environment {
@@ -120,8 +121,7 @@ fn unshadowed_error(lights: &[(DVec3, f64)]) -> f64 {
 #[test]
 fn the_gltf_alone_reproduces_the_diffuse_lighting() {
     let rig = rig_with_residual();
-    let mut lights: Vec<(DVec3, f64)> =
-        rig.lights.iter().map(|l| (DVec3::from_array(l.direction), luminance(l.irradiance))).collect();
+    let mut lights: Vec<(DVec3, f64)> = rig.lights.iter().map(|l| (DVec3::from_array(l.direction), luminance(l.irradiance))).collect();
     let lights_only = unshadowed_error(&lights);
     lights.extend(residual::fill_lights(&rig, 16).iter().map(|f| (f.direction, luminance(f.irradiance))));
     let with_fills = unshadowed_error(&lights);

@@ -8,8 +8,8 @@ use lightrig::input::{load, LoadOptions};
 use lightrig::methods::Method;
 use lightrig::metrics::Reference;
 use lightrig::pipeline::{extract, Budget, Params};
-use lightrig::units::luminance;
 use lightrig::text;
+use lightrig::units::luminance;
 
 fn sky() -> lightrig::input::Loaded {
     load(&shared_hdri("pmndrs-assets_sky.exr"), &LoadOptions::default()).unwrap()
@@ -259,7 +259,6 @@ fn shows(picture: &image::RgbImage, label: &str) -> bool {
     text::draw(&mut stamp, 0, 0, label, [0; 3]);
     let (sw, sh) = stamp.dimensions();
     (0..=picture.height().saturating_sub(sh)).any(|y| {
-        (0..=picture.width().saturating_sub(sw))
-            .any(|x| stamp.enumerate_pixels().all(|(dx, dy, p)| picture.get_pixel(x + dx, y + dy) == p))
+        (0..=picture.width().saturating_sub(sw)).any(|x| stamp.enumerate_pixels().all(|(dx, dy, p)| picture.get_pixel(x + dx, y + dy) == p))
     })
 }

@@ -131,7 +131,8 @@ fn batch_mode_refuses_maps_that_would_overwrite_each_other() {
         std::fs::create_dir(d).unwrap();
         std::fs::copy(shared_hdri("pmndrs-assets_sky.exr"), d.join("sky.exr")).unwrap();
     }
-    let done = lightrig(&[os("extract"), a.join("sky.exr").as_os_str(), b.join("sky.exr").as_os_str(), os("--out-dir"), dir.path().as_os_str()]);
+    let done =
+        lightrig(&[os("extract"), a.join("sky.exr").as_os_str(), b.join("sky.exr").as_os_str(), os("--out-dir"), dir.path().as_os_str()]);
     assert_eq!(done.status.code(), Some(1));
     assert!(stderr(&done).contains("same files"), "{}", stderr(&done));
     assert!(!dir.path().join("sky.json").exists());

@@ -5,14 +5,11 @@ mod common;
 
 use common::*;
 use glam::DVec3;
-use lightrig::input::{load_bytes, pfm, probe::Probe, LoadOptions, Limits, Projection};
+use lightrig::input::{load_bytes, pfm, probe::Probe, Limits, LoadOptions, Projection};
 use lightrig::pipeline::{extract, Budget, Params};
 
-
 fn test_pixels(width: usize, height: usize) -> Vec<[f32; 3]> {
-    (0..width * height)
-        .map(|i| [(i % 17) as f32 * 0.25, (i % 5) as f32 + 0.5, ((i * 7) % 11) as f32 * 0.125])
-        .collect()
+    (0..width * height).map(|i| [(i % 17) as f32 * 0.25, (i % 5) as f32 + 0.5, ((i * 7) % 11) as f32 * 0.125]).collect()
 }
 
 fn write_exr(width: usize, height: usize, compression: exr::prelude::Compression, half: bool) -> Vec<u8> {
@@ -45,8 +42,8 @@ fn exr_of_every_lossless_compression_and_both_sample_types_reads_back() {
     for compression in [Uncompressed, RLE, ZIP1, ZIP16, PIZ] {
         for half in [false, true] {
             let bytes = write_exr(w, h, compression, half);
-            let loaded = load_bytes(&bytes, "t.exr", &LoadOptions::default())
-                .unwrap_or_else(|e| panic!("{compression:?} half={half}: {e}"));
+            let loaded =
+                load_bytes(&bytes, "t.exr", &LoadOptions::default()).unwrap_or_else(|e| panic!("{compression:?} half={half}: {e}"));
             assert_eq!(loaded.map.pixels, want, "{compression:?} half={half}");
         }
     }

@@ -5,8 +5,7 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-const OUTPUTS: [&str; 7] =
-    ["sunrise.rig.json", "sunrise.gltf", "sunrise.glb", "sunrise.usda", "sunrise.inc", "sunrise.py", "sunrise.xml"];
+const OUTPUTS: [&str; 7] = ["sunrise.rig.json", "sunrise.gltf", "sunrise.glb", "sunrise.usda", "sunrise.inc", "sunrise.py", "sunrise.xml"];
 /// The picture of the rig on its map (`--overlay`).
 const OVERLAY: &str = "sunrise.lights.png";
 /// `lightrig compare`'s contact sheet of the sample (its contact.png).

@@ -23,11 +23,8 @@ pub(super) fn dimensions(head: &[u8]) -> Result<(usize, usize)> {
 }
 
 pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
-    let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(bytes), false)
-        .map_err(from_exr)?;
-    let has = |header: &exr::meta::header::Header, name: &str| {
-        header.channels.list.iter().any(|c| c.name.eq(name))
-    };
+    let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(from_exr)?;
+    let has = |header: &exr::meta::header::Header, name: &str| header.channels.list.iter().any(|c| c.name.eq(name));
     let (header, layout) = meta
         .headers
         .iter()
@@ -42,11 +39,7 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
             }
         })
         .ok_or_else(|| {
-            let found: Vec<String> = meta
-                .headers
-                .iter()
-                .flat_map(|h| h.channels.list.iter().map(|c| c.name.to_string()))
-                .collect();
+            let found: Vec<String> = meta.headers.iter().flat_map(|h| h.channels.list.iter().map(|c| c.name.to_string())).collect();
             Error::unsupported(format!(
                 "OpenEXR file has no colour channels (R, G, B or Y); it has: {}",
                 if found.is_empty() { "none".to_string() } else { found.join(", ") }
@@ -140,9 +133,7 @@ fn from_exr(e: exr::error::Error) -> Error {
     match e {
         exr::error::Error::NotSupported(m) => Error::unsupported(format!("OpenEXR: {m}")),
         exr::error::Error::Invalid(m) => Error::invalid(format!("broken OpenEXR file: {m}")),
-        exr::error::Error::Io(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
-            Error::invalid("truncated OpenEXR file")
-        }
+        exr::error::Error::Io(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => Error::invalid("truncated OpenEXR file"),
         exr::error::Error::Io(io) => Error::invalid(format!("broken OpenEXR file: {io}")),
         exr::error::Error::Aborted => Error::invalid("OpenEXR reading was aborted"),
     }

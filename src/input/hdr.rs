@@ -33,9 +33,7 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
 
 fn from_image(e: image::ImageError) -> Error {
     match e {
-        image::ImageError::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
-            Error::invalid("truncated Radiance HDR file")
-        }
+        image::ImageError::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => Error::invalid("truncated Radiance HDR file"),
         image::ImageError::Unsupported(u) => Error::unsupported(format!("Radiance HDR: {u}")),
         other => Error::invalid(format!("broken Radiance HDR file: {other}")),
     }

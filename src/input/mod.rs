@@ -39,9 +39,7 @@ impl Format {
         } else if bytes.starts_with(b"PF") || bytes.starts_with(b"Pf") {
             Ok(Format::Pfm)
         } else {
-            Err(Error::invalid(
-                "not an OpenEXR, Radiance HDR or PFM file (unknown magic bytes)",
-            ))
+            Err(Error::invalid("not an OpenEXR, Radiance HDR or PFM file (unknown magic bytes)"))
         }
     }
 
@@ -249,34 +247,17 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
                 raw.width
             )))
         }
-        None => {
-            return Err(Error::invalid(format!(
-                "a lat-long map must be 2:1, this one is {}x{}",
-                raw.width, raw.height
-            )))
-        }
+        None => return Err(Error::invalid(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height))),
     };
-    let source = Source {
-        path: path.to_string(),
-        sha256: hex(&Sha256::digest(bytes)),
-        format,
-        width: raw.width,
-        height: raw.height,
-        projection,
-    };
+    let source =
+        Source { path: path.to_string(), sha256: hex(&Sha256::digest(bytes)), format, width: raw.width, height: raw.height, projection };
     let (map, clamped) = match projection {
         Projection::Latlong => {
             // A single pixel is a uniform environment: the 2×1 lat-long of that colour.
-            let raw = if (raw.width, raw.height) == (1, 1) {
-                RawImage { width: 2, height: 1, pixels: vec![raw.pixels[0]; 2] }
-            } else {
-                raw
-            };
+            let raw =
+                if (raw.width, raw.height) == (1, 1) { RawImage { width: 2, height: 1, pixels: vec![raw.pixels[0]; 2] } } else { raw };
             if raw.width != 2 * raw.height {
-                return Err(Error::invalid(format!(
-                    "a lat-long map must be 2:1, this one is {}x{}",
-                    raw.width, raw.height
-                )));
+                return Err(Error::invalid(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height)));
             }
             let mut map = EnvMap::new(raw.width, raw.height, raw.pixels);
             // Solid angles from the table: two sines per texel were a tenth of a 4K decode.
@@ -311,9 +292,8 @@ fn decode(format: Format, bytes: &[u8], limits: &Limits) -> Result<RawImage> {
         Format::Hdr => hdr::decode(bytes, limits),
         Format::Pfm => pfm::decode(bytes, limits),
     };
-    std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).unwrap_or_else(|_| {
-        Err(Error::invalid(format!("the {} decoder failed on this file", format.name())))
-    })
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(run))
+        .unwrap_or_else(|_| Err(Error::invalid(format!("the {} decoder failed on this file", format.name()))))
 }
 
 /// Sets negative and non-finite channels to zero (real maps have DWAB ringing and half-float

@@ -35,26 +35,23 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
     let data = bytes.get(fields.pos + 1..).unwrap_or_default();
     let expected = width * height * channels * 4;
     if data.len() < expected {
-        return Err(Error::invalid(format!(
-            "truncated PFM file: {} of {expected} sample bytes",
-            data.len()
-        )));
+        return Err(Error::invalid(format!("truncated PFM file: {} of {expected} sample bytes", data.len())));
     }
     let little_endian = scale < 0.0;
     let sample = |i: usize| {
         let b = [data[4 * i], data[4 * i + 1], data[4 * i + 2], data[4 * i + 3]];
-        if little_endian { f32::from_le_bytes(b) } else { f32::from_be_bytes(b) }
+        if little_endian {
+            f32::from_le_bytes(b)
+        } else {
+            f32::from_be_bytes(b)
+        }
     };
     let mut pixels = Vec::with_capacity(width * height);
     for y in 0..height {
         let row = height - 1 - y; // stored bottom-up
         for x in 0..width {
             let i = (row * width + x) * channels;
-            pixels.push(if channels == 3 {
-                [sample(i), sample(i + 1), sample(i + 2)]
-            } else {
-                [sample(i); 3]
-            });
+            pixels.push(if channels == 3 { [sample(i), sample(i + 1), sample(i + 2)] } else { [sample(i); 3] });
         }
     }
     Ok(RawImage { width, height, pixels })

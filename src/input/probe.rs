@@ -64,7 +64,11 @@ impl Probe {
             _ => (alpha * 0.5).sin(),
         };
         let len = probe.x.hypot(probe.y);
-        if len > 0.0 { (r * probe.x / len, r * probe.y / len) } else { (0.0, r) }
+        if len > 0.0 {
+            (r * probe.x / len, r * probe.y / len)
+        } else {
+            (0.0, r)
+        }
     }
 
     /// Solid angle per unit of disk area at radius `r` (see the module notes).
@@ -274,9 +278,7 @@ mod tests {
             // rings, which meet around the rim direction (+X) and are stretched thin there.
             let grid = map.grid;
             let rim = probe.dir_from_disk(1.0 - 4.0 / 96.0, 0.0).unwrap().x;
-            let far_from_rim = (0..grid.len())
-                .filter(|&i| grid.texel_dir(i % grid.width, i / grid.width).x < rim)
-                .collect::<Vec<_>>();
+            let far_from_rim = (0..grid.len()).filter(|&i| grid.texel_dir(i % grid.width, i / grid.width).x < rim).collect::<Vec<_>>();
             let close = far_from_rim.iter().filter(|&&i| (map.pixels[i][0] - 1.0).abs() < 0.05);
             let share = close.count() as f64 / far_from_rim.len() as f64;
             assert!(share > 0.98, "{projection:?}: only {share} of texels within 5%");

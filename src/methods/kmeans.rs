@@ -23,10 +23,7 @@ pub fn clusters(map: &EnvMap, n: usize) -> Vec<Vec<u32>> {
         }
         crate::partition::direction_of(weighted, plain)
     };
-    let mut centres: Vec<Vec3> = super::median_cut::clusters(map, n)
-        .iter()
-        .map(|c| centroid(&mut c.iter().map(|&t| t as usize)))
-        .collect();
+    let mut centres: Vec<Vec3> = super::median_cut::clusters(map, n).iter().map(|c| centroid(&mut c.iter().map(|&t| t as usize))).collect();
     let mut assignment = vec![u32::MAX; grid.len()];
     for _ in 0..ITERATIONS {
         let next: Vec<u32> = dirs

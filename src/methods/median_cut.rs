@@ -16,7 +16,11 @@ pub fn clusters(map: &EnvMap, n: usize) -> Vec<Vec<u32>> {
         while a < b {
             let m = (a + b) / 2;
             let part = if along_x { Rect { x1: m, ..*r } } else { Rect { y1: m, ..*r } };
-            if sat.sum(&part) < half { a = m + 1 } else { b = m }
+            if sat.sum(&part) < half {
+                a = m + 1
+            } else {
+                b = m
+            }
         }
         a
     };
@@ -35,10 +39,7 @@ mod tests {
         let regions = clusters(&map, 16);
         assert_eq!(regions.len(), 16);
         assert_eq!(regions.iter().map(Vec::len).sum::<usize>(), w * h);
-        let energy: Vec<f64> = regions
-            .iter()
-            .map(|r| r.iter().map(|&t| map.texel_energy(t as usize)).sum())
-            .collect();
+        let energy: Vec<f64> = regions.iter().map(|r| r.iter().map(|&t| map.texel_energy(t as usize)).sum()).collect();
         let mean = energy.iter().sum::<f64>() / 16.0;
         assert!(energy.iter().all(|e| (e / mean - 1.0).abs() < 0.35), "{energy:?}");
     }

@@ -141,8 +141,7 @@ pub fn split_regions(
             break; // every region is a single texel
         };
         let r = regions[i];
-        let (first, second) =
-            split_longer_side(map, r, |along_x, lo, hi| cut(&r, along_x, lo, hi)).expect("splittable");
+        let (first, second) = split_longer_side(map, r, |along_x, lo, hi| cut(&r, along_x, lo, hi)).expect("splittable");
         regions[i] = first;
         regions.push(second);
     }

@@ -45,11 +45,8 @@ pub fn clusters(map: &EnvMap, n: usize) -> Vec<Vec<u32>> {
     };
     let cut = |r: &Rect, along_x: bool, lo: usize, hi: usize| {
         let cost = |at: usize| {
-            let (first, second) = if along_x {
-                (Rect { x1: at, ..*r }, Rect { x0: at, ..*r })
-            } else {
-                (Rect { y1: at, ..*r }, Rect { y0: at, ..*r })
-            };
+            let (first, second) =
+                if along_x { (Rect { x1: at, ..*r }, Rect { x0: at, ..*r }) } else { (Rect { y1: at, ..*r }, Rect { y0: at, ..*r }) };
             moments.variance(&first) + moments.variance(&second)
         };
         (lo + 1..hi).min_by(|&p, &q| cost(p).total_cmp(&cost(q)).then(p.cmp(&q))).unwrap_or(lo + 1)

@@ -38,16 +38,9 @@ fn main() {
         let path = dir.path().join(format!("sunrise_{width}.exr"));
         std::fs::write(&path, lightrig::output::encode_exr(width, height, &pixels).unwrap()).unwrap();
         drop(pixels);
-        let out = Command::new(std::env::current_exe().unwrap())
-            .args(["--child", path.to_str().unwrap()])
-            .output()
-            .expect("child runs");
+        let out = Command::new(std::env::current_exe().unwrap()).args(["--child", path.to_str().unwrap()]).output().expect("child runs");
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        let fields: Vec<f64> = String::from_utf8(out.stdout)
-            .unwrap()
-            .split_whitespace()
-            .map(|f| f.parse().unwrap())
-            .collect();
+        let fields: Vec<f64> = String::from_utf8(out.stdout).unwrap().split_whitespace().map(|f| f.parse().unwrap()).collect();
         let image_mib = (width * height * 12) as f64 / (1024.0 * 1024.0);
         println!(
             "| {width}x{height} | {:.3} | {:.3} | {:.0} | {:.0} | {:.2} |",
@@ -74,10 +67,7 @@ fn child(path: &Path) {
         assert_eq!(rig.lights.len(), 256);
     }
     let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
-    let peak_kib: f64 = status
-        .lines()
-        .find_map(|l| l.strip_prefix("VmHWM:"))
-        .and_then(|v| v.split_whitespace().next()?.parse().ok())
-        .unwrap_or(0.0);
+    let peak_kib: f64 =
+        status.lines().find_map(|l| l.strip_prefix("VmHWM:")).and_then(|v| v.split_whitespace().next()?.parse().ok()).unwrap_or(0.0);
     println!("{decode} {work} {}", peak_kib / 1024.0);
 }
