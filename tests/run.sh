@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Sets up everything the tests need on a fresh Debian 12 machine, then runs them all:
-#   cargo tests (unit, pipeline, loaders, CLI, writers, hostile input, samples), a bounded fuzzing
-#   run of every loader (LIGHTRIG_FUZZ_SECONDS each, default 60), and the Python tests that load
-#   every output in its real consumer (gltf-validator, usd-core, POV-Ray, Mitsuba, bpy).
+#   rustfmt and clippy (warnings are errors), cargo tests (unit, pipeline, loaders, CLI, writers,
+#   hostile input, samples), a bounded fuzzing run of every loader (LIGHTRIG_FUZZ_SECONDS each,
+#   default 60), and the Python tests that load every output in its real consumer
+#   (gltf-validator, usd-core, POV-Ray, Mitsuba, bpy).
 # Installs: povray (apt), gltf-validator (npm, into target/node), two virtual environments in
 # target/venvs (bpy==5.0.1 apart from usd-core, as REFERENCE.md advises). An intact venv from an
 # earlier run is reused. With CI=true a missing tool fails the tests instead of skipping them.
@@ -42,6 +43,10 @@ venv() {
 venv bpy "import bpy, OpenEXR, numpy, pytest" bpy==5.0.1 OpenEXR==3.5.3 numpy==1.26.4 pytest==9.2.0
 venv tools "import pxr.UsdValidation, mitsuba, OpenEXR, numpy, jsonschema, pytest" \
     usd-core==26.11 mitsuba==3.9.1 OpenEXR==3.5.3 numpy==2.4.6 jsonschema==4.26.0 pytest==9.2.0
+
+step "lint: rustfmt (rustfmt.toml) and clippy, warnings as errors"
+cargo fmt --check
+cargo clippy --release --all-targets --quiet -- -D warnings
 
 step "cargo tests"
 cargo build --release --quiet
