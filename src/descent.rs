@@ -28,7 +28,8 @@
 //! metric's expectation with the lower hemisphere blocked: K gains the unshadowed kernel
 //! between two directions both above the horizon, and h the field of the map's points above
 //! it through that kernel: a second transform, of degree [`GROUND_DEGREE`], read without near
-//! sums, since that kernel is smooth (both sides of J take it band-limited, so J stays an MMD).
+//! sums, since that kernel is smooth (both sides of J take it band-limited, so J stays an MMD),
+//! and so kept without the points' energies and directions (crate::zonal::Smooth).
 //! Without the term split and merge (below) put 76.5% of blender-data_studio's energy above
 //! the horizon at 64 lights, where the map has 78.8%, and Mitsuba's round trip on it went 1.1%
 //! dark.
@@ -135,7 +136,7 @@ fn unshadowed_kernel(angle: f64) -> f64 {
 pub struct MapSide {
     field: zonal::Field,
     kept: zonal::Kernel,
-    ground: zonal::Field,
+    ground: zonal::Smooth,
     ground_weight: f64,
 }
 
@@ -164,7 +165,7 @@ impl MapSide {
         let rounded = zonal::Kernel::of(|a| kernel(a, Cusp::Rounded), blocks_high);
         let kept = rounded.with_near(|a| kernel(a, Cusp::Kept));
         let above: Vec<f64> = energy.iter().zip(&dir).map(|(&e, d)| if above_ground(*d) { e } else { 0.0 }).collect();
-        let ground = zonal::Field::new(above, dir.clone(), blocks_wide, blocks_high, zonal::Kernel::of(unshadowed_kernel, GROUND_DEGREE));
+        let ground = zonal::Smooth::new(&above, blocks_wide, blocks_high, zonal::Kernel::of(unshadowed_kernel, GROUND_DEGREE));
         let field = zonal::Field::new(energy, dir, blocks_wide, blocks_high, rounded);
         // The two differ within one table step of zero.
         debug_assert!(2.0 / (metrics::occlusion_kernel_table().len() - 1) as f64 <= field.near_angle());
@@ -192,7 +193,7 @@ fn above_ground(d: DVec3) -> bool {
 #[derive(Clone, Copy)]
 struct Through<'a> {
     map: zonal::Through<'a>,
-    ground: &'a zonal::Field,
+    ground: &'a zonal::Smooth,
     ground_weight: f64,
 }
 
@@ -203,7 +204,7 @@ impl Through<'_> {
         if !above_ground(d) {
             return (h, grad);
         }
-        let (g, grad_g) = self.ground.band_limited_at(d);
+        let (g, grad_g) = self.ground.at(d);
         (h + self.ground_weight * g, grad + grad_g * self.ground_weight)
     }
 

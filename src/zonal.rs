@@ -10,7 +10,8 @@
 //! K_L rounds off a kernel's cusp at zero, where a direction's own neighbours matter most, so
 //! [`Field::at`] sums the points near d exactly with K and takes only the rest from the
 //! transform, sampled at the lattice's cell centres and interpolated: without its near points
-//! the field is smooth there.
+//! the field is smooth there. A kernel smooth enough that K_L is K needs no near sums, and its
+//! field no points ([`Smooth`]).
 //!
 //! The transform is separable on the lattice: a Fourier sum along each row, then associated
 //! Legendre sums down the columns. P̄_lm are the orthonormal associated Legendre functions
@@ -138,19 +139,25 @@ fn legendre_series(t: f64, out: &mut [f64]) {
     }
 }
 
-/// h(d) = Σₜ eₜ K(d·pₜ) over point energies at the cells of a lat-long lattice: the sum over the
-/// points within [`NEAR_ROWS`] rows of d exactly, with K, and the rest from K_L ⋆ e sampled at the
-/// lattice's cell centres, where without its near points it is smooth enough to interpolate.
-pub struct Field {
+/// K_L ⋆ e, the transform of point energies at the cells of a lat-long lattice, sampled with its
+/// gradient at the cell centres.
+pub struct Smooth {
     width: usize,
     height: usize,
     kernel: Kernel,
-    energy: Vec<f64>,
-    dir: Vec<DVec3>,
     /// K_L ⋆ e at each cell centre.
     value: Vec<f64>,
     /// Its gradient there, in the tangent plane.
     gradient: Vec<DVec3>,
+}
+
+/// h(d) = Σₜ eₜ K(d·pₜ) over point energies at the cells of a lat-long lattice: the sum over the
+/// points within [`NEAR_ROWS`] rows of d exactly, with K, and the rest from K_L ⋆ e sampled at the
+/// lattice's cell centres, where without its near points it is smooth enough to interpolate.
+pub struct Field {
+    smooth: Smooth,
+    energy: Vec<f64>,
+    dir: Vec<DVec3>,
 }
 
 /// Points this many rows (of polar angle) around a direction are summed exactly: beyond them,
@@ -246,12 +253,11 @@ impl Recurrence {
     }
 }
 
-impl Field {
-    /// The field of point energies `energy` at directions `dir` (row-major over a `width ×
-    /// height` lat-long lattice, sphere's conventions, each point in its own cell), through
-    /// `kernel`.
-    pub fn new(energy: Vec<f64>, dir: Vec<DVec3>, width: usize, height: usize, kernel: Kernel) -> Self {
-        assert!(energy.len() == width * height && dir.len() == energy.len());
+impl Smooth {
+    /// K_L ⋆ e for point energies `energy` (row-major over a `width × height` lat-long lattice,
+    /// sphere's conventions, each at its cell's centre) through `kernel`.
+    pub fn new(energy: &[f64], width: usize, height: usize, kernel: Kernel) -> Self {
+        assert!(energy.len() == width * height);
         let degree = kernel.degree();
         let polar = |y: usize| PI * (y as f64 + 0.5) / height as f64;
         // Column x has azimuth φ = π − 2π(x + ½)/W, so e^{−imφ} = (−1)^m e^{iπm/W} e^{2πimx/W}: an
@@ -351,45 +357,35 @@ impl Field {
                 gradient[x] = e_polar * sums[1][x].re + e_azimuth * sums[2][x].re;
             }
         });
-        Field { width, height, kernel, energy, dir, value, gradient }
+        Smooth { width, height, kernel, value, gradient }
     }
 
-    /// The kernel the field was made with.
+    /// The kernel it was made with.
     pub fn kernel(&self) -> &Kernel {
         &self.kernel
     }
 
-    /// The angle within which every direction's near points are summed exactly: [`NEAR_ROWS`]
-    /// rows.
-    pub fn near_angle(&self) -> f64 {
-        NEAR_ROWS as f64 * PI / self.height as f64
-    }
-
-    /// h and its gradient (in the tangent plane) at unit direction `d`.
+    /// K_L ⋆ e and its gradient (in the tangent plane) at unit direction `d`: for a kernel smooth
+    /// enough that K_L is K (crate::descent's ground term).
     pub fn at(&self, d: DVec3) -> (f64, DVec3) {
-        Through { field: self, kernel: &self.kernel }.at(d)
-    }
-
-    /// The field seen through `kernel`, made from this field's by [`Kernel::with_near`].
-    pub fn through<'a>(&'a self, kernel: &'a Kernel) -> Through<'a> {
-        assert!(kernel.coefficients == self.kernel.coefficients && kernel.band == self.kernel.band, "not this field's transform");
-        Through { field: self, kernel }
-    }
-
-    /// h at unit direction `d` from the transform alone, K_L ⋆ e, and its gradient (in the
-    /// tangent plane): for a kernel smooth enough that K_L is K (crate::descent's ground term).
-    pub fn band_limited_at(&self, d: DVec3) -> (f64, DVec3) {
-        let (h, gradient) = self.far(d, sphere::uv_from_dir(d), &[], &self.kernel, (0.0, DVec3::ZERO));
+        let (h, gradient) =
+            self.interpolated(d, sphere::uv_from_dir(d), (0.0, DVec3::ZERO), |cell, _| (self.value[cell], self.gradient[cell]));
         (h, gradient - d * gradient.dot(d))
     }
 
-    /// `sums` plus K_L ⋆ e less the points `near` (at image coordinates `u, v` of `d`), and plus
-    /// its gradient, not yet projected onto the tangent plane at `d`.
-    fn far(&self, d: DVec3, (u, v): (f64, f64), near: &[usize], kernel: &Kernel, sums: (f64, DVec3)) -> (f64, DVec3) {
-        let (mut h, mut gradient) = sums;
-        // Far field: K_L ⋆ e less the near points, bilinear between the four cell centres around d;
-        // beyond the first or last row's centres the row across the pole (half a turn round)
-        // stands in for the missing one.
+    /// `start` plus the samples bilinear between the four cell centres around `d` (at image
+    /// coordinates `u, v`), each sample's value and gradient (in the tangent plane at its centre)
+    /// as `sample` gives them for its cell and centre; and plus the gradient, not yet projected
+    /// onto the tangent plane at `d`. Beyond the first or last row's centres the row across the
+    /// pole (half a turn round) stands in for the missing one.
+    fn interpolated(
+        &self,
+        d: DVec3,
+        (u, v): (f64, f64),
+        start: (f64, DVec3),
+        sample: impl Fn(usize, DVec3) -> (f64, DVec3),
+    ) -> (f64, DVec3) {
+        let (mut h, mut gradient) = start;
         let (width, height) = (self.width, self.height);
         let fx = u * width as f64 - 0.5;
         let fy = v * height as f64 - 0.5;
@@ -412,7 +408,53 @@ impl Field {
         {
             let cell = y * width + x;
             let centre = sphere::dir_from_uv((x as f64 + 0.5) / width as f64, (y as f64 + 0.5) / height as f64);
-            let (mut far, mut near_gradient) = (self.value[cell], DVec3::ZERO);
+            let (value, sample_gradient) = sample(cell, centre);
+            // Half a first-order step from the centre: bilinear interpolation errs by −½ f''(d − c)²
+            // (weighted), steps from each centre by +½ f''(d − c)², so their mean is exact to second order.
+            h += weight * (value + 0.5 * sample_gradient.dot(d - centre));
+            gradient += sample_gradient * weight;
+        }
+        (h, gradient)
+    }
+}
+
+impl Field {
+    /// The field of point energies `energy` at directions `dir` (row-major over a `width ×
+    /// height` lat-long lattice, sphere's conventions, each point in its own cell), through
+    /// `kernel`.
+    pub fn new(energy: Vec<f64>, dir: Vec<DVec3>, width: usize, height: usize, kernel: Kernel) -> Self {
+        assert!(dir.len() == energy.len());
+        Field { smooth: Smooth::new(&energy, width, height, kernel), energy, dir }
+    }
+
+    /// The kernel the field was made with.
+    pub fn kernel(&self) -> &Kernel {
+        &self.smooth.kernel
+    }
+
+    /// The angle within which every direction's near points are summed exactly: [`NEAR_ROWS`]
+    /// rows.
+    pub fn near_angle(&self) -> f64 {
+        NEAR_ROWS as f64 * PI / self.smooth.height as f64
+    }
+
+    /// h and its gradient (in the tangent plane) at unit direction `d`.
+    pub fn at(&self, d: DVec3) -> (f64, DVec3) {
+        Through { field: self, kernel: self.kernel() }.at(d)
+    }
+
+    /// The field seen through `kernel`, made from this field's by [`Kernel::with_near`].
+    pub fn through<'a>(&'a self, kernel: &'a Kernel) -> Through<'a> {
+        let own = self.kernel();
+        assert!(kernel.coefficients == own.coefficients && kernel.band == own.band, "not this field's transform");
+        Through { field: self, kernel }
+    }
+
+    /// `sums` plus K_L ⋆ e less the points `near` (at image coordinates `u, v` of `d`), and plus
+    /// its gradient, not yet projected onto the tangent plane at `d`.
+    fn far(&self, d: DVec3, uv: (f64, f64), near: &[usize], kernel: &Kernel, sums: (f64, DVec3)) -> (f64, DVec3) {
+        self.smooth.interpolated(d, uv, sums, |cell, centre| {
+            let (mut far, mut near_gradient) = (self.smooth.value[cell], DVec3::ZERO);
             for &t in near {
                 let p = self.dir[t];
                 let c = (p - centre).length();
@@ -423,32 +465,29 @@ impl Field {
                 }
             }
             // Both gradients in the tangent plane at the cell centre, as the lattice's is.
-            let far_gradient = self.gradient[cell] - (near_gradient - centre * near_gradient.dot(centre));
-            // Half a first-order step from the centre: bilinear interpolation errs by −½ f''(d − c)²
-            // (weighted), steps from each centre by +½ f''(d − c)², so their mean is exact to second order.
-            h += weight * (far + 0.5 * far_gradient.dot(d - centre));
-            gradient += far_gradient * weight;
-        }
-        (h, gradient)
+            (far, self.smooth.gradient[cell] - (near_gradient - centre * near_gradient.dot(centre)))
+        })
     }
 
     /// The cells within [`NEAR_ROWS`] rows, and as many rows' widths of arc in longitude, of the
     /// cell at image coordinates `u, v`, wrapping in longitude.
     fn near(&self, u: f64, v: f64) -> Vec<usize> {
-        let centre_row = ((v * self.height as f64) as usize).min(self.height - 1);
-        let centre_column = ((u * self.width as f64) as usize).min(self.width - 1);
-        let (width, height) = (self.width as f64, self.height as f64);
+        let centre_row = ((v * self.smooth.height as f64) as usize).min(self.smooth.height - 1);
+        let centre_column = ((u * self.smooth.width as f64) as usize).min(self.smooth.width - 1);
+        let (width, height) = (self.smooth.width as f64, self.smooth.height as f64);
         let mut out = Vec::new();
         let first = centre_row.saturating_sub(NEAR_ROWS);
-        let last = (centre_row + NEAR_ROWS).min(self.height - 1);
+        let last = (centre_row + NEAR_ROWS).min(self.smooth.height - 1);
         for y in first..=last {
             // NEAR_ROWS rows of arc (π/H each) is this many columns (2π/W each) at this row.
             let sin_polar = (PI * (y as f64 + 0.5) / height).sin();
             let reach = (NEAR_ROWS as f64 * width / (2.0 * height * sin_polar)).ceil() as usize + 1;
-            if 2 * reach + 1 >= self.width {
-                out.extend(y * self.width..(y + 1) * self.width);
+            if 2 * reach + 1 >= self.smooth.width {
+                out.extend(y * self.smooth.width..(y + 1) * self.smooth.width);
             } else {
-                out.extend((0..=2 * reach).map(|i| y * self.width + (centre_column + i + self.width - reach) % self.width));
+                out.extend(
+                    (0..=2 * reach).map(|i| y * self.smooth.width + (centre_column + i + self.smooth.width - reach) % self.smooth.width),
+                );
             }
         }
         out
@@ -532,7 +571,7 @@ mod tests {
         let field = Field::new(energy.clone(), dir.clone(), grid.width, grid.height, kernel.clone());
         for cell in [0, 5 + 3 * 32, 17 + 8 * 32, 31 + 15 * 32, 9 + 11 * 32] {
             let want: f64 = energy.iter().zip(&dir).map(|(e, p)| e * band_limited(&kernel, dir[cell].dot(*p))).sum();
-            let got = field.value[cell];
+            let got = field.smooth.value[cell];
             assert!((got - want).abs() < 1e-9 * want.abs(), "cell {cell}: {got} against {want}");
         }
     }
