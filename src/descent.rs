@@ -743,42 +743,100 @@ mod tests {
         metrics::relative_rmse(&seen(&lights), &seen(&texels))
     }
 
-    /// A point per texel of `map`.
-    fn texel_points(map: &EnvMap) -> Vec<Point> {
-        let (grid, table) = (map.grid, map.table());
-        (0..grid.len())
-            .map(|t| Point { dir: table.dir_of(t).as_vec3(), solid_angle: table.solid_angle(t / grid.width), energy: map.texel_energy(t) })
-            .collect()
+    /// The test map, a point per texel (each its own block) and the map side of J.
+    struct Fixture {
+        map: EnvMap,
+        points: Vec<Point>,
+        blocks: Vec<u32>,
+        side: MapSide,
+    }
+
+    impl Fixture {
+        fn new() -> Self {
+            let map = map();
+            let (grid, table) = (map.grid, map.table());
+            let points: Vec<Point> = (0..grid.len())
+                .map(|t| Point {
+                    dir: table.dir_of(t).as_vec3(),
+                    solid_angle: table.solid_angle(t / grid.width),
+                    energy: map.texel_energy(t),
+                })
+                .collect();
+            let blocks: Vec<u32> = (0..grid.len() as u32).collect();
+            let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
+            Fixture { map, points, blocks, side }
+        }
+
+        /// The map side without the ground's term.
+        fn side_without_ground(&self) -> MapSide {
+            MapSide {
+                ground_weight: 0.0,
+                ..MapSide::new(std::slice::from_ref(&self.points), std::slice::from_ref(&self.blocks), self.grid())
+            }
+        }
+
+        fn grid(&self) -> (usize, usize) {
+            (self.map.grid.width, self.map.grid.height)
+        }
+
+        /// The points as the descent holds them; with `linked` false, without neighbours (what
+        /// J alone needs).
+        fn flat(&self, linked: bool) -> Points {
+            if linked {
+                return Points::new(
+                    std::slice::from_ref(&self.points),
+                    std::slice::from_ref(&self.blocks),
+                    self.grid(),
+                    &[0, self.points.len()],
+                );
+            }
+            Points {
+                dir: self.points.iter().map(|p| p.dir).collect(),
+                energy: self.points.iter().map(|p| p.energy).collect(),
+                neighbours: vec![[u32::MAX; 4]; self.points.len()],
+            }
+        }
+
+        /// Each point's cell.
+        fn label(&self, cells: &[Cell]) -> Vec<u32> {
+            let mut label = vec![NONE; self.points.len()];
+            for (i, cell) in cells.iter().enumerate() {
+                for &p in &cell.members {
+                    label[p as usize] = i as u32;
+                }
+            }
+            label
+        }
+
+        /// [`descend`] from `cells` on `side`.
+        fn descend(&self, side: &MapSide, cells: &[Cell]) -> Vec<Cell> {
+            let blocks = std::slice::from_ref(&self.blocks);
+            descend(side, std::slice::from_ref(&self.points), blocks, self.grid(), vec![cells.to_vec()]).remove(0)
+        }
+
+        /// Farthest-point clusters from the brightest texel, refined to the end.
+        fn refined(&self, lights: usize) -> Vec<Cell> {
+            let points = &self.points;
+            let brightest = (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy)).unwrap();
+            crate::refine::refine(points, farthest_point_clusters(points, brightest, Stop::Count(lights)), crate::refine::ITERATIONS)
+        }
     }
 
     #[test]
     fn screened_moves_carry_their_exact_change_of_j() {
-        let map = map();
-        let grid = map.grid;
-        let points = texel_points(&map);
-        let cells = farthest_point_clusters(&points, 0, Stop::Count(12));
-        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
-        let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
-        let flat = Points {
-            dir: points.iter().map(|p| p.dir).collect(),
-            energy: points.iter().map(|p| p.energy).collect(),
-            neighbours: vec![[u32::MAX; 4]; points.len()],
-        };
-        let mut label = vec![NONE; points.len()];
-        for (i, cell) in cells.iter().enumerate() {
-            for &p in &cell.members {
-                label[p as usize] = i as u32;
-            }
-        }
+        let fixture = Fixture::new();
+        let (width, _) = fixture.grid();
+        let cells = farthest_point_clusters(&fixture.points, 0, Stop::Count(12));
+        let (flat, label) = (fixture.flat(false), fixture.label(&cells));
         // Every texel whose right-hand neighbour is in another cell, moved there.
-        let moves: Vec<Move> = (0..points.len())
+        let moves: Vec<Move> = (0..label.len())
             .filter_map(|p| {
-                let right = p - p % grid.width + (p + 1) % grid.width;
+                let right = p - p % width + (p + 1) % width;
                 (label[right] != label[p]).then_some((p as u32, label[right], 0.0))
             })
             .collect();
         assert!(moves.len() > 50);
-        for field in [side.through(Cusp::Rounded), side.through(Cusp::Kept)] {
+        for field in [fixture.side.through(Cusp::Rounded), fixture.side.through(Cusp::Kept)] {
             let sums = Sums::of(&flat, &label, cells.len());
             let now = objective(field, &sums, None);
             let kept = screened(field, &flat, &sums, &now, &label, &moves);
@@ -796,9 +854,8 @@ mod tests {
 
     #[test]
     fn split_and_merge_moves_lights_the_descent_cannot_and_keeps_a_partition() {
-        let map = map();
-        let grid = map.grid;
-        let points = texel_points(&map);
+        let fixture = Fixture::new();
+        let grid = fixture.map.grid;
         // A start that gives the sun and the window no more lights than the dim ground: 24
         // strips of longitude, which the descent only reshapes.
         let strips = 24;
@@ -808,17 +865,9 @@ mod tests {
                 Cell { centre: members[0], members }
             })
             .collect();
-        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
-        let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
-        let flat = Points::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), &[0, points.len()]);
-        let mut label = vec![NONE; points.len()];
-        for (i, cell) in cells.iter().enumerate() {
-            for &p in &cell.members {
-                label[p as usize] = i as u32;
-            }
-        }
+        let (flat, mut label) = (fixture.flat(true), fixture.label(&cells));
         let mut sums = Sums::of(&flat, &label, cells.len());
-        let fields = Fields { rounded: side.through(Cusp::Rounded), kept: side.through(Cusp::Kept) };
+        let fields = Fields { rounded: fixture.side.through(Cusp::Rounded), kept: fixture.side.through(Cusp::Kept) };
         fields.descend(&flat, &mut label, &mut sums);
         let descended = label.clone();
         let j = objective(fields.kept, &sums, None).value;
@@ -837,45 +886,37 @@ mod tests {
             (0..cells.len()).map(|l| (sums.dir(l), sums.energy[l])).collect()
         };
         let cases = metrics::Cases { seed: 0x5eed, count: 20000 }.draw();
-        let (before, after) = (occlusion_error(&map, &lights(&descended), &cases), occlusion_error(&map, &lights(&label), &cases));
+        let error = |label: &[u32]| occlusion_error(&fixture.map, &lights(label), &cases);
+        let (before, after) = (error(&descended), error(&label));
         assert!(after < 0.95 * before, "occlusion error {before} after the descent, {after} after split and merge");
     }
 
     #[test]
     fn descent_lowers_the_expected_error_and_keeps_a_partition() {
-        let map = map();
-        let grid = map.grid;
-        let points = texel_points(&map);
-        let brightest = (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy)).unwrap();
-        let cells = crate::refine::refine(&points, farthest_point_clusters(&points, brightest, Stop::Count(12)), crate::refine::ITERATIONS);
-        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
+        let fixture = Fixture::new();
+        let cells = fixture.refined(12);
         // Without the ground's term, which the metric does not know (with it, 10.16% → 10.07%).
-        let side = MapSide {
-            ground_weight: 0.0,
-            ..MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height))
-        };
-        let descended =
-            descend(&side, std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height), vec![cells.clone()]);
+        let descended = fixture.descend(&fixture.side_without_ground(), &cells);
 
         // Still a partition of the same points into as many non-empty cells, members ascending,
         // each centre among its members.
-        let descended = &descended[0];
         assert_eq!(descended.len(), cells.len());
         let mut all: Vec<u32> = descended.iter().flat_map(|c| c.members.iter().copied()).collect();
         all.sort_unstable();
-        assert_eq!(all, (0..grid.len() as u32).collect::<Vec<_>>());
-        for cell in descended {
+        assert_eq!(all, (0..fixture.points.len() as u32).collect::<Vec<_>>());
+        for cell in &descended {
             assert!(cell.members.windows(2).all(|w| w[0] < w[1]) && cell.members.binary_search(&cell.centre).is_ok());
         }
-        assert_ne!(descended, &cells, "the descent moved nothing");
+        assert_ne!(descended, cells, "the descent moved nothing");
 
         // The error it lowers is the metric's, measured on cases it never saw (10.16% → 9.99%
         // here; 2–10% lower on the shared maps at 16 lights).
         let lights = |cells: &[Cell]| -> Vec<(DVec3, f64)> {
-            cells.iter().map(|c| crate::partition::source_of(&points, c)).map(|(d, e)| (d.as_dvec3(), e)).collect()
+            cells.iter().map(|c| crate::partition::source_of(&fixture.points, c)).map(|(d, e)| (d.as_dvec3(), e)).collect()
         };
         let cases = metrics::Cases { seed: 0x5eed, count: 20000 }.draw();
-        let (before, after) = (occlusion_error(&map, &lights(&cells), &cases), occlusion_error(&map, &lights(descended), &cases));
+        let error = |cells: &[Cell]| occlusion_error(&fixture.map, &lights(cells), &cases);
+        let (before, after) = (error(&cells), error(&descended));
         assert!(after < 0.99 * before, "occlusion error {before} before the descent, {after} after");
     }
 
@@ -883,38 +924,24 @@ mod tests {
     fn the_ground_term_keeps_the_energy_on_its_side_of_the_horizon() {
         // The test map's window straddles the horizon (rows 24–40 of 64) and its sky brightens
         // upwards, so cells across the horizon lean either way.
-        let map = map();
-        let grid = map.grid;
-        let points = texel_points(&map);
+        let fixture = Fixture::new();
         let share_above = |of: &mut dyn Iterator<Item = (DVec3, f64)>| {
             let (up, all) = of.fold((0.0, 0.0), |(up, all), (d, e)| (up + if above_ground(d) { e } else { 0.0 }, all + e));
             up / all
         };
+        let points = &fixture.points;
         let map_share = share_above(&mut points.iter().map(|p| (p.dir.as_dvec3(), p.energy)));
-        let brightest = (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy)).unwrap();
-        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
-        let with = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
-        let without = MapSide {
-            ground_weight: 0.0,
-            ..MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height))
-        };
+        let without = fixture.side_without_ground();
         for lights in [16, 24, 32] {
-            let cells =
-                crate::refine::refine(&points, farthest_point_clusters(&points, brightest, Stop::Count(lights)), crate::refine::ITERATIONS);
+            let cells = fixture.refined(lights);
             let off = |side: &MapSide| {
-                let descended = descend(
-                    side,
-                    std::slice::from_ref(&points),
-                    std::slice::from_ref(&blocks),
-                    (grid.width, grid.height),
-                    vec![cells.clone()],
-                );
-                let lights = descended[0].iter().map(|c| crate::partition::source_of(&points, c)).map(|(d, e)| (d.as_dvec3(), e));
+                let descended = fixture.descend(side, &cells);
+                let lights = descended.iter().map(|c| crate::partition::source_of(points, c)).map(|(d, e)| (d.as_dvec3(), e));
                 (share_above(&mut lights.into_iter()) - map_share).abs()
             };
             // 0.9, 0.3 and 0.4% off with it; 5.2, 2.2 and 2.8% without. (At 8 and 12 lights the
             // weight is too small to hold it: 6.0 and 4.2% off, against 7.1 and 7.5%.)
-            let (with, without) = (off(&with), off(&without));
+            let (with, without) = (off(&fixture.side), off(&without));
             assert!(
                 with < 0.012 && without > 0.02,
                 "{lights} lights: the share of energy above the horizon {with} off with the ground term, {without} without"
@@ -927,23 +954,10 @@ mod tests {
         // J with the term less J without it is, per the module notes, the weight × (1/4)⁻² ×
         // the mean over normals n of E↑_rig(n)² − 2 E↑_rig(n) E↑_map(n), E↑ summing only
         // directions above the horizon, each as E·max(0, n·d).
-        let map = map();
-        let grid = map.grid;
-        let points = texel_points(&map);
-        let blocks: Vec<u32> = (0..grid.len() as u32).collect();
-        let side = MapSide::new(std::slice::from_ref(&points), std::slice::from_ref(&blocks), (grid.width, grid.height));
-        let cells = farthest_point_clusters(&points, 0, Stop::Count(12));
-        let flat = Points {
-            dir: points.iter().map(|p| p.dir).collect(),
-            energy: points.iter().map(|p| p.energy).collect(),
-            neighbours: vec![[u32::MAX; 4]; points.len()],
-        };
-        let mut label = vec![NONE; points.len()];
-        for (i, cell) in cells.iter().enumerate() {
-            for &p in &cell.members {
-                label[p as usize] = i as u32;
-            }
-        }
+        let fixture = Fixture::new();
+        let points = &fixture.points;
+        let cells = farthest_point_clusters(points, 0, Stop::Count(12));
+        let (flat, label) = (fixture.flat(false), fixture.label(&cells));
         let sums = Sums::of(&flat, &label, cells.len());
         assert!(sums.dirs().iter().any(|d| d.z > 0.0) && sums.dirs().iter().any(|d| d.z < 0.0));
         let normals = crate::exporters::residual::fibonacci_sphere(40962);
@@ -963,7 +977,7 @@ mod tests {
             * 16.0
             * GROUND_WEIGHT;
         for cusp in [Cusp::Rounded, Cusp::Kept] {
-            let with = side.through(cusp);
+            let with = fixture.side.through(cusp);
             let term = objective(with, &sums, None).value - objective(Through { ground_weight: 0.0, ..with }, &sums, None).value;
             assert!((term - expected).abs() <= 2e-3 * expected.abs(), "the ground term {term}, its expectation {expected}");
         }
