@@ -7,7 +7,7 @@ use crate::error::{Error, Result};
 use crate::input::Loaded;
 use crate::methods::Method;
 use crate::metrics::{Cases, Metrics, Reference};
-use crate::pipeline::{extract_with_texels, Budget, Params};
+use crate::pipeline::{Budget, Params, Prepared};
 use crate::preview::{self, Image};
 use crate::text;
 use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
@@ -45,6 +45,9 @@ pub struct Report {
     pub map: String,
     /// Seconds to measure the map's side of the metrics.
     pub reference_seconds: f64,
+    /// Seconds to make what the rigs share (in no row's seconds): the threshold and, for the
+    /// seed method, the bright regions and the map's sides of its validation and descent.
+    pub shared_seconds: f64,
     /// Whether the rigs' previews spread each light over its own texels (crate::preview).
     pub soft: bool,
     /// The occlusion cases measured with.
@@ -80,6 +83,12 @@ pub fn compare(
     let pooled = preview::PooledMap::new(&loaded.map);
     let reference_image = preview::render_reference(&pooled, PREVIEW.0, PREVIEW.1);
     let reference_seconds = start.elapsed().as_secs_f64();
+    let start = Instant::now();
+    let prepared = Prepared::new(loaded, base.lambda, &|_| {})?;
+    if methods.contains(&Method::Sis) {
+        prepared.share_seed_method(&|_| {});
+    }
+    let shared_seconds = start.elapsed().as_secs_f64();
     let mut rows = Vec::new();
     let mut renders = vec![reference_image.clone()];
     let mut overlays = Vec::new();
@@ -88,7 +97,7 @@ pub fn compare(
             let params = Params { method, budget: Budget::Lights(n), ..*base };
             stage(&format!("rig {} of {}: {}, {n} lights", rows.len() + 1, methods.len() * counts.len(), method.name()));
             let start = Instant::now();
-            let (rig, texels) = extract_with_texels(loaded, &params, &|_| {})?;
+            let (rig, texels) = prepared.extract_with_texels(&params, &|_| {})?;
             let seconds = start.elapsed().as_secs_f64();
             let (w, h) = PREVIEW;
             let image = if soft { preview::render_rig_soft(&rig, &pooled, &texels, w, h) } else { preview::render_rig(&rig, w, h) };
@@ -104,7 +113,7 @@ pub fn compare(
             overlays.push(crate::overlay::draw(&loaded.map, &rig, &texels, OVERLAY_WIDTH));
         }
     }
-    Ok(Report { map: loaded.source.path.clone(), reference_seconds, soft, cases, rows, renders, overlays })
+    Ok(Report { map: loaded.source.path.clone(), reference_seconds, shared_seconds, soft, cases, rows, renders, overlays })
 }
 
 impl Report {
@@ -177,7 +186,11 @@ impl Report {
                 Cases::PUBLISHED.count
             );
         }
-        let _ = writeln!(s, "\nThe map's side of the metrics took {:.2} s.", self.reference_seconds);
+        let _ = writeln!(
+            s,
+            "\nThe map's side of the metrics took {:.2} s; what the rigs share (the threshold, and the seed method's bright regions and map sides) {:.2} s, in no row's seconds.",
+            self.reference_seconds, self.shared_seconds
+        );
         s
     }
 
@@ -435,15 +448,25 @@ pub const MAX_TARGET_LIGHTS: usize = 4096;
 pub type MeasuredRig = (crate::rig::Rig, Vec<Vec<u32>>, Metrics);
 
 /// The smallest light count whose rig has an occlusion error below `target` (a fraction), by
-/// doubling then bisection (the error falls with the count, up to noise).
-pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64) -> Result<MeasuredRig> {
+/// doubling then bisection (the error falls with the count, up to noise). `stage` is told each
+/// count tried and its error.
+pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64, stage: &(dyn Fn(&str) + Sync)) -> Result<MeasuredRig> {
     if !(target.is_finite() && target > 0.0) {
         return Err(Error::invalid("--target-error must be a positive fraction, e.g. 0.02 for 2%"));
     }
+    let prepared = Prepared::new(loaded, base.lambda, &|_| {})?;
     let reference = Reference::new(&loaded.map);
     let attempt = |n: usize| -> Result<MeasuredRig> {
-        let (rig, texels) = extract_with_texels(loaded, &Params { budget: Budget::Lights(n), ..*base }, &|_| {})?;
+        stage(&format!("trying {}", crate::report::count(n, "light")));
+        let (rig, texels) = prepared.extract_with_texels(&Params { budget: Budget::Lights(n), ..*base }, &|_| {})?;
         let metrics = reference.measure(&rig);
+        let side = if metrics.occlusion < target { "below" } else { "not below" };
+        stage(&format!(
+            "{}: occlusion error {:.3}%, {side} the target {:.3}%",
+            crate::report::count(n, "light"),
+            100.0 * metrics.occlusion,
+            100.0 * target
+        ));
         Ok((rig, texels, metrics))
     };
     let (mut below, mut above) = (None, 0usize);

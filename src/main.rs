@@ -95,26 +95,27 @@ fn params(args: &ExtractArgs) -> Params {
     }
 }
 
-/// Loads and converts one map, telling `stage` what runs: the map, its rig and each light's texels.
-fn rig_of(map: &Path, args: &ExtractArgs, stage: &(dyn Fn(&str) + Sync)) -> Result<(Loaded, Rig, Vec<Vec<u32>>)> {
+/// A map converted: the map, its rig, each light's texels and, from `--target-error`, what the
+/// search found.
+type Converted = (Loaded, Rig, Vec<Vec<u32>>, Option<String>);
+
+/// Loads and converts one map, telling `stage` what runs.
+fn rig_of(map: &Path, args: &ExtractArgs, stage: &(dyn Fn(&str) + Sync)) -> Result<Converted> {
     stage(&format!("reading {}", map.display()));
     let loaded = input::load(map, &load_options(&args.map))?;
-    let (rig, texels) = match args.target_error {
+    let (rig, texels, found) = match args.target_error {
         Some(target) => {
-            stage("searching the light count");
             let (rig, texels, metrics) =
-                lightrig::compare::smallest_rig_below(&loaded, &params(args), target).map_err(|e| e.in_file(map))?;
-            stage(&format!(
-                "{} lights reach an occlusion error of {:.3}% (target {:.3}%)",
-                rig.lights.len(),
-                100.0 * metrics.occlusion,
-                100.0 * target
-            ));
-            (rig, texels)
+                lightrig::compare::smallest_rig_below(&loaded, &params(args), target, stage).map_err(|e| e.in_file(map))?;
+            let found = report::search_result(rig.parameters.lights_requested.unwrap_or(rig.lights.len()), metrics.occlusion, target);
+            (rig, texels, Some(found))
         }
-        None => pipeline::extract_with_texels(&loaded, &params(args), stage).map_err(|e| e.in_file(map))?,
+        None => {
+            let (rig, texels) = pipeline::extract_with_texels(&loaded, &params(args), stage).map_err(|e| e.in_file(map))?;
+            (rig, texels, None)
+        }
     };
-    Ok((loaded, rig, texels))
+    Ok((loaded, rig, texels, found))
 }
 
 fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
@@ -132,7 +133,7 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         lightrig::output::check_target(path)?;
     }
     let progress = Progress::new(cli);
-    let (loaded, rig, texels) = rig_of(map, args, &|name| progress.stage(name))?;
+    let (loaded, rig, texels, found) = rig_of(map, args, &|name| progress.stage(name))?;
     // Drawn before anything is written, so that a failure writes nothing.
     let overlay = match &args.overlay {
         Some(path) => {
@@ -151,6 +152,9 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     progress.finish();
     if !cli.quiet {
         eprint!("{}", report::summary(&rig, cli.verbose));
+        if let Some(found) = found {
+            eprintln!("{found}");
+        }
         for path in targets.iter().map(|(path, _)| path).chain(&args.overlay) {
             eprintln!("wrote {}", path.display());
         }
@@ -185,10 +189,10 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let workers = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let work = |map: &Path| -> Result<Rig> {
-        let (_, rig, _) = rig_of(map, args, &|_| {})?;
+        let (_, rig, _, found) = rig_of(map, args, &|_| {})?;
         args.export.files(&rig, &args.export.targets(&outputs_of(map))?)?.commit()?;
         if cli.verbose {
-            eprintln!("lightrig: done {}", map.display());
+            eprintln!("lightrig: done {}{}", map.display(), found.map(|f| format!(" ({f})")).unwrap_or_default());
         }
         Ok(rig)
     };

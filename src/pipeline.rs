@@ -15,6 +15,7 @@ use crate::sh;
 use crate::threshold::Threshold;
 use glam::{DVec3, Vec3};
 use rayon::prelude::*;
+use std::sync::OnceLock;
 
 /// How many lights to make.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -63,21 +64,61 @@ pub fn extract(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&str) + Sync)) 
 /// [`extract`], also giving each of the rig's lights the texels it stands for (in the rig's
 /// order), which the rig file only counts: what a soft preview (crate::preview) spreads it over.
 pub fn extract_with_texels(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&str) + Sync)) -> Result<(Rig, Vec<Vec<u32>>)> {
+    Prepared::new(loaded, params.lambda, stage)?.extract_with_texels(params, stage)
+}
+
+/// A map at one λ, with what every rig of it shares made once however many rigs are asked of it
+/// (compare's methods and light counts, `--target-error`'s search): the threshold, and for the
+/// seed method the bright components as points and the map's sides of the validation measure
+/// and of the descent, each made when a rig first needs it. The rigs are the same as
+/// [`extract_with_texels`] makes one at a time.
+pub struct Prepared<'a> {
+    loaded: &'a Loaded,
+    lambda: f64,
+    threshold: Threshold,
+    bright: OnceLock<Bright>,
+}
+
+impl<'a> Prepared<'a> {
+    /// Measures the threshold of `loaded` at `lambda` (`stage` is told).
+    pub fn new(loaded: &'a Loaded, lambda: f64, stage: &(dyn Fn(&str) + Sync)) -> Result<Self> {
+        if !(lambda.is_finite()) {
+            return Err(Error::invalid("--lambda must be a finite number"));
+        }
+        stage("threshold");
+        Ok(Prepared { loaded, lambda, threshold: Threshold::measure(&loaded.map, lambda), bright: OnceLock::new() })
+    }
+
+    /// The map's rig for `params`, whose λ must be this map's, and each light's texels.
+    pub fn extract_with_texels(&self, params: &Params, stage: &(dyn Fn(&str) + Sync)) -> Result<(Rig, Vec<Vec<u32>>)> {
+        assert!(params.lambda.to_bits() == self.lambda.to_bits(), "prepared at λ {}, asked for λ {}", self.lambda, params.lambda);
+        make_rig(self, params, stage)
+    }
+
+    /// Makes now what the seed method's rigs at a light count share, rather than beside the
+    /// first one's candidates: so that a caller can time it apart.
+    pub fn share_seed_method(&self, stage: &(dyn Fn(&str) + Sync)) {
+        self.bright(stage).sides(&self.loaded.map);
+    }
+
+    /// The bright components, found and pooled the first time (`stage` is told).
+    fn bright(&self, stage: &(dyn Fn(&str) + Sync)) -> &Bright {
+        self.bright.get_or_init(|| Bright::new(&self.loaded.map, &self.threshold, stage))
+    }
+}
+
+/// [`Prepared::extract_with_texels`]: the lights, the residual and the energy check.
+fn make_rig(prepared: &Prepared, params: &Params, stage: &(dyn Fn(&str) + Sync)) -> Result<(Rig, Vec<Vec<u32>>)> {
     if params.sh_order > MAX_SH_ORDER {
         return Err(Error::invalid(format!("--sh-order must be at most {MAX_SH_ORDER}")));
     }
-    if !(params.lambda.is_finite()) {
-        return Err(Error::invalid("--lambda must be a finite number"));
-    }
+    let (loaded, threshold) = (prepared.loaded, prepared.threshold);
     let map = &loaded.map;
     let grid = map.grid;
 
-    stage("threshold");
-    let threshold = Threshold::measure(map, params.lambda);
-
     let exact = params.method != Method::Importance;
     let (mut lights, components, components_in_residual) = match (params.method, params.budget) {
-        (Method::Sis, _) => sis_lights(map, &threshold, params.budget, stage)?,
+        (Method::Sis, _) => sis_lights(map, prepared.bright(stage), params.budget, stage)?,
         (_, Budget::Epsilon(_)) => return Err(Error::invalid(format!("--epsilon is for the sis method, not {}", params.method.name()))),
         (method, Budget::Lights(n)) => {
             stage(method.name());
@@ -302,6 +343,44 @@ impl Pooled {
     }
 }
 
+/// The seed method's view of a map at one λ: the components above τ as points of the working
+/// grid, with what each point stands for, and (made when a light count first asks) the map's
+/// sides of the validation measure and of the descent.
+struct Bright {
+    points: Vec<Vec<Point>>,
+    pooled: Vec<Pooled>,
+    /// The brightest point of each component, where its clustering starts.
+    seeds: Vec<usize>,
+    /// The working-grid block of every point, and the working grid's size.
+    blocks: Vec<Vec<u32>>,
+    grid: (usize, usize),
+    sides: OnceLock<(Validation, MapSide)>,
+}
+
+impl Bright {
+    fn new(map: &crate::input::EnvMap, threshold: &Threshold, stage: &(dyn Fn(&str) + Sync)) -> Self {
+        stage("components");
+        let found = components::find(map, threshold);
+
+        stage("partition");
+        let block = map.grid.width.div_ceil(WORKING_WIDTH).max(1);
+        // Consumed: the texel lists live on in the pooled points only.
+        let (points, pooled): (Vec<Vec<Point>>, Vec<Pooled>) = found.into_par_iter().map(|c| Pooled::new(map, c.texels, block)).unzip();
+        let seeds = points
+            .iter()
+            .map(|points| (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy).then(b.cmp(&a))).unwrap_or(0))
+            .collect();
+        let blocks = pooled.iter().map(Pooled::blocks).collect();
+        let grid = (map.grid.width.div_ceil(block), map.grid.height.div_ceil(block));
+        Bright { points, pooled, seeds, blocks, grid, sides: OnceLock::new() }
+    }
+
+    /// The validation measure and the descent's map side.
+    fn sides(&self, map: &crate::input::EnvMap) -> &(Validation, MapSide) {
+        self.sides.get_or_init(|| rayon::join(|| Validation::new(map), || MapSide::new(&self.points, &self.blocks, self.grid)))
+    }
+}
+
 /// The seed method's lights: components above τ, cut by farthest-point clustering; in count
 /// mode refined by weighted Lloyd iterations (crate::refine), chosen between insertion weights
 /// by the validation measure, then descended on the metrics' expected error, with split and
@@ -309,22 +388,11 @@ impl Pooled {
 /// light.
 fn sis_lights(
     map: &crate::input::EnvMap,
-    threshold: &Threshold,
+    bright: &Bright,
     budget: Budget,
     stage: &(dyn Fn(&str) + Sync),
 ) -> Result<(Vec<Light>, usize, usize)> {
-    stage("components");
-    let found = components::find(map, threshold);
-
-    stage("partition");
-    let block = map.grid.width.div_ceil(WORKING_WIDTH).max(1);
-    let components = found.len();
-    // Consumed: the texel lists live on in the pooled points only.
-    let (point_sets, pooled): (Vec<Vec<Point>>, Vec<Pooled>) = found.into_par_iter().map(|c| Pooled::new(map, c.texels, block)).unzip();
-    let seeds: Vec<usize> = point_sets
-        .iter()
-        .map(|points| (0..points.len()).max_by(|&a, &b| points[a].energy.total_cmp(&points[b].energy).then(b.cmp(&a))).unwrap_or(0))
-        .collect();
+    let Bright { points: point_sets, pooled, seeds, blocks, grid, .. } = bright;
     let cells = match budget {
         Budget::Epsilon(eps) => {
             if !(eps.is_finite() && eps > 0.0) {
@@ -332,25 +400,23 @@ fn sis_lights(
             }
             point_sets
                 .par_iter()
-                .zip(&seeds)
+                .zip(seeds)
                 .map(|(points, &seed)| partition::farthest_point_clusters(points, seed, Stop::SolidAngle(eps)))
                 .collect()
         }
         Budget::Lights(n) => {
             stage("refine");
             let refine_all = |cells: Vec<Vec<partition::Cell>>, iterations: usize| -> Vec<Vec<partition::Cell>> {
-                cells.into_par_iter().zip(&point_sets).map(|(cells, points)| refine::refine(points, cells, iterations)).collect()
+                cells.into_par_iter().zip(point_sets).map(|(cells, points)| refine::refine(points, cells, iterations)).collect()
             };
-            let blocks: Vec<Vec<u32>> = pooled.iter().map(Pooled::blocks).collect();
-            let grid = (map.grid.width.div_ceil(block), map.grid.height.div_ceil(block));
             // The candidates run side by side (clustering is sequential within a component), and
             // beside them the validation measure and the descent's map side are made.
             let ((validation, map_side), candidates) = rayon::join(
-                || rayon::join(|| Validation::new(map), || MapSide::new(&point_sets, &blocks, grid)),
+                || bright.sides(map),
                 || -> Vec<_> {
                     INSERTION_WEIGHTS
                         .par_iter()
-                        .map(|&weight| refine_all(partition::share_lights(n, &point_sets, &seeds, weight), CANDIDATE_ITERATIONS))
+                        .map(|&weight| refine_all(partition::share_lights(n, point_sets, seeds, weight), CANDIDATE_ITERATIONS))
                         .collect()
                 },
             );
@@ -360,7 +426,7 @@ fn sis_lights(
                 .map(|cells| {
                     let sources: Vec<(Vec3, f64)> = cells
                         .iter()
-                        .zip(&point_sets)
+                        .zip(point_sets)
                         .flat_map(|(cells, points)| cells.iter().map(|cell| partition::source_of(points, cell)))
                         .collect();
                     (validation.score(&sources), cells)
@@ -368,13 +434,13 @@ fn sis_lights(
                 .reduce(|best, next| if next.0 < best.0 { next } else { best });
             let refined = refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS);
             stage("descent");
-            descent::descend(&map_side, &point_sets, &blocks, grid, refined)
+            descent::descend(map_side, point_sets, blocks, *grid, refined)
         }
     };
     // One task per light, not per component: the default's one component has them all.
     let lights: Vec<Light> = cells
         .iter()
-        .zip(&pooled)
+        .zip(pooled)
         .enumerate()
         .flat_map(|(component, (cells, pooled))| cells.iter().map(move |cell| (component, cell, pooled)))
         .collect::<Vec<_>>()
@@ -382,7 +448,7 @@ fn sis_lights(
         .map(|(component, cell, pooled)| Light::from_texels(map, pooled.texels_of(cell), component))
         .collect();
     let in_residual = cells.iter().filter(|c| c.is_empty()).count();
-    Ok((lights, components, in_residual))
+    Ok((lights, point_sets.len(), in_residual))
 }
 
 #[cfg(test)]

@@ -21,6 +21,26 @@ fn percent(part: f64, whole: f64) -> f64 {
     }
 }
 
+/// "1 light", "2 lights": `n` and `noun`, plural but for one.
+pub fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+/// What `extract --target-error` found: the count it chose, `occlusion` its error, and that one
+/// light fewer misses the target (the search's invariant).
+pub fn search_result(n: usize, occlusion: f64, target: f64) -> String {
+    let fewer = match n {
+        0 | 1 => String::new(),
+        2 => " (1 light misses it)".into(),
+        _ => format!(" ({} lights miss it)", n - 1),
+    };
+    format!("{}: occlusion error {:.3}%, below the target {:.3}%{fewer}", count(n, "light"), 100.0 * occlusion, 100.0 * target)
+}
+
 /// The summary `extract` prints: sizes, threshold, lights, the energy split and what was clamped.
 pub fn summary(rig: &Rig, verbose: bool) -> String {
     let mut s = String::new();
@@ -29,18 +49,28 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     let t = &p.threshold;
     let _ = writeln!(
         s,
-        "{}: {}x{} {:?} {:?}; τ = {:.4} (μ {:.4} + λ {} × σ {:.4}), {} bright components",
-        src.path, src.width, src.height, src.format, src.projection, t.tau, t.mean, t.lambda, t.sigma, p.components
+        "{}: {}x{} {:?} {:?}; τ = {:.4} (μ {:.4} + λ {} × σ {:.4}), {}",
+        src.path,
+        src.width,
+        src.height,
+        src.format,
+        src.projection,
+        t.tau,
+        t.mean,
+        t.lambda,
+        t.sigma,
+        count(p.components, "bright component")
     );
     let asked = match (p.lights_requested, p.epsilon) {
         (Some(n), _) => format!("{n} requested"),
         (_, Some(e)) => format!("ε = {e} sr"),
         _ => String::new(),
     };
-    let _ = writeln!(s, "{} lights ({asked}), residual: SH order {}", rig.lights.len(), p.sh_order);
+    let _ = writeln!(s, "{} ({asked}), residual: SH order {}", count(rig.lights.len(), "light"), p.sh_order);
     if let Some(n) = p.lights_requested {
         if rig.lights.len() < n {
-            let _ = writeln!(s, "  only {} texels are above τ: fewer lights than requested", rig.lights.len());
+            let are = if rig.lights.len() == 1 { "is" } else { "are" };
+            let _ = writeln!(s, "  only {} {are} above τ: fewer lights than requested", count(rig.lights.len(), "texel"));
         }
     }
     if p.components_in_residual > 0 {

@@ -191,3 +191,21 @@ fn overlay_draws_the_rig_on_its_map_and_refuses_other_formats_before_writing() {
     let batch = lightrig(&["extract", map.to_str().unwrap(), "--out-dir", dir.path().to_str().unwrap(), "--overlay", "x.png"]);
     assert_eq!(batch.status.code(), Some(2), "one picture is for one map: {}", stderr(&batch));
 }
+
+#[test]
+fn target_error_logs_each_count_it_tries_and_says_what_it_found() {
+    let dir = tempfile::tempdir().unwrap();
+    let rig_path = dir.path().join("r.json");
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let out = lightrig(&["-v", "extract", path(&map), "-o", path(&rig_path), "--method", "median-cut", "--target-error", "0.05"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let log = stderr(&out);
+    let n = lightrig::rig::Rig::from_json(&std::fs::read(&rig_path).unwrap()).unwrap().lights.len();
+    // The doubling's first tries, logged as they start and as they end ...
+    assert!(log.contains("s  trying 1 light\n") && log.contains("s  trying 2 lights\n"), "{log}");
+    assert!(log.contains("s  1 light: occlusion error ") && log.contains(", not below the target 5.000%"), "{log}");
+    // ... and the count it kept, whose one fewer was tried and missed.
+    assert!(log.contains(&format!("s  {} lights: occlusion error ", n - 1)), "{log}");
+    let found = log.lines().find(|l| l.starts_with(&format!("{n} lights: occlusion error "))).unwrap_or_else(|| panic!("{log}"));
+    assert!(found.ends_with(&format!("below the target 5.000% ({} lights miss it)", n - 1)), "{found}");
+}

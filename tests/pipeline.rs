@@ -5,7 +5,7 @@ mod common;
 use common::*;
 use glam::DVec3;
 use lightrig::input::{load, EnvMap, LoadOptions};
-use lightrig::pipeline::{extract, Budget, Params};
+use lightrig::pipeline::{extract, extract_with_texels, Budget, Params, Prepared};
 use lightrig::rig::{Rig, RigLight};
 use std::f64::consts::PI;
 
@@ -252,4 +252,38 @@ fn output_is_identical_whatever_the_thread_count() {
     let one = in_pool(1);
     assert_eq!(one, in_pool(2));
     assert_eq!(one, in_pool(3));
+}
+
+#[test]
+fn a_prepared_map_gives_every_rig_as_one_extraction_would() {
+    // The seed method at 64 then 16 lights (the second reuses what the first made), then ε mode
+    // and a baseline, which share only the threshold.
+    let loaded = load(&shared_hdri("pmndrs-assets_sky.exr"), &LoadOptions::default()).unwrap();
+    let stages = std::sync::Mutex::new(Vec::new());
+    let log = |name: &str| stages.lock().unwrap().push(name.to_owned());
+    let prepared = Prepared::new(&loaded, Params::default().lambda, &log).unwrap();
+    for params in [
+        Params { budget: Budget::Lights(64), ..Params::default() },
+        Params { budget: Budget::Lights(16), ..Params::default() },
+        Params { budget: Budget::Epsilon(0.05), ..Params::default() },
+        Params { budget: Budget::Lights(16), method: lightrig::methods::Method::Kmeans, ..Params::default() },
+    ] {
+        let (shared, shared_texels) = prepared.extract_with_texels(&params, &log).unwrap();
+        let (alone, alone_texels) = extract_with_texels(&loaded, &params, &|_| {}).unwrap();
+        assert_eq!(shared.to_json(), alone.to_json(), "{params:?}");
+        assert_eq!(shared_texels, alone_texels, "{params:?}");
+    }
+    // The components were found once, for all of the seed method's rigs.
+    let stages = stages.into_inner().unwrap();
+    assert_eq!(stages.iter().filter(|s| *s == "threshold").count(), 1, "{stages:?}");
+    assert_eq!(stages.iter().filter(|s| *s == "components").count(), 1, "{stages:?}");
+    assert_eq!(stages.iter().filter(|s| *s == "descent").count(), 2, "{stages:?}");
+}
+
+#[test]
+#[should_panic(expected = "prepared at λ")]
+fn a_prepared_map_refuses_another_lambda() {
+    let loaded = loaded(sun_on_sky(64, DVec3::Z, 5.0, 100.0, 1.0));
+    let prepared = Prepared::new(&loaded, -1.0, &|_| {}).unwrap();
+    let _ = prepared.extract_with_texels(&Params { lambda: 0.0, ..Params::default() }, &|_| {});
 }
