@@ -147,7 +147,9 @@ pub struct ExtractArgs {
           value_parser = clap::value_parser!(u64).range(1..=100_000))]
     pub lights: u64,
     /// Instead of --lights: the smallest number of lights whose occlusion error (see
-    /// `lightrig compare`) is below X, a fraction (0.02 = 2%).
+    /// `lightrig compare`) is below X, a fraction (0.02 = 2%), found by doubling the count and
+    /// then narrowing the bracket: one light fewer misses X, though the error is not quite
+    /// monotone in the count. Each count tried is logged with -v.
     #[arg(long, value_name = "X", conflicts_with_all = ["epsilon", "out_dir"])]
     pub target_error: Option<f64>,
     /// Instead of --lights: split every bright region until each light covers less than E

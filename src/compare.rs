@@ -448,15 +448,14 @@ pub const MAX_TARGET_LIGHTS: usize = 4096;
 pub type MeasuredRig = (crate::rig::Rig, Vec<Vec<u32>>, Metrics);
 
 /// The smallest light count whose rig has an occlusion error below `target` (a fraction), by
-/// doubling then bisection (the error falls with the count, up to noise). `stage` is told each
-/// count tried and its error.
+/// [`smallest_below`] over the rigs of a map. `stage` is told each count tried and its error.
 pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64, stage: &(dyn Fn(&str) + Sync)) -> Result<MeasuredRig> {
     if !(target.is_finite() && target > 0.0) {
         return Err(Error::invalid("--target-error must be a positive fraction, e.g. 0.02 for 2%"));
     }
     let prepared = Prepared::new(loaded, base.lambda, &|_| {})?;
     let reference = Reference::new(&loaded.map);
-    let attempt = |n: usize| -> Result<MeasuredRig> {
+    let attempt = |n: usize| -> Result<(MeasuredRig, f64)> {
         stage(&format!("trying {}", crate::report::count(n, "light")));
         let (rig, texels) = prepared.extract_with_texels(&Params { budget: Budget::Lights(n), ..*base }, &|_| {})?;
         let metrics = reference.measure(&rig);
@@ -467,31 +466,112 @@ pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64, stage: &(
             100.0 * metrics.occlusion,
             100.0 * target
         ));
-        Ok((rig, texels, metrics))
+        Ok(((rig, texels, metrics), metrics.occlusion))
     };
-    let (mut below, mut above) = (None, 0usize);
+    smallest_below(target, attempt)?
+        .map(|(_, made)| made)
+        .ok_or_else(|| Error::invalid(format!("no rig of up to {MAX_TARGET_LIGHTS} lights reaches an occlusion error below {target}")))
+}
+
+/// The smallest count n ≤ [`MAX_TARGET_LIGHTS`] whose `attempt(n)` (a rig and its error) has an
+/// error below `target`, with that rig: counts double from 1 until one is below, then the
+/// bracket between the last miss and the first hit narrows ([`next_count`]) until they are one
+/// apart. The error falls with the count up to noise, so the count kept is below the target and
+/// one fewer is not, but a count further down may be below too.
+pub fn smallest_below<T>(target: f64, mut attempt: impl FnMut(usize) -> Result<(T, f64)>) -> Result<Option<(usize, T)>> {
+    let (mut below, mut missed) = (None, (0usize, f64::INFINITY));
     let mut n = 1;
     while n <= MAX_TARGET_LIGHTS {
-        let made = attempt(n)?;
-        if made.2.occlusion < target {
-            below = Some((n, made));
+        let (made, error) = attempt(n)?;
+        if error < target {
+            below = Some((n, made, error));
             break;
         }
-        above = n;
+        missed = (n, error);
         n *= 2;
     }
-    let Some((mut hi, mut best)) = below else {
-        return Err(Error::invalid(format!("no rig of up to {MAX_TARGET_LIGHTS} lights reaches an occlusion error below {target}")));
-    };
-    let mut lo = above; // known to miss the target (0: nothing below 1)
-    while hi - lo > 1 {
-        let mid = (lo + hi) / 2;
-        let made = attempt(mid)?;
-        if made.2.occlusion < target {
-            (hi, best) = (mid, made);
+    let Some((mut hi, mut best, mut hi_error)) = below else { return Ok(None) };
+    // `lo` missed the target (0: nothing below 1).
+    let mut lo = missed;
+    let mut bisect = false;
+    while hi - lo.0 > 1 {
+        let width = hi - lo.0;
+        let n = if bisect { (lo.0 + hi) / 2 } else { next_count(lo, (hi, hi_error), target) };
+        let (made, error) = attempt(n)?;
+        if error < target {
+            (hi, best, hi_error) = (n, made, error);
         } else {
-            lo = mid;
+            lo = (n, error);
+        }
+        // A guess that narrowed the bracket by less than half hands the next step to bisection,
+        // so that the search never takes more than twice bisection's steps.
+        bisect = !bisect && 2 * (hi - lo.0) > width;
+    }
+    Ok(Some((hi, best)))
+}
+
+/// The count to try strictly between `lo` (missed the target, with its error) and `hi` (below
+/// it): where the power law through both errors, error ∝ N^−p as the shared maps' are (p ≈
+/// 0.8 between 16 and 256 lights), meets the target, rounded up; the midpoint where the errors
+/// do not fall.
+fn next_count((lo, lo_error): (usize, f64), (hi, hi_error): (usize, f64), target: f64) -> usize {
+    let (inside_low, inside_high) = (lo + 1, hi - 1);
+    if lo == 0 || !(lo_error > hi_error && hi_error > 0.0) {
+        return (lo + hi) / 2;
+    }
+    let p = (lo_error / hi_error).ln() / (hi as f64 / lo as f64).ln();
+    let crossing = lo as f64 * (lo_error / target).powf(1.0 / p);
+    (crossing.ceil() as usize).clamp(inside_low, inside_high)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The counts [`smallest_below`] tries on the error curve `error`, and the count it keeps.
+    fn search(target: f64, error: impl Fn(usize) -> f64) -> (Vec<usize>, Option<usize>) {
+        let mut tried = Vec::new();
+        let kept = smallest_below(target, |n| {
+            tried.push(n);
+            Ok(((), error(n)))
+        })
+        .unwrap();
+        (tried, kept.map(|(n, ())| n))
+    }
+
+    #[test]
+    fn on_a_power_law_the_search_lands_on_the_crossing_at_once() {
+        // 40% at one light, falling as N^-0.8: 2% is crossed at N = 20^(1/0.8) = 42.3.
+        let (tried, kept) = search(0.02, |n| 0.4 * (n as f64).powf(-0.8));
+        assert_eq!(kept, Some(43));
+        // Doubling to 64, then 43 and 42: three fewer rigs than bisection's 48, 40, 44, 42, 43.
+        assert_eq!(tried, [1, 2, 4, 8, 16, 32, 64, 43, 42]);
+    }
+
+    #[test]
+    fn the_count_kept_is_below_and_one_fewer_is_not_on_noisy_curves() {
+        for seed in 0..200u64 {
+            // A power law with ±8% of noise that differs from count to count, as a descent's does.
+            let noise = |n: usize| {
+                let h = (n as u64 ^ seed.wrapping_mul(0x9e37_79b9_7f4a_7c15)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+                1.0 + 0.16 * ((h >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+            };
+            let error = |n: usize| 0.4 * (n as f64).powf(-0.8) * noise(n);
+            let target = 0.002 + 0.0001 * seed as f64;
+            let (tried, kept) = search(target, error);
+            let n = kept.unwrap();
+            assert!(error(n) < target && (n == 1 || error(n - 1) >= target), "seed {seed}: kept {n}");
+            // Never more than twice the bisection's steps after the doubling.
+            let doubling = tried.iter().take_while(|&&t| t.is_power_of_two() && error(t) >= target).count() + 1;
+            let bracket = tried[doubling - 1] / 2;
+            assert!(tried.len() - doubling <= 2 * bracket.max(1).ilog2() as usize + 1, "seed {seed}: {tried:?}");
         }
     }
-    Ok(best)
+
+    #[test]
+    fn a_curve_that_never_gets_below_the_target_gives_nothing() {
+        let (tried, kept) = search(0.01, |_| 0.02);
+        assert_eq!(kept, None);
+        assert_eq!(tried.last(), Some(&MAX_TARGET_LIGHTS));
+    }
 }
