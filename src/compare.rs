@@ -448,8 +448,9 @@ pub const MAX_TARGET_LIGHTS: usize = 4096;
 pub type MeasuredRig = (crate::rig::Rig, Vec<Vec<u32>>, Metrics);
 
 /// The smallest light count whose rig has an occlusion error below `target` (a fraction), by
-/// [`smallest_below`] over the rigs of a map. `stage` is told each count tried and its error.
-pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64, stage: &(dyn Fn(&str) + Sync)) -> Result<MeasuredRig> {
+/// [`smallest_below`] over the rigs of a map, with its rig. `stage` is told each count tried and
+/// its error.
+pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64, stage: &(dyn Fn(&str) + Sync)) -> Result<(usize, MeasuredRig)> {
     if !(target.is_finite() && target > 0.0) {
         return Err(Error::invalid("--target-error must be a positive fraction, e.g. 0.02 for 2%"));
     }
@@ -459,17 +460,10 @@ pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64, stage: &(
         stage(&format!("trying {}", crate::report::count(n, "light")));
         let (rig, texels) = prepared.extract_with_texels(&Params { budget: Budget::Lights(n), ..*base }, &|_| {})?;
         let metrics = reference.measure(&rig);
-        let side = if metrics.occlusion < target { "below" } else { "not below" };
-        stage(&format!(
-            "{}: occlusion error {:.3}%, {side} the target {:.3}%",
-            crate::report::count(n, "light"),
-            100.0 * metrics.occlusion,
-            100.0 * target
-        ));
+        stage(&crate::report::against_target(n, metrics.occlusion, target));
         Ok(((rig, texels, metrics), metrics.occlusion))
     };
     smallest_below(target, attempt)?
-        .map(|(_, made)| made)
         .ok_or_else(|| Error::invalid(format!("no rig of up to {MAX_TARGET_LIGHTS} lights reaches an occlusion error below {target}")))
 }
 

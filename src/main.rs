@@ -105,9 +105,9 @@ fn rig_of(map: &Path, args: &ExtractArgs, stage: &(dyn Fn(&str) + Sync)) -> Resu
     let loaded = input::load(map, &load_options(&args.map))?;
     let (rig, texels, found) = match args.target_error {
         Some(target) => {
-            let (rig, texels, metrics) =
+            let (n, (rig, texels, metrics)) =
                 lightrig::compare::smallest_rig_below(&loaded, &params(args), target, stage).map_err(|e| e.in_file(map))?;
-            let found = report::search_result(rig.parameters.lights_requested.unwrap_or(rig.lights.len()), metrics.occlusion, target);
+            let found = report::search_result(n, metrics.occlusion, target);
             (rig, texels, Some(found))
         }
         None => {

@@ -74,7 +74,7 @@ pub fn extract_with_texels(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&st
 /// [`extract_with_texels`] makes one at a time.
 pub struct Prepared<'a> {
     loaded: &'a Loaded,
-    lambda: f64,
+    /// τ, with the λ it was measured at.
     threshold: Threshold,
     bright: OnceLock<Bright>,
 }
@@ -86,12 +86,13 @@ impl<'a> Prepared<'a> {
             return Err(Error::invalid("--lambda must be a finite number"));
         }
         stage("threshold");
-        Ok(Prepared { loaded, lambda, threshold: Threshold::measure(&loaded.map, lambda), bright: OnceLock::new() })
+        Ok(Prepared { loaded, threshold: Threshold::measure(&loaded.map, lambda), bright: OnceLock::new() })
     }
 
     /// The map's rig for `params`, whose λ must be this map's, and each light's texels.
     pub fn extract_with_texels(&self, params: &Params, stage: &(dyn Fn(&str) + Sync)) -> Result<(Rig, Vec<Vec<u32>>)> {
-        assert!(params.lambda.to_bits() == self.lambda.to_bits(), "prepared at λ {}, asked for λ {}", self.lambda, params.lambda);
+        let lambda = self.threshold.lambda;
+        assert!(params.lambda.to_bits() == lambda.to_bits(), "prepared at λ {lambda}, asked for λ {}", params.lambda);
         make_rig(self, params, stage)
     }
 

@@ -30,15 +30,22 @@ pub fn count(n: usize, noun: &str) -> String {
     }
 }
 
+/// How a rig of `n` lights tried by `extract --target-error` fares: its occlusion error against
+/// the target (both fractions).
+pub fn against_target(n: usize, occlusion: f64, target: f64) -> String {
+    let side = if occlusion < target { "below" } else { "not below" };
+    format!("{}: occlusion error {:.3}%, {side} the target {:.3}%", count(n, "light"), 100.0 * occlusion, 100.0 * target)
+}
+
 /// What `extract --target-error` found: the count it chose, `occlusion` its error, and that one
 /// light fewer misses the target (the search's invariant).
 pub fn search_result(n: usize, occlusion: f64, target: f64) -> String {
-    let fewer = match n {
-        0 | 1 => String::new(),
-        2 => " (1 light misses it)".into(),
-        _ => format!(" ({} lights miss it)", n - 1),
+    let fewer = match n - 1 {
+        0 => String::new(),
+        1 => " (1 light misses it)".into(),
+        fewer => format!(" ({fewer} lights miss it)"),
     };
-    format!("{}: occlusion error {:.3}%, below the target {:.3}%{fewer}", count(n, "light"), 100.0 * occlusion, 100.0 * target)
+    format!("{}{fewer}", against_target(n, occlusion, target))
 }
 
 /// The summary `extract` prints: sizes, threshold, lights, the energy split and what was clamped.

@@ -234,9 +234,9 @@ fn target_error_finds_the_smallest_light_count() {
     let loaded = sky();
     let base = Params { method: Method::MedianCut, ..Params::default() };
     let target = 0.03;
-    let (rig, _, metrics) = lightrig::compare::smallest_rig_below(&loaded, &base, target, &|_| {}).unwrap();
+    let (n, (rig, _, metrics)) = lightrig::compare::smallest_rig_below(&loaded, &base, target, &|_| {}).unwrap();
     assert!(metrics.occlusion < target);
-    let n = rig.lights.len();
+    assert_eq!(rig.lights.len(), n);
     let fewer = extract(&loaded, &Params { budget: Budget::Lights(n - 1), ..base }, &|_| {}).unwrap();
     assert!(Reference::new(&loaded.map).measure(&fewer).occlusion >= target, "{n} is the smallest");
 }
