@@ -100,6 +100,16 @@ impl Default for Options {
 }
 
 impl Options {
+    /// `distance`, refused unless finite and above zero: a light placed at it would sit at the
+    /// origin, behind it or at NaN.
+    pub fn light_distance(&self) -> Result<f64> {
+        if self.distance.is_finite() && self.distance > 0.0 {
+            Ok(self.distance)
+        } else {
+            Err(Error::invalid(format!("the light distance must be a finite number above zero, not {}", self.distance)))
+        }
+    }
+
     /// The name of the residual image beside the main file. Made only of `[A-Za-z0-9._-]`, so
     /// that it needs no escaping in any target (USD asset paths cannot escape `@`).
     pub fn residual_image_name(&self) -> String {

@@ -30,6 +30,7 @@ impl Exporter for PovRay {
 
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
         let sky = if options.pov_residual == PovResidual::Sky { residual::image_file(rig, options)? } else { None };
+        let distance = options.light_distance()?;
         let mut s = String::new();
         let _ = writeln!(s, "// Light rig for POV-Ray 3.7, written by {}.", ascii_only(&rig.generator));
         let _ = writeln!(s, "// Use with finish {{ diffuse 1 ambient 0 }}: light colours are E/pi.");
@@ -38,12 +39,12 @@ impl Exporter for PovRay {
         let _ = writeln!(s, "#version 3.7;");
         let _ = writeln!(s);
         let _ = writeln!(s, "#declare LightRig_Source = {};", pov_string(&rig.source.path));
-        let _ = writeln!(s, "#declare LightRig_Distance = {};", num(options.distance));
+        let _ = writeln!(s, "#declare LightRig_Distance = {};", num(distance));
         let _ = writeln!(s, "#declare LightRig_Lights = {};", rig.lights.len());
         let _ = writeln!(s);
         for light in &rig.lights {
             let _ = writeln!(s, "// {}", light.id);
-            let area = options.pov_area_lights.then(|| disk_diameter_subtending(options.distance, light.angular_diameter));
+            let area = options.pov_area_lights.then(|| disk_diameter_subtending(distance, light.angular_diameter));
             light_source(&mut s, DVec3::from_array(light.direction), light.irradiance, area);
         }
         match options.pov_residual {
@@ -52,7 +53,7 @@ impl Exporter for PovRay {
                 // Each fill stands for a cell of 4π/N sr of soft light: a circular area light as
                 // wide as its cell, so that it casts the soft shadow of that light, not a hard one.
                 let cell = crate::sphere::angular_diameter(4.0 * std::f64::consts::PI / options.fill_lights.max(1) as f64);
-                let size = disk_diameter_subtending(options.distance, cell);
+                let size = disk_diameter_subtending(distance, cell);
                 let _ = writeln!(s, "// The residual: {} fill lights.", fills.len());
                 for fill in &fills {
                     light_source(&mut s, fill.direction, fill.irradiance, Some(size));

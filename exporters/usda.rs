@@ -57,8 +57,9 @@ impl Exporter for Usda {
                 UsdLights::Sphere => {
                     let diameter = usd_sphere_diameter(light.angular_diameter);
                     let (y, colour) = luminance_and_colour(sphere_light_radiance(light.irradiance, diameter));
-                    let p = gltf_from_rig(direction) * options.distance;
-                    let radius = sphere_radius_subtending(options.distance, diameter);
+                    let distance = options.light_distance()?;
+                    let p = gltf_from_rig(direction) * distance;
+                    let radius = sphere_radius_subtending(distance, diameter);
                     let _ = writeln!(s, "    def SphereLight \"{name}\"");
                     let _ = writeln!(s, "    {{");
                     let _ = writeln!(s, "        color3f inputs:color = ({}, {}, {})", num(colour[0]), num(colour[1]), num(colour[2]));

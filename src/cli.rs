@@ -58,13 +58,13 @@ pub struct CompareArgs {
     #[allow(missing_docs)]
     pub map_options: MapArgs,
     /// Light counts to compare.
-    #[arg(long, value_name = "N,...", value_delimiter = ',', default_value = "16,64,256")]
+    #[arg(long, value_name = "N,...", value_delimiter = ',', default_value = "16,64,256", value_parser = light_count)]
     pub lights: Vec<usize>,
     /// Methods to compare.
     #[arg(long, value_enum, value_name = "M,...", value_delimiter = ',', default_value = "sis,median-cut,variance-min,kmeans,importance")]
     pub methods: Vec<crate::methods::Method>,
     /// λ of the sis method's threshold τ = μ + λσ.
-    #[arg(long, value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true)]
+    #[arg(long, value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true, value_parser = finite)]
     pub lambda: f64,
     /// Preview each rig with soft lights, each spread over its own texels, as a renderer that
     /// gives lights their extent would: what is left against the reference is the residual's
@@ -127,8 +127,8 @@ pub struct ExtractArgs {
     #[arg(long, value_name = "EXT,...", value_delimiter = ',', default_value = "json")]
     pub formats: Vec<String>,
     /// Batch mode: how many maps at once (default: the number of cores).
-    #[arg(long, value_name = "N")]
-    pub jobs: Option<usize>,
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    pub jobs: Option<u64>,
     /// Batch mode: memory the maps in flight may use together, in MiB (estimated from each
     /// header before decoding; a map larger than this runs alone).
     #[arg(long, value_name = "MIB", default_value_t = 4096)]
@@ -143,23 +143,22 @@ pub struct ExtractArgs {
     pub method: crate::methods::Method,
     /// Make exactly N lights (fewer when fewer texels are above the threshold): each next light
     /// goes where it removes the most energy² × radius, and the clusters are then refined.
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_LIGHTS as u64, conflicts_with = "epsilon",
-          value_parser = clap::value_parser!(u64).range(1..=100_000))]
-    pub lights: u64,
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_LIGHTS, conflicts_with = "epsilon", value_parser = light_count)]
+    pub lights: usize,
     /// Instead of --lights: the smallest number of lights whose occlusion error (see
     /// `lightrig compare`) is below X, a fraction (0.02 = 2%), found by doubling the count and
     /// then narrowing the bracket: one light fewer misses X, though the error is not quite
     /// monotone in the count. Each count tried is logged with -v.
-    #[arg(long, value_name = "X", conflicts_with_all = ["epsilon", "out_dir"])]
+    #[arg(long, value_name = "X", conflicts_with_all = ["epsilon", "out_dir"], allow_negative_numbers = true, value_parser = positive)]
     pub target_error: Option<f64>,
     /// Instead of --lights: split every bright region until each light covers less than E
     /// steradians (the seed method's ε).
-    #[arg(long, value_name = "E")]
+    #[arg(long, value_name = "E", allow_negative_numbers = true, value_parser = positive)]
     pub epsilon: Option<f64>,
     /// Threshold τ = μ + λσ: how many standard deviations above the mean luminance a texel must
     /// be to belong to a light. The default −1 puts every texel of a real map in a light; 0 is
     /// the original method's τ = μ, the rest left to the SH residual.
-    #[arg(long, value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true)]
+    #[arg(long, value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true, value_parser = finite)]
     pub lambda: f64,
     /// Order of the spherical-harmonic residual ((K+1)² coefficients per channel).
     #[arg(long, value_name = "K", default_value_t = 2,
@@ -197,7 +196,7 @@ pub struct WriterArgs {
     #[arg(long, value_enum, value_name = "T", default_value = "sphere")]
     pub usd_lights: crate::exporters::UsdLights,
     /// Distance of positioned lights (USD sphere lights, POV-Ray light positions), scene units.
-    #[arg(long, value_name = "D", default_value_t = 1000.0)]
+    #[arg(long, value_name = "D", default_value_t = 1000.0, allow_negative_numbers = true, value_parser = positive)]
     pub distance: f64,
     /// How many fill lights carry the residual in glTF and POV-Ray (0: none).
     #[arg(long, value_name = "N", default_value_t = 16)]
@@ -230,6 +229,11 @@ pub struct InfoArgs {
     /// How many bright spots to list.
     #[arg(long, value_name = "N", default_value_t = 5)]
     pub spots: usize,
+    /// Threshold of the bright spots, τ = μ + λσ. The default 0 is the original method's τ = μ,
+    /// which sets suns, lamps and windows apart; extract's default −1 makes the whole map one
+    /// region.
+    #[arg(long, value_name = "L", default_value_t = 0.0, allow_negative_numbers = true, value_parser = finite)]
+    pub lambda: f64,
 }
 
 /// A destination: the rig file itself (`None`) or a writer.
@@ -277,4 +281,25 @@ impl WriterArgs {
         }
         Ok(files)
     }
+}
+
+/// The most lights `--lights` asks for.
+const MAX_LIGHTS: usize = 100_000;
+
+/// A light count, 1 to [`MAX_LIGHTS`] (`--lights`).
+fn light_count(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(n) if (1..=MAX_LIGHTS).contains(&n) => Ok(n),
+        _ => Err(format!("not a light count from 1 to {MAX_LIGHTS}")),
+    }
+}
+
+/// A finite number (`--lambda`).
+fn finite(s: &str) -> Result<f64, String> {
+    s.trim().parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| "not a finite number".to_string())
+}
+
+/// A finite number above zero (`--epsilon`, `--target-error`, `--distance`).
+fn positive(s: &str) -> Result<f64, String> {
+    finite(s).ok().filter(|&x| x > 0.0).ok_or_else(|| "not a number above zero".to_string())
 }

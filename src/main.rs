@@ -88,7 +88,7 @@ fn params(args: &ExtractArgs) -> Params {
         lambda: args.lambda,
         budget: match args.epsilon {
             Some(eps) => Budget::Epsilon(eps),
-            None => Budget::Lights(args.lights as usize),
+            None => Budget::Lights(args.lights),
         },
         sh_order: args.sh_order as usize,
         method: args.method,
@@ -186,7 +186,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
             )));
         }
     }
-    let workers = args.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let workers = args.jobs.map_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()), |n| n as usize);
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let work = |map: &Path| -> Result<Rig> {
         let (_, rig, _, found) = rig_of(map, args, &|_| {})?;
@@ -207,7 +207,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         eprint!("{}", report::batch_table(&outcomes));
     }
     if failed > 0 {
-        return Err(Error::invalid(format!("{failed} of {} maps failed", outcomes.len())));
+        return Err(Error::invalid(format!("{failed} of {} failed", report::count(outcomes.len(), "map"))));
     }
     Ok(())
 }
@@ -226,9 +226,6 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
 }
 
 fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
-    if args.lights.contains(&0) {
-        return Err(Error::invalid("--lights: light counts must be at least 1"));
-    }
     let progress = Progress::new(cli);
     progress.stage(&format!("reading {}", args.map.display()));
     let loaded = input::load(&args.map, &load_options(&args.map_options))?;
@@ -255,6 +252,6 @@ fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
 
 fn info(args: &InfoArgs) -> Result<()> {
     let loaded = input::load(&args.map, &load_options(&args.map_options))?;
-    print!("{}", report::info(&loaded, args.spots));
+    print!("{}", report::info(&loaded, args.lambda, args.spots));
     Ok(())
 }

@@ -124,8 +124,9 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     s
 }
 
-/// What `info` prints: the file, its energy, clamping and the brightest spots at the default λ.
-pub fn info(loaded: &Loaded, spots: usize) -> String {
+/// What `info` prints: the file, its energy, clamping, and the `spots` brightest components
+/// above τ = μ + `lambda`·σ.
+pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     let mut s = String::new();
     let src = &loaded.source;
     let map = &loaded.map;
@@ -139,12 +140,13 @@ pub fn info(loaded: &Loaded, spots: usize) -> String {
     let _ = writeln!(s, "energy      R {:.4}  G {:.4}  B {:.4}  (Σ L·Ω)", energy[0], energy[1], energy[2]);
     let c = &loaded.clamped;
     let _ = writeln!(s, "clamped     {} pixels ({} non-finite), {:.4}% of the energy", c.pixels, c.non_finite, 100.0 * c.energy_fraction);
-    let threshold = Threshold::measure(map, crate::pipeline::DEFAULT_LAMBDA);
-    let _ = writeln!(s, "luminance   μ {:.4}  σ {:.4}  τ(λ = {}) {:.4}", threshold.mean, threshold.sigma, threshold.lambda, threshold.tau);
+    let threshold = Threshold::measure(map, lambda);
+    let _ = writeln!(s, "luminance   μ {:.4}  σ {:.4}", threshold.mean, threshold.sigma);
     let mut found: Vec<Light> =
         components::find(map, &threshold).into_iter().enumerate().map(|(i, c)| Light::from_texels(map, c.texels, i)).collect();
     found.sort_by(Light::brightest_first);
-    let _ = writeln!(s, "bright spots {} above τ; the brightest:", found.len());
+    let shown = if spots > 0 && !found.is_empty() { "; the brightest:" } else { "" };
+    let _ = writeln!(s, "bright spots {} above τ(λ = {}) {:.4}{shown}", found.len(), threshold.lambda, threshold.tau);
     for spot in found.iter().take(spots) {
         let (az, el) = az_el(spot.direction.to_array());
         let (u, v) = crate::sphere::uv_from_dir(spot.direction);
@@ -188,6 +190,6 @@ pub fn batch_table(outcomes: &[crate::batch::Outcome<Rig>]) -> String {
         }
     }
     let failed = outcomes.iter().filter(|o| o.result.is_err()).count();
-    let _ = writeln!(s, "{} maps, {} converted, {} failed", outcomes.len(), outcomes.len() - failed, failed);
+    let _ = writeln!(s, "{}, {} converted, {} failed", count(outcomes.len(), "map"), outcomes.len() - failed, failed);
     s
 }

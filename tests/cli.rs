@@ -66,9 +66,23 @@ fn info_describes_the_map() {
     let out = lightrig(&["info", shared_hdri("blender-data_studio.exr").to_str().unwrap()]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    for needle in ["1024x512", "OpenEXR", "energy", "R 3.85", "bright spots", "azimuth"] {
+    for needle in ["1024x512", "OpenEXR", "energy", "R 3.85", "bright spots 39 above τ(λ = 0)", "azimuth"] {
         assert!(text.contains(needle), "missing {needle:?} in\n{text}");
     }
+    // The brightest spot is one of the studio's lamps, a few degrees above the horizon, not the
+    // whole sphere that extract's λ = −1 makes one region.
+    let brightest: Vec<f64> = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("azimuth"))
+        .unwrap()
+        .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-' || c == 'e'))
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    let (elevation, solid_angle, share) = (brightest[1], brightest[4], brightest[5]);
+    assert!((0.0..10.0).contains(&elevation) && solid_angle < 0.1 && share > 20.0, "{brightest:?} in\n{text}");
+    let whole = lightrig(&["info", shared_hdri("blender-data_studio.exr").to_str().unwrap(), "--lambda", "-1", "--spots", "0"]);
+    let whole = String::from_utf8(whole.stdout).unwrap();
+    assert!(whole.contains("bright spots 1 above τ(λ = -1)") && !whole.contains("azimuth"), "{whole}");
 }
 
 #[test]
@@ -77,6 +91,32 @@ fn bad_usage_exits_2() {
     assert_eq!(lightrig(&["extract", "x.exr", "-o", "y.json", "--lights", "0"]).status.code(), Some(2));
     assert_eq!(lightrig(&["extract", "x.exr", "-o", "y.json", "--lights", "3", "--epsilon", "0.1"]).status.code(), Some(2));
     assert_eq!(lightrig(&["frobnicate"]).status.code(), Some(2));
+    // Numbers out of range are usage errors that name their option, found before the map is
+    // read (x.exr does not exist), not a bad map, and not a NaN written into a scene.
+    let extract = |option: &str, value: &str| lightrig(&["extract", "x.exr", "-o", "y.usda", option, value]);
+    for (option, value) in [
+        ("--target-error", "0"),
+        ("--target-error", "-0.02"),
+        ("--epsilon", "-1"),
+        ("--epsilon", "0"),
+        ("--lambda", "nan"),
+        ("--lambda", "inf"),
+        ("--distance", "0"),
+        ("--distance", "-5"),
+        ("--distance", "NaN"),
+        ("--lights", "100001"),
+    ] {
+        let out = extract(option, value);
+        assert_eq!(out.status.code(), Some(2), "{option} {value}: {}", stderr(&out));
+        assert!(stderr(&out).contains(&format!("'{value}' for '{option}")), "{option} {value}: {}", stderr(&out));
+    }
+    let out = lightrig(&["extract", "x.exr", "y.exr", "--out-dir", "d", "--jobs", "0"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    for lights in ["0,4", "16,1000000", "16,,64"] {
+        let out = lightrig(&["compare", "x.exr", "--lights", lights, "-o", "d"]);
+        assert_eq!(out.status.code(), Some(2), "--lights {lights}: {}", stderr(&out));
+        assert!(stderr(&out).contains("for '--lights"), "{}", stderr(&out));
+    }
 }
 
 #[test]

@@ -49,6 +49,25 @@ fn the_same_rig_gives_byte_identical_files() {
     }
 }
 
+/// Writers that place lights at a distance refuse one that would put them at the origin, behind
+/// it or at NaN; the others do not read it.
+#[test]
+fn a_light_distance_must_be_finite_and_above_zero() {
+    let rig = sample_rig();
+    for distance in [0.0, -5.0, f64::NAN, f64::INFINITY] {
+        let options = Options { distance, ..Options::default() };
+        for writer in REGISTRY {
+            let written = writer.write(&rig, &options);
+            if ["usda", "povray"].contains(&writer.name()) {
+                let err = written.err().unwrap_or_else(|| panic!("{} wrote a rig at distance {distance}", writer.name()));
+                assert!(err.to_string().contains("light distance"), "{err}");
+            } else {
+                assert!(written.is_ok(), "{}", writer.name());
+            }
+        }
+    }
+}
+
 #[test]
 fn the_residual_image_and_fill_lights_carry_the_residual_energy_exactly() {
     let rig = rig_with_residual();

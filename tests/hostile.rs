@@ -115,7 +115,13 @@ fn batch_mode_skips_a_bad_map_writes_the_others_and_fails() {
     let done = lightrig(&args);
     assert_eq!(done.status.code(), Some(1));
     let text = stderr(&done);
-    assert!(text.contains("bad.hdr") && text.contains("FAILED") && text.contains("4 maps, 3 converted, 1 failed"), "{text}");
+    assert!(
+        text.contains("bad.hdr")
+            && text.contains("FAILED")
+            && text.contains("4 maps, 3 converted, 1 failed")
+            && text.contains("1 of 4 maps failed"),
+        "{text}"
+    );
     for name in ["pmndrs-assets_sky", "pmndrs-assets_warehouse", "blender-data_studio"] {
         lightrig::rig::Rig::from_json(&std::fs::read(out_dir.join(format!("{name}.json"))).unwrap()).unwrap();
         assert!(out_dir.join(format!("{name}.usda")).exists());
