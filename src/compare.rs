@@ -52,7 +52,7 @@ pub struct Report {
     pub soft: bool,
     /// The occlusion cases measured with.
     pub cases: Cases,
-    /// Every method × light count, methods in the order given.
+    /// Every method × light count, each once: methods in the order given, counts ascending.
     pub rows: Vec<Row>,
     /// The preview renders: the reference, then each row's, in row order.
     #[serde(skip)]
@@ -77,6 +77,11 @@ pub fn compare(
     if cases.count == 0 {
         return Err(Error::invalid("the occlusion metric needs at least one case"));
     }
+    // Each method and count once: a repeat would only measure the same rig again.
+    let methods: Vec<Method> = methods.iter().enumerate().filter(|&(i, m)| !methods[..i].contains(m)).map(|(_, &m)| m).collect();
+    let mut counts = counts.to_vec();
+    counts.sort_unstable();
+    counts.dedup();
     stage("measuring the map");
     let start = Instant::now();
     let reference = Reference::with_cases(&loaded.map, cases);
@@ -92,8 +97,8 @@ pub fn compare(
     let mut rows = Vec::new();
     let mut renders = vec![reference_image.clone()];
     let mut overlays = Vec::new();
-    for &method in methods {
-        for &n in counts {
+    for &method in &methods {
+        for &n in &counts {
             let params = Params { method, budget: Budget::Lights(n), ..*base };
             stage(&format!("rig {} of {}: {}, {n} lights", rows.len() + 1, methods.len() * counts.len(), method.name()));
             let start = Instant::now();

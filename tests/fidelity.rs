@@ -176,13 +176,14 @@ fn compare_soft_says_so_previews_partitions_exactly_and_logs_each_rig() {
     let dir = tempfile::tempdir().unwrap();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightrig"))
         .args(["-v", "compare", shared_hdri("pmndrs-assets_warehouse.exr").to_str().unwrap()])
-        .args(["--soft", "--methods", "kmeans,importance", "--lights", "8", "-o"])
+        .args(["--soft", "--methods", "kmeans,importance,kmeans", "--lights", "8,8", "-o"])
         .arg(dir.path())
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("report.json")).unwrap()).unwrap();
     assert_eq!(report["soft"], true);
+    assert_eq!(report["rows"].as_array().unwrap().len(), 2, "a method or count given twice is measured once");
     let error = |i: usize| report["rows"][i]["render_error"].as_f64().unwrap();
     assert!(error(0) < 1e-4 && error(1) > 1e-2, "kmeans {}, importance {}", error(0), error(1));
     assert!(std::fs::read_to_string(dir.path().join("report.md")).unwrap().contains("previews are soft"));
