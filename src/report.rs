@@ -56,12 +56,12 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     let t = &p.threshold;
     let _ = writeln!(
         s,
-        "{}: {}x{} {:?} {:?}; τ = {:.4} (μ {:.4} + λ {} × σ {:.4}), {}",
+        "{}: {}x{} {}, {}; τ = {:.4} (μ {:.4} + λ {} × σ {:.4}), {}",
         src.path,
         src.width,
         src.height,
-        src.format,
-        src.projection,
+        src.format.name(),
+        src.projection.name(),
         t.tau,
         t.mean,
         t.lambda,
@@ -132,7 +132,7 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     let map = &loaded.map;
     let energy = map.energy();
     let _ = writeln!(s, "file        {}", src.path);
-    let _ = writeln!(s, "format      {} ({}x{}, {:?})", src.format.name(), src.width, src.height, src.projection);
+    let _ = writeln!(s, "format      {} ({}x{}, {})", src.format.name(), src.width, src.height, src.projection.name());
     if src.projection != crate::input::Projection::Latlong {
         let _ = writeln!(s, "resampled   {}x{} lat-long, energy conserved", map.grid.width, map.grid.height);
     }

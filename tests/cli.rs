@@ -29,7 +29,7 @@ fn extract_writes_a_valid_rig_and_a_summary() {
     let rig = lightrig::rig::Rig::from_json(&std::fs::read(&rig_path).unwrap()).unwrap();
     assert_eq!(rig.lights.len(), 32);
     let summary = stderr(&out);
-    assert!(summary.contains("32 lights") && summary.contains("energy R"), "{summary}");
+    assert!(summary.contains("1024x512 OpenEXR, lat-long;") && summary.contains("32 lights") && summary.contains("energy R"), "{summary}");
     assert!(summary.contains("sums agree"), "{summary}");
     // Nothing but the rig is left in the folder (no temporary files).
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
@@ -66,7 +66,7 @@ fn info_describes_the_map() {
     let out = lightrig(&["info", shared_hdri("blender-data_studio.exr").to_str().unwrap()]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    for needle in ["1024x512", "OpenEXR", "energy", "R 3.85", "bright spots 39 above τ(λ = 0)", "azimuth"] {
+    for needle in ["OpenEXR (1024x512, lat-long)", "energy", "R 3.85", "bright spots 39 above τ(λ = 0)", "azimuth"] {
         assert!(text.contains(needle), "missing {needle:?} in\n{text}");
     }
     // The brightest spot is one of the studio's lamps, a few degrees above the horizon, not the

@@ -66,6 +66,17 @@ pub enum Projection {
     Mirrorball,
 }
 
+impl Projection {
+    /// Human name of the projection.
+    pub fn name(self) -> &'static str {
+        match self {
+            Projection::Latlong => "lat-long",
+            Projection::Angular => "angular",
+            Projection::Mirrorball => "mirror ball",
+        }
+    }
+}
+
 /// Bounds on what a file may ask us to allocate.
 #[derive(Clone, Copy, Debug)]
 pub struct Limits {
