@@ -75,7 +75,9 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     };
     let _ = writeln!(s, "{} ({asked}), residual: SH order {}", count(rig.lights.len(), "light"), p.sh_order);
     if let Some(n) = p.lights_requested {
-        if rig.lights.len() < n {
+        if rig.lights.is_empty() {
+            let _ = writeln!(s, "  no texel is above τ: the whole map is the residual");
+        } else if rig.lights.len() < n {
             let are = if rig.lights.len() == 1 { "is" } else { "are" };
             let _ = writeln!(s, "  only {} {are} above τ: fewer lights than requested", count(rig.lights.len(), "texel"));
         }

@@ -124,6 +124,11 @@ fn a_uniform_map_is_all_residual() {
     let loaded = loaded(EnvMap::new(128, 64, vec![[2.0, 1.0, 0.5]; 128 * 64]));
     let rig = run(&loaded, Budget::Lights(64));
     assert!(rig.lights.is_empty());
+    let summary = lightrig::report::summary(&rig, false);
+    assert!(
+        summary.contains("0 lights (64 requested)") && summary.contains("no texel is above τ: the whole map is the residual"),
+        "{summary}"
+    );
     let c = &rig.residual.coefficients;
     assert!((c[0][0] / (2.0 * (4.0 * PI).sqrt()) - 1.0).abs() < 1e-9);
     assert!((rig.residual.energy[0] / (2.0 * 4.0 * PI) - 1.0).abs() < 1e-9);
