@@ -45,8 +45,13 @@ const PROJECTIONS: usize = 24;
 /// negatives, [`PROJECTIONS`] times.
 fn evaluate(rig: &Rig, grid: LatLong) -> Vec<[f64; 3]> {
     let r = &rig.residual;
-    let radiance_of =
-        |coefficients: &[[f64; 3]], i: usize| sh::radiance(r.sh_order, coefficients, grid.texel_dir(i % grid.width, i / grid.width));
+    // Every projection evaluates the basis at the same texels: tabulate it once.
+    let n = sh::coefficient_count(r.sh_order);
+    let mut basis = vec![0.0; grid.len() * n];
+    for (i, y) in basis.chunks_exact_mut(n).enumerate() {
+        sh::evaluate(r.sh_order, grid.texel_dir(i % grid.width, i / grid.width), y);
+    }
+    let radiance_of = |coefficients: &[[f64; 3]], i: usize| sh::expand(&basis[i * n..(i + 1) * n], coefficients);
     let mut radiance: Vec<[f64; 3]> = (0..grid.len()).map(|i| radiance_of(&r.coefficients, i).map(|c| c.max(0.0))).collect();
     for _ in 0..PROJECTIONS {
         let current = sh::project_latlong(r.sh_order, grid, |x, y| radiance[grid.index(x, y)].map(|c| c as f32));

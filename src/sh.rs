@@ -120,11 +120,9 @@ pub fn irradiance(order: usize, coefficients: &[[f64; 3]], n: DVec3) -> [f64; 3]
     e
 }
 
-/// Radiance at direction `d` of the expansion (RGB).
+/// Radiance of the expansion at the direction whose basis values ([`evaluate`]) are `y` (RGB).
 #[must_use]
-pub fn radiance(order: usize, coefficients: &[[f64; 3]], d: DVec3) -> [f64; 3] {
-    let mut y = vec![0.0; coefficient_count(order)];
-    evaluate(order, d, &mut y);
+pub fn expand(y: &[f64], coefficients: &[[f64; 3]]) -> [f64; 3] {
     let mut l = [0.0; 3];
     for (yi, ci) in y.iter().zip(coefficients) {
         for c in 0..3 {
