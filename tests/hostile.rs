@@ -177,13 +177,15 @@ fn a_kill_mid_write_leaves_the_old_file_or_the_new_one() {
     let complete = |bytes: &[u8]| lightrig::rig::Rig::from_json(bytes).is_ok();
     let spawn = || {
         Command::new(env!("CARGO_BIN_EXE_lightrig"))
-            .args([os("-q"), os("extract"), map.as_os_str(), os("--lights"), os("64"), os("-o"), rig.as_os_str()])
+            .args([os("-q"), os("extract"), map.as_os_str(), os("--method"), os("median-cut"), os("-o"), rig.as_os_str()])
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .spawn()
             .unwrap()
     };
-    // Spread the kills over 1.5× the time of an uninterrupted run, whatever the machine's speed.
+    // Spread the kills over 2.5× the time of an uninterrupted run, whatever the machine's speed,
+    // so that some land after the rename even when later runs are slower than the first. Every
+    // method writes through the same atomic file set; median cut's run is the shortest.
     let start = std::time::Instant::now();
     assert!(spawn().wait().unwrap().success());
     let full = start.elapsed();
@@ -191,7 +193,7 @@ fn a_kill_mid_write_leaves_the_old_file_or_the_new_one() {
     let (mut old, mut new) = (0, 0);
     for attempt in 0..30u32 {
         let mut child = spawn();
-        std::thread::sleep(full * 3 * attempt / 60);
+        std::thread::sleep(full * 5 * attempt / 60);
         let _ = child.kill(); // SIGKILL on Unix
         let _ = child.wait();
         let bytes = std::fs::read(&rig).unwrap();
