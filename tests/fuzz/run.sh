@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs every fuzz target (tests/fuzz/fuzz_targets) for SECONDS each (default 60), starting from
-# a copy of its corpus in tests/fuzz/corpus/TARGET, with debug assertions on. A crash fails the
-# run and leaves its input in tests/fuzz/artifacts/TARGET/: make it a test in tests/regression.rs.
+# a copy of its corpus in tests/fuzz/corpus/TARGET, with debug assertions on. libFuzzer runs on
+# one core, so the targets run side by side, one per core: each still gets SECONDS of a core.
+# A crash fails the run and leaves its input in tests/fuzz/artifacts/TARGET/: make it a test in
+# tests/regression.rs.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-60}
@@ -10,17 +12,32 @@ command -v cargo-fuzz >/dev/null 2>&1 || cargo install cargo-fuzz --locked --qui
 # accepts them with RUSTC_BOOTSTRAP.
 export RUSTC_BOOTSTRAP=1
 cargo fuzz build --fuzz-dir tests/fuzz -O -a
-for target in exr hdr pfm rig; do
+logs=$(mktemp -d)
+fuzz() {
+    local target=$1 work
     work=$(mktemp -d)
     cp tests/fuzz/corpus/"$target"/* "$work"/
-    echo "== fuzzing $target for ${seconds}s"
     cargo fuzz run --fuzz-dir tests/fuzz -O -a "$target" "$work" -- \
-        -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 2>&1 \
-        | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|==|SUMMARY|Done)" || true
+        -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 > "$logs/$target" 2>&1 || true
     rm -rf "$work"
+}
+targets=(exr hdr pfm rig)
+cores=$(nproc)
+for ((i = 0; i < ${#targets[@]}; i += cores)); do
+    for target in "${targets[@]:i:cores}"; do
+        echo "== fuzzing $target for ${seconds}s"
+        fuzz "$target" &
+    done
+    wait
+done
+failed=0
+for target in "${targets[@]}"; do
+    grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|==|SUMMARY|Done)" "$logs/$target" | sed "s/^/$target: /" || true
     if compgen -G "tests/fuzz/artifacts/$target/*" >/dev/null; then
         echo "fuzz target $target found a crash: tests/fuzz/artifacts/$target/" >&2
-        exit 1
+        failed=1
     fi
 done
-echo "fuzzing: 4 targets, ${seconds}s each, no crash"
+rm -rf "$logs"
+[ "$failed" = 0 ] || exit 1
+echo "fuzzing: ${#targets[@]} targets, ${seconds}s each, no crash"
