@@ -7,42 +7,50 @@
 # Installs: povray (apt), gltf-validator (npm, into target/node), two virtual environments in
 # target/venvs (bpy==5.0.1 apart from usd-core, as REFERENCE.md advises). An intact venv from an
 # earlier run is reused. With CI=true a missing tool fails the tests instead of skipping them.
+# The installs wait on the network and the disk, so they run behind the Rust steps, which keep
+# both cores busy, and the Python tests wait for them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-step() { printf '\n== %s\n' "$*"; }
+# Each step says when it starts, in seconds since the run began, so a slow one shows in the log.
+step() { printf '\n== [%4ds] %s\n' "$SECONDS" "$*"; }
 
-if ! command -v povray >/dev/null 2>&1; then
-    step "installing povray (apt)"
-    apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq povray >/dev/null
-fi
-
-if [ ! -d target/node/node_modules/gltf-validator ]; then
-    step "installing gltf-validator (npm)"
-    mkdir -p target/node
-    npm install --prefix target/node --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10
-fi
-
-# venv NAME "import check" packages...: (re)creates target/venvs/NAME unless it was made from
-# exactly these pinned packages and the check passes.
-venv() {
-    local name=$1 check=$2
-    shift 2
-    local dir="target/venvs/$name"
-    if [ -x "$dir/bin/python" ] && [ "$(cat "$dir/.lightrig-packages" 2>/dev/null)" = "$*" ] \
-        && "$dir/bin/python" -c "$check" >/dev/null 2>&1; then
-        return
+install() {
+    if ! command -v povray >/dev/null 2>&1; then
+        step "installing povray (apt)"
+        apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq povray >/dev/null
     fi
-    step "creating the $name environment: $*"
-    rm -rf "$dir"
-    python3 -m venv "$dir"
-    "$dir/bin/pip" install -q --disable-pip-version-check "$@"
-    echo "$*" > "$dir/.lightrig-packages"
+
+    if [ ! -d target/node/node_modules/gltf-validator ]; then
+        step "installing gltf-validator (npm)"
+        mkdir -p target/node
+        npm install --prefix target/node --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10
+    fi
+
+    # venv NAME "import check" packages...: (re)creates target/venvs/NAME unless it was made from
+    # exactly these pinned packages and the check passes.
+    venv() {
+        local name=$1 check=$2
+        shift 2
+        local dir="target/venvs/$name"
+        if [ -x "$dir/bin/python" ] && [ "$(cat "$dir/.lightrig-packages" 2>/dev/null)" = "$*" ] \
+            && "$dir/bin/python" -c "$check" >/dev/null 2>&1; then
+            return
+        fi
+        step "creating the $name environment: $*"
+        rm -rf "$dir"
+        python3 -m venv "$dir"
+        "$dir/bin/pip" install -q --disable-pip-version-check "$@"
+        echo "$*" > "$dir/.lightrig-packages"
+    }
+    venv bpy "import bpy, OpenEXR, numpy, pytest" bpy==5.0.1 OpenEXR==3.5.3 numpy==1.26.4 pytest==9.2.0
+    venv tools "import pxr.UsdValidation, mitsuba, OpenEXR, numpy, jsonschema, pytest" \
+        usd-core==26.11 mitsuba==3.9.1 OpenEXR==3.5.3 numpy==2.4.6 jsonschema==4.26.0 pytest==9.2.0
 }
-venv bpy "import bpy, OpenEXR, numpy, pytest" bpy==5.0.1 OpenEXR==3.5.3 numpy==1.26.4 pytest==9.2.0
-venv tools "import pxr.UsdValidation, mitsuba, OpenEXR, numpy, jsonschema, pytest" \
-    usd-core==26.11 mitsuba==3.9.1 OpenEXR==3.5.3 numpy==2.4.6 jsonschema==4.26.0 pytest==9.2.0
+installs_log=$(mktemp)
+install > "$installs_log" 2>&1 &
+installs=$!
 
 step "lint: rustfmt (rustfmt.toml) and clippy, warnings as errors"
 cargo fmt --check
@@ -54,6 +62,14 @@ cargo test --release
 
 step "fuzzing: every loader and the rig parser, ${LIGHTRIG_FUZZ_SECONDS:-60}s each"
 bash tests/fuzz/run.sh "${LIGHTRIG_FUZZ_SECONDS:-60}"
+
+step "waiting for the installs"
+if ! wait "$installs"; then
+    cat "$installs_log"
+    echo "installing what the Python tests need failed" >&2
+    exit 1
+fi
+cat "$installs_log"
 
 step "consumer tests: Blender (bpy $(target/venvs/bpy/bin/python -c 'import bpy; print(bpy.app.version_string)'))"
 target/venvs/bpy/bin/python -m pytest -c tests/python/pytest.ini tests/python/blender
