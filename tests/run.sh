@@ -56,11 +56,23 @@ step "lint: rustfmt (rustfmt.toml) and clippy, warnings as errors"
 cargo fmt --check
 cargo clippy --release --all-targets --quiet -- -D warnings
 
+# The fuzz targets build beside the tests: rustc checks each crate on one core, so either
+# leaves a core idle much of the time.
+fuzz_log=$(mktemp)
+bash tests/fuzz/run.sh build > "$fuzz_log" 2>&1 &
+fuzz_build=$!
+
 step "cargo tests"
 cargo build --release --quiet
 cargo test --release
 
 step "fuzzing: every loader and the rig parser, ${LIGHTRIG_FUZZ_SECONDS:-60}s each"
+if ! wait "$fuzz_build"; then
+    cat "$fuzz_log"
+    echo "building the fuzz targets failed" >&2
+    exit 1
+fi
+tail -n 1 "$fuzz_log"
 bash tests/fuzz/run.sh "${LIGHTRIG_FUZZ_SECONDS:-60}"
 
 step "waiting for the installs"

@@ -3,7 +3,7 @@
 # a copy of its corpus in tests/fuzz/corpus/TARGET, with debug assertions on. libFuzzer runs on
 # one core, so the targets run side by side, one per core: each still gets SECONDS of a core.
 # A crash fails the run and leaves its input in tests/fuzz/artifacts/TARGET/: make it a test in
-# tests/regression.rs.
+# tests/regression.rs. `run.sh build` only installs cargo-fuzz and builds the targets.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-60}
@@ -12,6 +12,7 @@ command -v cargo-fuzz >/dev/null 2>&1 || cargo install cargo-fuzz --locked --qui
 # accepts them with RUSTC_BOOTSTRAP.
 export RUSTC_BOOTSTRAP=1
 cargo fuzz build --fuzz-dir tests/fuzz -O -a
+[ "$seconds" = build ] && exit 0
 logs=$(mktemp -d)
 fuzz() {
     local target=$1 work
