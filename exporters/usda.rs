@@ -34,6 +34,8 @@ impl Exporter for Usda {
 
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
         let image = residual::image_file(rig, options)?;
+        // Only sphere lights are placed at the distance; distant lights never read it.
+        let distance = if options.usd_lights == UsdLights::Sphere { options.light_distance()? } else { options.distance };
         let mut s = String::new();
         let _ = writeln!(s, "#usda 1.0");
         let _ = writeln!(s, "(");
@@ -57,7 +59,6 @@ impl Exporter for Usda {
                 UsdLights::Sphere => {
                     let diameter = usd_sphere_diameter(light.angular_diameter);
                     let (y, colour) = luminance_and_colour(sphere_light_radiance(light.irradiance, diameter));
-                    let distance = options.light_distance()?;
                     let p = gltf_from_rig(direction) * distance;
                     let radius = sphere_radius_subtending(distance, diameter);
                     let _ = writeln!(s, "    def SphereLight \"{name}\"");
