@@ -127,8 +127,8 @@ pub struct ExtractArgs {
     #[arg(long, value_name = "EXT,...", value_delimiter = ',', default_value = "json")]
     pub formats: Vec<String>,
     /// Batch mode: how many maps at once (default: the number of cores).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
-    pub jobs: Option<u64>,
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<std::num::NonZeroUsize>,
     /// Batch mode: memory the maps in flight may use together, in MiB (estimated from each
     /// header before decoding; a map larger than this runs alone).
     #[arg(long, value_name = "MIB", default_value_t = 4096)]

@@ -186,7 +186,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
             )));
         }
     }
-    let workers = args.jobs.map_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()), |n| n as usize);
+    let workers = args.jobs.or_else(|| std::thread::available_parallelism().ok()).map_or(1, std::num::NonZeroUsize::get);
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let work = |map: &Path| -> Result<Rig> {
         let (_, rig, _, found) = rig_of(map, args, &|_| {})?;
