@@ -52,6 +52,15 @@ installs_log=$(mktemp)
 install > "$installs_log" 2>&1 &
 installs=$!
 
+# join WHAT PID LOG: waits for a step run in the background, prints its output, and stops the run
+# if it failed.
+join() {
+    local what=$1 pid=$2 log=$3 status=0
+    wait "$pid" || status=$?
+    cat "$log"
+    [ "$status" = 0 ] || { echo "$what failed" >&2; exit 1; }
+}
+
 step "lint: rustfmt (rustfmt.toml) and clippy, warnings as errors"
 cargo fmt --check
 cargo clippy --release --all-targets --quiet -- -D warnings
@@ -67,21 +76,11 @@ cargo build --release --quiet
 cargo test --release
 
 step "fuzzing: every loader and the rig parser, ${LIGHTRIG_FUZZ_SECONDS:-60}s each"
-if ! wait "$fuzz_build"; then
-    cat "$fuzz_log"
-    echo "building the fuzz targets failed" >&2
-    exit 1
-fi
-tail -n 1 "$fuzz_log"
+join "building the fuzz targets" "$fuzz_build" "$fuzz_log"
 bash tests/fuzz/run.sh "${LIGHTRIG_FUZZ_SECONDS:-60}"
 
 step "waiting for the installs"
-if ! wait "$installs"; then
-    cat "$installs_log"
-    echo "installing what the Python tests need failed" >&2
-    exit 1
-fi
-cat "$installs_log"
+join "installing what the Python tests need" "$installs" "$installs_log"
 
 step "consumer tests: Blender (bpy $(target/venvs/bpy/bin/python -c 'import bpy; print(bpy.app.version_string)'))"
 target/venvs/bpy/bin/python -m pytest -c tests/python/pytest.ini tests/python/blender
