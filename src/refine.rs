@@ -205,7 +205,10 @@ fn nearest_centres(centres: &[Vec3]) -> Vec<Vec<u32>> {
                 others.select_nth_unstable_by(n, |x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
                 others.truncate(n);
             }
-            others.into_iter().map(|(_, b)| b).collect()
+            // Not `others.into_iter()…collect()`: that collects in place and keeps the k-long
+            // allocation, k × 8 bytes per centre (3 × 380 MB at 4000 lights, the candidates
+            // being refined side by side; out of memory at 100000).
+            others.iter().map(|&(_, b)| b).collect()
         })
         .collect()
 }
@@ -274,6 +277,18 @@ mod tests {
         assert_eq!(paused.len(), 16, "no cell emptied, so no cell was dropped");
         assert_ne!(paused, unbroken, "still moving when paused");
         assert_eq!(refine(&points, paused, ITERATIONS - 2 * RESUME_EVERY), unbroken);
+    }
+
+    #[test]
+    fn each_centre_keeps_only_its_neighbours() {
+        let centres: Vec<Vec3> = sky_with_spot().iter().step_by(7).map(|p| p.dir).collect();
+        let near = nearest_centres(&centres);
+        assert_eq!(near.len(), centres.len());
+        assert!(near.iter().all(|n| n.len() == NEIGHBOURS && n.capacity() < 2 * NEIGHBOURS), "memory per centre grows with the centres");
+        let distance = |b: usize| (centres[b] - centres[0]).length_squared();
+        let farthest_kept = near[0].iter().map(|&b| distance(b as usize)).fold(0.0, f32::max);
+        let others = (1..centres.len()).filter(|b| !near[0].contains(&(*b as u32)));
+        assert!(others.into_iter().all(|b| distance(b) >= farthest_kept), "the nearest are kept");
     }
 
     #[test]
