@@ -90,6 +90,62 @@ def scaled_rig(rig, strength):
     return rig
 
 
+class Extraction:
+    """One run of the binary on the world's HDRI, from its start to the rig built in the scene.
+    What the rig needs of the world is read at the start, so that the run can go on in the
+    background while Blender stays responsive (LIGHTRIG_OT_extract.invoke)."""
+
+    def __init__(self, context, lights, lambda_):
+        scene = context.scene
+        self.original = rig_builder.source_world(scene.world)
+        texture, background, mapping = find_environment(self.original)
+        exe = binary.find(binary_preference(context))
+        self.strength = background.inputs["Strength"].default_value
+        self.rotation = mapping_rotation(mapping)
+        self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
+        self.timer = None
+        self.folder = tempfile.TemporaryDirectory(prefix="lightrig-")
+        try:
+            source = image_file(texture.image, self.folder.name)
+            self.rig_path = os.path.join(self.folder.name, "rig.json")
+            script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
+            self.run = binary.Run(exe, ["extract", source, "-o", self.rig_path, "-o", script,
+                                        "--lights", str(lights), "--lambda", repr(lambda_)])
+        except BaseException:
+            self.folder.cleanup()
+            raise
+
+    def status(self):
+        """The run's stage for the status bar."""
+        stage = self.run.stage() or "starting"
+        return "lightrig: %s, %.0f s (Esc to cancel)" % (stage, self.run.seconds())
+
+    def build(self, context, world_mode):
+        """Builds the finished run's rig into the scene: (its root empty, the rig). Raises
+        ReferenceError, before anything is built, if the world was removed during the run."""
+        self.original.name  # the check: reading a removed ID raises
+        with open(self.rig_path, encoding="utf-8") as f:
+            rig = scaled_rig(json.load(f), self.strength)
+        residual = None if rig_builder.residual_is_empty(rig) else os.path.join(self.folder.name, "rig.residual.exr")
+        root = rig_builder.build_rig(
+            rig, residual_image=residual, world_mode=world_mode, name=self.name, rotation=self.rotation,
+            scene=context.scene, original_world=self.original, world_strength=self.strength,
+        )
+        residual_image = residual and bpy.data.images.get(os.path.basename(residual))
+        if residual_image and residual_image.packed_file is None:
+            residual_image.pack()  # the temporary folder goes away
+            residual_image.name = self.name + " residual"
+        return root, rig
+
+    def close(self, context):
+        """Stops the run if it still goes, and removes its timer, status text and files."""
+        self.run.cancel()
+        if self.timer is not None:
+            context.window_manager.event_timer_remove(self.timer)
+            context.workspace.status_text_set(None)
+        self.folder.cleanup()
+
+
 class LIGHTRIG_OT_extract(bpy.types.Operator):
     """Find the lights in the world's HDRI and build them as Sun lights"""
 
@@ -107,35 +163,55 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
     world_mode: bpy.props.EnumProperty(name="World", items=WORLD_MODES, default="camera")
 
     def execute(self, context):
-        scene = context.scene
+        """The whole run at once: for scripts and background Blender."""
+        if not self._start(context):
+            return {"CANCELLED"}
+        return self._end(context, self._extraction.run.wait)
+
+    def invoke(self, context, event):
+        """The button: the run goes on in the background, its stage in the status bar."""
+        if context.window is None:
+            return self.execute(context)
+        if not self._start(context):
+            return {"CANCELLED"}
+        self._extraction.timer = context.window_manager.event_timer_add(0.2, window=context.window)
+        context.window_manager.modal_handler_add(self)
+        context.workspace.status_text_set(self._extraction.status())
+        return {"RUNNING_MODAL"}
+
+    def modal(self, context, event):
+        if event.type == "ESC":
+            self._extraction.close(context)
+            self.report({"WARNING"}, "lightrig: cancelled, no lights made")
+            return {"CANCELLED"}
+        if event.type == "TIMER" and self._extraction.run.finished():
+            return self._end(context, self._extraction.run.check)
+        if event.type == "TIMER":
+            context.workspace.status_text_set(self._extraction.status())
+        return {"PASS_THROUGH"}
+
+    def _start(self, context):
+        """Starts the run; whether it started (else the reason is reported)."""
         try:
-            original = rig_builder.source_world(scene.world)
-            texture, background, mapping = find_environment(original)
-            exe = binary.find(binary_preference(context))
-            with tempfile.TemporaryDirectory(prefix="lightrig-") as folder:
-                source = image_file(texture.image, folder)
-                rig_path = os.path.join(folder, "rig.json")
-                script = os.path.join(folder, "rig.py")  # its side file is the residual image
-                binary.run(exe, ["-q", "extract", source, "-o", rig_path, "-o", script,
-                                 "--lights", str(self.lights), "--lambda", repr(self.lambda_)])
-                with open(rig_path, encoding="utf-8") as f:
-                    rig = json.load(f)
-                strength = background.inputs["Strength"].default_value
-                rig = scaled_rig(rig, strength)
-                name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
-                residual = None if rig_builder.residual_is_empty(rig) else os.path.join(folder, "rig.residual.exr")
-                root = rig_builder.build_rig(
-                    rig, residual_image=residual, world_mode=self.world_mode, name=name,
-                    rotation=mapping_rotation(mapping), scene=scene, original_world=original,
-                    world_strength=strength,
-                )
-                residual_image = residual and bpy.data.images.get(os.path.basename(residual))
-                if residual_image and residual_image.packed_file is None:
-                    residual_image.pack()  # the temporary folder goes away
-                    residual_image.name = name + " residual"
+            self._extraction = Extraction(context, self.lights, self.lambda_)
+        except (ValueError, binary.BinaryError) as e:
+            self.report({"ERROR"}, str(e))
+            return False
+        return True
+
+    def _end(self, context, outcome):
+        """Builds the rig once `outcome()` has not raised, reports what it holds, closes the run."""
+        try:
+            outcome()
+            root, rig = self._extraction.build(context, self.world_mode)
         except (ValueError, binary.BinaryError) as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
+        except ReferenceError:
+            self.report({"ERROR"}, "lightrig: the world was removed while its lights were found")
+            return {"CANCELLED"}
+        finally:
+            self._extraction.close(context)
         energy = rig["energy"]
         lit = rig_builder.luminance(energy["lights"])
         total = rig_builder.luminance(energy["map"]) or 1.0

@@ -1,8 +1,14 @@
 """Finding and running the lightrig command-line program (no bpy here)."""
 
 import os
+import re
 import shutil
 import subprocess
+import threading
+import time
+
+# A stage line of `lightrig -v`: "lightrig:   2.531 s  descent".
+STAGE = re.compile(r"lightrig: +[0-9.]+ s  (.+)$")
 
 BUNDLED = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bin", "lightrig")
 
@@ -31,15 +37,59 @@ def find(preferred=""):
     raise BinaryError("lightrig binary not found: set its path in the add-on's preferences or put it on PATH")
 
 
-def run(binary, args, timeout=600):
-    """Runs the binary; returns its stderr summary or raises BinaryError with its message."""
-    try:
-        done = subprocess.run([binary, *args], capture_output=True, text=True, timeout=timeout)
-    except OSError as e:
-        raise BinaryError("could not run %s: %s" % (binary, e)) from e
-    except subprocess.TimeoutExpired as e:
-        raise BinaryError("lightrig took longer than %d s" % timeout) from e
-    if done.returncode != 0:
-        message = (done.stderr or done.stdout).strip().splitlines()
-        raise BinaryError("lightrig failed: " + (message[-1] if message else "exit code %d" % done.returncode))
-    return done.stderr
+class Run:
+    """The binary running in the background, so that Blender can show what it does: its stage,
+    from the lines `lightrig -v` prints as each starts, and at the end its outcome."""
+
+    def __init__(self, binary, args):
+        try:
+            self._process = subprocess.Popen(
+                [binary, "-v", *args], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, encoding="utf-8", errors="replace"
+            )
+        except OSError as e:
+            raise BinaryError("could not run %s: %s" % (binary, e)) from e
+        self.started = time.monotonic()
+        self._lines = []
+        # A thread drains stderr, which would otherwise fill its pipe and stop the binary.
+        self._reader = threading.Thread(target=self._read, daemon=True)
+        self._reader.start()
+
+    def _read(self):
+        for line in self._process.stderr:
+            self._lines.append(line.rstrip("\n"))
+
+    def stage(self):
+        """What the binary is doing now ("descent"), or "" before its first stage."""
+        stages = (m.group(1) for m in map(STAGE.match, reversed(self._lines)) if m)
+        return next(stages, "")
+
+    def seconds(self):
+        return time.monotonic() - self.started
+
+    def finished(self):
+        """Whether it has ended, well or not (see check)."""
+        return self._process.poll() is not None
+
+    def check(self):
+        """After it ended: raises BinaryError with its message if it failed."""
+        self._reader.join()
+        if self._process.returncode != 0:
+            message = [line for line in self._lines if line.strip()]
+            raise BinaryError("lightrig failed: " + (message[-1] if message else "exit code %d" % self._process.returncode))
+
+    def wait(self, timeout=600):
+        """Blocks until it ends; raises BinaryError if it failed or took over `timeout` s."""
+        try:
+            self._process.wait(timeout)
+        except subprocess.TimeoutExpired as e:
+            self.cancel()
+            raise BinaryError("lightrig took longer than %d s" % timeout) from e
+        self.check()
+
+    def cancel(self):
+        """Stops it if it still runs; the binary writes its files all at once at its end, so a
+        stopped run leaves none."""
+        if self._process.poll() is None:
+            self._process.kill()
+            self._process.wait()
+        self._reader.join()

@@ -1,10 +1,14 @@
 """The Blender add-on, installed as an extension from the repo into headless bpy 5.0.1: the
-Extract Lights button, its world modes and Mapping rotation, re-runs, errors, and the importer."""
+Extract Lights button, its world modes and Mapping rotation, re-runs, errors, the run in the
+background with its stage shown and Esc, and the importer."""
 
 import contextlib
+import importlib
 import json
 import math
+import os
 import pathlib
+import time
 
 import pytest
 
@@ -223,3 +227,82 @@ def test_a_failing_binary_shows_its_message(addon, tmp_path):
     with binary_preference(addon, fake), pytest.raises(RuntimeError, match="something specific went wrong"):
         bpy.ops.lightrig.extract_lights(lights=8)
     assert rig_suns() == []
+
+
+def driven(addon, lights, world_mode="camera"):
+    """The button's operator as Blender's event loop drives it after invoke: headless bpy has no
+    window, so no event loop, and an operator's Python class cannot be made outside one; its own
+    modal methods are put on a plain object and given events by hand."""
+    operator = importlib.import_module(addon + ".operators").LIGHTRIG_OT_extract
+    methods = {name: getattr(operator, name) for name in ("modal", "_start", "_end")}
+    Driven = type("Driven", (), {**methods, "report": lambda self, kind, message: self.reports.append((kind, message))})
+    op = Driven()
+    op.lights, op.lambda_, op.world_mode, op.reports = lights, -1.0, world_mode, []
+    assert op._start(bpy.context)
+    return op
+
+
+def event(kind):
+    return type("Event", (), {"type": kind})()
+
+
+def until_done(op, seen=None):
+    """Timer events until the operator ends; what it returned."""
+    while True:
+        outcome = op.modal(bpy.context, event("TIMER"))
+        if outcome != {"PASS_THROUGH"}:
+            return outcome
+        if seen is not None:
+            seen.add(op._extraction.run.stage())
+        time.sleep(0.01)
+
+
+def test_the_button_runs_in_the_background_and_shows_what_it_does(addon):
+    world_with_hdri()
+    op = driven(addon, 256)
+    assert op.modal(bpy.context, event("MOUSEMOVE")) == {"PASS_THROUGH"}, "Blender stays usable"
+    stages = set()
+    assert until_done(op, stages) == {"FINISHED"}
+    assert {"refine", "descent"} <= stages, stages
+    assert op._extraction.status().startswith("lightrig: writing, ")
+    assert len(rig_suns()) == 256
+    assert op.reports[-1][0] == {"INFO"} and "256 lights" in op.reports[-1][1]
+    assert not os.path.exists(op._extraction.folder.name), "the temporary folder is removed"
+
+
+def test_esc_stops_the_run_and_makes_nothing(addon):
+    world_with_hdri()
+    op = driven(addon, 1024)
+    process = op._extraction.run._process
+    assert op.modal(bpy.context, event("ESC")) == {"CANCELLED"}
+    assert process.returncode < 0, "the binary was stopped by a signal, not waited for"
+    assert rig_suns() == [] and not os.path.exists(op._extraction.folder.name)
+    assert op.reports == [({"WARNING"}, "lightrig: cancelled, no lights made")]
+
+
+def test_a_world_removed_during_the_run_is_reported(addon):
+    scene = world_with_hdri()
+    op = driven(addon, 8)
+    world = scene.world
+    scene.world = None
+    bpy.data.worlds.remove(world)
+    assert until_done(op) == {"CANCELLED"}
+    assert op.reports[-1] == ({"ERROR"}, "lightrig: the world was removed while its lights were found")
+    assert rig_suns() == []
+
+
+def test_a_failure_in_the_background_shows_its_message(addon, tmp_path):
+    world_with_hdri()
+    fake = tmp_path / "lightrig"
+    fake.write_text("#!/bin/sh\necho 'lightrig:   0.000 s  reading' >&2\nsleep 0.2\necho 'lightrig: error: bad map' >&2\nexit 1\n")
+    fake.chmod(0o755)
+    with binary_preference(addon, fake):
+        op = driven(addon, 8)
+    assert until_done(op) == {"CANCELLED"}
+    assert op.reports == [({"ERROR"}, "lightrig failed: lightrig: error: bad map")]
+
+
+def test_invoked_without_a_window_the_button_runs_at_once(addon):
+    world_with_hdri()
+    assert bpy.ops.lightrig.extract_lights("INVOKE_DEFAULT", lights=8) == {"FINISHED"}
+    assert len(rig_suns()) == 8
