@@ -92,6 +92,14 @@ pub const SPLIT_MERGE_PAIRS: usize = 6;
 /// How many of the exchanges ranked best are descended before split and merge stops.
 pub const SPLIT_MERGE_TRIALS: usize = 3;
 
+/// The most lights the descent is run for (crate::pipeline skips it above). J's pairwise sums make
+/// a round cost O(N²): at 2048 lights it took 48 of a 55 s run on blender-data_studio and 52 of
+/// 57 s on blender-data_interior, at 10000 11 minutes. It gains nothing measurable there: over the
+/// published cases, occlusion error 0.080 / 0.079% (studio, with / without), 0.117 / 0.116%
+/// (interior), at 4096 0.032 / 0.030% (studio), preview render error within 0.005%. At 1024 it
+/// still mends what a render sees: the interior's render error 0.110% against 0.166%.
+pub const MAX_LIGHTS: usize = 1024;
+
 /// Whether the descent's kernel keeps the occlusion kernel's cusp at zero or rounds it off.
 #[derive(Clone, Copy)]
 enum Cusp {

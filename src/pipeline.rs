@@ -434,8 +434,12 @@ fn sis_lights(
                 })
                 .reduce(|best, next| if next.0 < best.0 { next } else { best });
             let refined = refine_all(best.map(|(_, cells)| cells).unwrap_or_default(), refine::ITERATIONS - CANDIDATE_ITERATIONS);
-            stage("descent");
-            descent::descend(map_side, point_sets, blocks, *grid, refined)
+            if refined.iter().map(Vec::len).sum::<usize>() > descent::MAX_LIGHTS {
+                refined
+            } else {
+                stage("descent");
+                descent::descend(map_side, point_sets, blocks, *grid, refined)
+            }
         }
     };
     // One task per light, not per component: the default's one component has them all.

@@ -286,6 +286,20 @@ fn a_prepared_map_gives_every_rig_as_one_extraction_would() {
 }
 
 #[test]
+fn above_the_descents_light_count_the_descent_is_skipped() {
+    // Its O(N²) rounds gain nothing measurable there (crate::descent::MAX_LIGHTS).
+    let loaded = load(&shared_hdri("pmndrs-assets_sky.exr"), &LoadOptions::default()).unwrap();
+    let stages = std::sync::Mutex::new(Vec::new());
+    let params = Params { budget: Budget::Lights(lightrig::descent::MAX_LIGHTS + 1), ..Params::default() };
+    let (rig, _) = extract_with_texels(&loaded, &params, &|name: &str| stages.lock().unwrap().push(name.to_owned())).unwrap();
+    let stages = stages.into_inner().unwrap();
+    assert!(stages.contains(&"refine".to_owned()) && !stages.contains(&"descent".to_owned()), "{stages:?}");
+    assert_eq!(rig.lights.len(), lightrig::descent::MAX_LIGHTS + 1);
+    let lit: f64 = rig.lights.iter().map(|l| l.irradiance[1]).sum();
+    assert!((lit / rig.energy.map[1] - 1.0).abs() < 1e-9, "every texel in a light, energy kept: {lit}");
+}
+
+#[test]
 #[should_panic(expected = "prepared at λ")]
 fn a_prepared_map_refuses_another_lambda() {
     let loaded = loaded(sun_on_sky(64, DVec3::Z, 5.0, 100.0, 1.0));
