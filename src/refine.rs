@@ -37,7 +37,7 @@ pub const RESUME_EVERY: usize = NEIGHBOURS_EVERY;
 /// A point may move to the cells of this many centres nearest to its own cell's centre.
 pub const NEIGHBOURS: usize = 16;
 /// Centres move little from one iteration to the next: their neighbours are found again only
-/// this often (an O(k²) step that would dominate at thousands of lights).
+/// this often (a search of about 2√(NEIGHBOURS·k) centres for each of the k).
 const NEIGHBOURS_EVERY: usize = 8;
 /// Allowance for f32 rounding in the skip test of Hamerly's bound, relative to the largest √s.
 const MARGIN_ROUNDING: f32 = 1e-5;
@@ -192,23 +192,48 @@ impl CellSums {
     }
 }
 
-/// For each centre, the [`NEIGHBOURS`] other centres nearest to it.
+/// For each centre, the [`NEIGHBOURS`] other centres nearest to it, ties to the lower index.
+///
+/// Centres sorted by z are scanned outwards from each one's place until z alone puts the rest
+/// farther than the nearest found: |a − b|² ≥ (a_z − b_z)², in f32 too (a sum of squares rounds
+/// to no less than one of its terms). Centres on the sphere are uniform in z where they are
+/// uniform in area (Archimedes), so a centre scans about 2√(NEIGHBOURS·k) of them, not all k.
+/// Scanning all k was 95% of the first ten minutes of a run at 100000 lights; at 10000 on
+/// blender-data_studio the run takes 16.1 s instead of 20.6 s, the same rig byte for byte.
 fn nearest_centres(centres: &[Vec3]) -> Vec<Vec<u32>> {
-    centres
-        .par_iter()
-        .enumerate()
-        .map(|(a, ca)| {
-            let mut others: Vec<(f32, u32)> =
-                centres.iter().enumerate().filter(|&(b, _)| b != a).map(|(b, cb)| ((*ca - *cb).length_squared(), b as u32)).collect();
-            let n = NEIGHBOURS.min(others.len());
-            if n < others.len() {
-                others.select_nth_unstable_by(n, |x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-                others.truncate(n);
+    let mut by_z: Vec<u32> = (0..centres.len() as u32).collect();
+    by_z.sort_by(|&a, &b| centres[a as usize].z.total_cmp(&centres[b as usize].z).then(a.cmp(&b)));
+    let mut place = vec![0usize; centres.len()];
+    for (i, &c) in by_z.iter().enumerate() {
+        place[c as usize] = i;
+    }
+    (0..centres.len())
+        .into_par_iter()
+        .map(|a| {
+            let ca = centres[a];
+            // The nearest so far, ascending by (distance², index).
+            let mut best: Vec<(f32, u32)> = Vec::with_capacity(NEIGHBOURS + 1);
+            let mut offer = |b: u32| {
+                let entry = ((ca - centres[b as usize]).length_squared(), b);
+                let at = best.partition_point(|e| e.0.total_cmp(&entry.0).then(e.1.cmp(&entry.1)).is_lt());
+                if at < NEIGHBOURS {
+                    best.insert(at, entry);
+                    best.truncate(NEIGHBOURS);
+                }
+                let dz = ca.z - centres[b as usize].z;
+                best.len() == NEIGHBOURS && dz * dz > best[NEIGHBOURS - 1].0
+            };
+            let (mut down, mut up) = (by_z[..place[a]].iter().rev(), by_z[place[a] + 1..].iter());
+            let (mut down_done, mut up_done) = (false, false);
+            while !(down_done && up_done) {
+                if !down_done {
+                    down_done = down.next().is_none_or(|&b| offer(b));
+                }
+                if !up_done {
+                    up_done = up.next().is_none_or(|&b| offer(b));
+                }
             }
-            // Not `others.into_iter()…collect()`: that collects in place and keeps the k-long
-            // allocation, k × 8 bytes per centre (3 × 380 MB at 4000 lights, the candidates
-            // being refined side by side; out of memory at 100000).
-            others.iter().map(|&(_, b)| b).collect()
+            best.iter().map(|&(_, b)| b).collect()
         })
         .collect()
 }
@@ -280,15 +305,25 @@ mod tests {
     }
 
     #[test]
-    fn each_centre_keeps_only_its_neighbours() {
-        let centres: Vec<Vec3> = sky_with_spot().iter().step_by(7).map(|p| p.dir).collect();
+    fn each_centre_keeps_only_its_nearest_neighbours() {
+        // Every 7th texel of the test map, and each of the first 40 once more: ties at zero.
+        let mut centres: Vec<Vec3> = sky_with_spot().iter().step_by(7).map(|p| p.dir).collect();
+        centres.extend_from_within(..40);
         let near = nearest_centres(&centres);
         assert_eq!(near.len(), centres.len());
-        assert!(near.iter().all(|n| n.len() == NEIGHBOURS && n.capacity() < 2 * NEIGHBOURS), "memory per centre grows with the centres");
-        let distance = |b: usize| (centres[b] - centres[0]).length_squared();
-        let farthest_kept = near[0].iter().map(|&b| distance(b as usize)).fold(0.0, f32::max);
-        let others = (1..centres.len()).filter(|b| !near[0].contains(&(*b as u32)));
-        assert!(others.into_iter().all(|b| distance(b) >= farthest_kept), "the nearest are kept");
+        assert!(near.iter().all(|n| n.capacity() < 2 * NEIGHBOURS), "memory per centre grows with the centres");
+        for (a, near) in near.iter().enumerate() {
+            let mut all: Vec<(f32, u32)> = (0..centres.len() as u32)
+                .filter(|&b| b as usize != a)
+                .map(|b| ((centres[a] - centres[b as usize]).length_squared(), b))
+                .collect();
+            all.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+            let mut found = near.clone();
+            found.sort_unstable();
+            let mut expected: Vec<u32> = all[..NEIGHBOURS].iter().map(|e| e.1).collect();
+            expected.sort_unstable();
+            assert_eq!(found, expected, "centre {a}");
+        }
     }
 
     #[test]
