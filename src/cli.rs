@@ -142,7 +142,9 @@ pub struct ExtractArgs {
     #[arg(long, value_enum, value_name = "M", default_value = "sis")]
     pub method: crate::methods::Method,
     /// Make exactly N lights (fewer when fewer texels are above the threshold): each next light
-    /// goes where it removes the most energy² × radius, and the clusters are then refined.
+    /// goes where it removes the most energy² × radius, and the clusters are then refined (up to
+    /// 1024 lights also by a descent on the fidelity metrics, the longest stage: half a minute at
+    /// 1024).
     #[arg(long, value_name = "N", default_value_t = DEFAULT_LIGHTS, conflicts_with = "epsilon", value_parser = light_count)]
     pub lights: usize,
     /// Instead of --lights: the smallest number of lights whose occlusion error (see
