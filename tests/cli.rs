@@ -104,7 +104,7 @@ fn bad_usage_exits_2() {
         ("--distance", "0"),
         ("--distance", "-5"),
         ("--distance", "NaN"),
-        ("--lights", "100001"),
+        ("--lights", "30001"),
     ] {
         let out = extract(option, value);
         assert_eq!(out.status.code(), Some(2), "{option} {value}: {}", stderr(&out));
