@@ -99,7 +99,7 @@ impl<'a> Prepared<'a> {
     /// Makes now what the seed method's rigs at a light count share, rather than beside the
     /// first one's candidates: so that a caller can time it apart.
     pub fn share_seed_method(&self, stage: &(dyn Fn(&str) + Sync)) {
-        self.bright(stage).sides(&self.loaded.map);
+        self.bright(stage).sides(&self.loaded.map, true);
     }
 
     /// The bright components, found and pooled the first time (`stage` is told).
@@ -346,7 +346,7 @@ impl Pooled {
 
 /// The seed method's view of a map at one λ: the components above τ as points of the working
 /// grid, with what each point stands for, and (made when a light count first asks) the map's
-/// sides of the validation measure and of the descent.
+/// side of the validation measure and, if the descent runs, of the descent.
 struct Bright {
     points: Vec<Vec<Point>>,
     pooled: Vec<Pooled>,
@@ -355,7 +355,8 @@ struct Bright {
     /// The working-grid block of every point, and the working grid's size.
     blocks: Vec<Vec<u32>>,
     grid: (usize, usize),
-    sides: OnceLock<(Validation, MapSide)>,
+    validation: OnceLock<Validation>,
+    map_side: OnceLock<MapSide>,
 }
 
 impl Bright {
@@ -373,12 +374,22 @@ impl Bright {
             .collect();
         let blocks = pooled.iter().map(Pooled::blocks).collect();
         let grid = (map.grid.width.div_ceil(block), map.grid.height.div_ceil(block));
-        Bright { points, pooled, seeds, blocks, grid, sides: OnceLock::new() }
+        Bright { points, pooled, seeds, blocks, grid, validation: OnceLock::new(), map_side: OnceLock::new() }
     }
 
-    /// The validation measure and the descent's map side.
-    fn sides(&self, map: &crate::input::EnvMap) -> &(Validation, MapSide) {
-        self.sides.get_or_init(|| rayon::join(|| Validation::new(map), || MapSide::new(&self.points, &self.blocks, self.grid)))
+    /// The validation measure's map side.
+    fn validation(&self, map: &crate::input::EnvMap) -> &Validation {
+        self.validation.get_or_init(|| Validation::new(map))
+    }
+
+    /// The descent's map side.
+    fn map_side(&self) -> &MapSide {
+        self.map_side.get_or_init(|| MapSide::new(&self.points, &self.blocks, self.grid))
+    }
+
+    /// The validation measure's map side and, for a `descent`, the descent's, side by side.
+    fn sides(&self, map: &crate::input::EnvMap, descent: bool) -> &Validation {
+        rayon::join(|| self.validation(map), || descent.then(|| self.map_side())).0
     }
 }
 
@@ -411,9 +422,10 @@ fn sis_lights(
                 cells.into_par_iter().zip(point_sets).map(|(cells, points)| refine::refine(points, cells, iterations)).collect()
             };
             // The candidates run side by side (clustering is sequential within a component), and
-            // beside them the validation measure and the descent's map side are made.
-            let ((validation, map_side), candidates) = rayon::join(
-                || bright.sides(map),
+            // beside them the validation measure and the descent's map side are made (the
+            // latter when the count asked for has a descent: fewer lights may still have one).
+            let (validation, candidates) = rayon::join(
+                || bright.sides(map, n <= descent::MAX_LIGHTS),
                 || -> Vec<_> {
                     INSERTION_WEIGHTS
                         .par_iter()
@@ -438,7 +450,7 @@ fn sis_lights(
                 refined
             } else {
                 stage("descent");
-                descent::descend(map_side, point_sets, blocks, *grid, refined)
+                descent::descend(bright.map_side(), point_sets, blocks, *grid, refined)
             }
         }
     };
