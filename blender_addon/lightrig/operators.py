@@ -96,8 +96,7 @@ class Extraction:
     background while Blender stays responsive (LIGHTRIG_OT_extract.invoke)."""
 
     def __init__(self, context, lights, lambda_):
-        scene = context.scene
-        self.original = rig_builder.source_world(scene.world)
+        self.original = rig_builder.source_world(context.scene.world)
         texture, background, mapping = find_environment(self.original)
         exe = binary.find(binary_preference(context))
         self.strength = background.inputs["Strength"].default_value
@@ -184,10 +183,11 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
             self._extraction.close(context)
             self.report({"WARNING"}, "lightrig: cancelled, no lights made")
             return {"CANCELLED"}
-        if event.type == "TIMER" and self._extraction.run.finished():
+        if event.type != "TIMER":
+            return {"PASS_THROUGH"}
+        if self._extraction.run.finished():
             return self._end(context, self._extraction.run.check)
-        if event.type == "TIMER":
-            context.workspace.status_text_set(self._extraction.status())
+        context.workspace.status_text_set(self._extraction.status())
         return {"PASS_THROUGH"}
 
     def _start(self, context):
