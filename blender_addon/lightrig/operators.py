@@ -7,7 +7,7 @@ import tempfile
 
 import bpy
 from bpy_extras.io_utils import ImportHelper
-from mathutils import Euler, Matrix
+from mathutils import Euler
 
 from . import rig_builder
 from .core import binary
@@ -67,6 +67,13 @@ def mapping_rotation(mapping):
     return r if mapping.vector_type == "TEXTURE" else r.transposed()
 
 
+def _product(a, b):
+    """a @ b for rotations that may be None (the identity)."""
+    if a is None or b is None:
+        return b if a is None else a
+    return a @ b
+
+
 def image_file(image, folder):
     """A file path of `image`'s pixels: its own file, or a packed image written out."""
     if image.packed_file is not None:
@@ -100,7 +107,8 @@ class Extraction:
         texture, background, mapping = find_environment(self.original)
         exe = binary.find(binary_preference(context))
         self.strength = background.inputs["Strength"].default_value
-        self.rotation = mapping_rotation(mapping)
+        self.rotation = _product(mapping_rotation(mapping), rig_builder.texture_frame(texture))
+        projection = ["--projection", "mirrorball"] if texture.projection == "MIRROR_BALL" else []
         self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
         self.timer = None
         self.folder = tempfile.TemporaryDirectory(prefix="lightrig-")
@@ -109,7 +117,7 @@ class Extraction:
             self.rig_path = os.path.join(self.folder.name, "rig.json")
             script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
             self.run = binary.Run(exe, ["extract", source, "-o", self.rig_path, "-o", script,
-                                        "--lights", str(lights), "--lambda", repr(lambda_)])
+                                        "--lights", str(lights), "--lambda", repr(lambda_)] + projection)
         except BaseException:
             self.folder.cleanup()
             raise

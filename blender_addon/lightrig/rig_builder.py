@@ -10,6 +10,9 @@ Conventions (lightrig's rig frame is Blender's world frame, so no axis change is
   Cycles normalises the sun disk, so E holds for any angle (../shared/REFERENCE.md).
 - The sun's angle is the light's angular diameter; a sun shines along its local -Z, so its
   rotation turns +Z towards the light's direction.
+- A mirror ball is the exception: lightrig's camera looks along +X at it (Debevec's frame, the
+  lat-long centre), Cycles' along +Y (the ball's centre shows -Y, its right +X, its top +Z), so
+  Blender sees at Rz(90 deg).d what lightrig's rig puts at d (`texture_frame`).
 """
 
 import math
@@ -39,6 +42,15 @@ def sun_strength_and_colour(irradiance):
     if y <= 0.0:
         return 0.0, (1.0, 1.0, 1.0)
     return y, tuple(c / y for c in irradiance)
+
+
+def texture_frame(texture):
+    """The rotation that takes directions of lightrig's rig frame to those of `texture`'s image
+    as Blender maps it: None (the identity) for equirectangular, Rz(90 deg) for a mirror ball
+    (module notes)."""
+    if texture.projection == "MIRROR_BALL":
+        return Matrix.Rotation(math.radians(90.0), 3, "Z")
+    return None
 
 
 def _remove_previous(name):
@@ -89,8 +101,18 @@ def _rig_world(name, residual_image, original=None, camera_sees_original=False, 
     else:
         texture = nodes.new("ShaderNodeTexEnvironment")
         texture.image = bpy.data.images.load(residual_image, check_existing=True)
-        if source is not None and source.inputs["Vector"].is_linked:
-            links.new(source.inputs["Vector"].links[0].from_socket, texture.inputs["Vector"])
+        vector = source.inputs["Vector"].links[0].from_socket if source is not None and source.inputs["Vector"].is_linked else None
+        frame = source is not None and texture_frame(source)
+        if frame:
+            # The residual is lat-long in the rig frame: turn the mirror ball's directions back.
+            if vector is None:
+                vector = nodes.new("ShaderNodeTexCoord").outputs["Generated"]
+            turn = nodes.new("ShaderNodeMapping")
+            turn.inputs["Rotation"].default_value = frame.transposed().to_euler("XYZ")
+            links.new(vector, turn.inputs["Vector"])
+            vector = turn.outputs["Vector"]
+        if vector is not None:
+            links.new(vector, texture.inputs["Vector"])
         links.new(texture.outputs["Color"], background.inputs["Color"])
     if camera_sees_original and original_background is not None:
         path = nodes.new("ShaderNodeLightPath")

@@ -1,5 +1,5 @@
 """The Blender add-on, installed as an extension from the repo into headless bpy 5.0.1: the
-Extract Lights button, its world modes and Mapping rotation, re-runs, errors, the run in the
+Extract Lights button, its world modes, Mapping rotation and mirror-ball worlds, re-runs, errors, the run in the
 background with its stage shown and Esc, and the importer."""
 
 import contextlib
@@ -28,7 +28,7 @@ def empty_scene():
     bpy.ops.wm.read_homefile(use_empty=True)
 
 
-def world_with_hdri(strength=1.0, rotation=None):
+def world_with_hdri(strength=1.0, rotation=None, image=SUNRISE, projection="EQUIRECTANGULAR"):
     empty_scene()
     scene = bpy.context.scene
     world = bpy.data.worlds.new("HDRI")
@@ -39,7 +39,8 @@ def world_with_hdri(strength=1.0, rotation=None):
     bg = tree.nodes.new("ShaderNodeBackground")
     bg.inputs["Strength"].default_value = strength
     tex = tree.nodes.new("ShaderNodeTexEnvironment")
-    tex.image = bpy.data.images.load(SUNRISE)
+    tex.image = bpy.data.images.load(str(image))
+    tex.projection = projection
     tree.links.new(tex.outputs["Color"], bg.inputs["Color"])
     tree.links.new(bg.outputs["Background"], out.inputs["Surface"])
     if rotation is not None:
@@ -159,6 +160,50 @@ def test_a_rotated_mapping_rotates_the_rig_with_what_the_camera_sees(addon, tmp_
     # ... and in the direction that puts it on the sun the camera sees.
     assert render_max(scene, moved) > 100.0
     assert render_max(scene, sun) < 100.0
+
+
+def mirror_ball_image(path, size, radiance):
+    """Writes a size×size mirror-ball EXR whose pixels show radiance(t), t (…, 3) the directions
+    Cycles looks up there (mirrorball_to_direction: the ball's normal n = (2u − 1, −√…, 2v − 1)
+    reflects a view along +Y, t = 2(n·I)n − I with I = −Y). Outside the ball it is black."""
+    import numpy as np
+
+    c = (np.arange(size) + 0.5) / size * 2.0 - 1.0
+    x, z = np.meshgrid(c, c)  # rows from the bottom, as Blender stores pixels
+    inside = x * x + z * z < 1.0
+    n = np.stack([x, -np.sqrt(np.clip(1.0 - x * x - z * z, 0.0, None)), z], axis=-1)
+    t = 2.0 * -n[..., 1:2] * n - np.array([0.0, -1.0, 0.0])
+    value = np.where(inside, radiance(t), 0.0)
+    rgba = np.stack([value, value, value, np.ones_like(value)], axis=-1).astype(np.float32)
+    image = bpy.data.images.new("ball", size, size, float_buffer=True)
+    image.pixels.foreach_set(rgba.ravel())
+    image.filepath_raw = str(path)
+    image.file_format = "OPEN_EXR"
+    image.save()
+    bpy.data.images.remove(image)
+
+
+@pytest.mark.parametrize("rotation", [None, (math.radians(30.0), 0.0, 0.0)], ids=["plain", "mapping"])
+def test_a_mirror_ball_world_gives_the_lights_and_residual_cycles_shows(addon, tmp_path, rotation):
+    import numpy as np
+
+    sun_seen = Vector((0.5, -0.6, 0.4)).normalized()  # in the image's frame, off every axis
+    path = tmp_path / "ball.exr"
+    # A 3° sun, and a sky brightest along +X for the residual to keep.
+    mirror_ball_image(path, 128, lambda t: np.where(
+        t @ np.array(sun_seen) > math.cos(math.radians(3.0)), 5000.0, 0.05 + 0.5 * np.clip(t[..., 0], 0.0, None) ** 2))
+    scene = world_with_hdri(rotation=rotation, image=path, projection="MIRROR_BALL")
+    # The Mapping feeds R·d to the texture, so the image's t is seen from d = Rᵀ·t.
+    sun = Euler(rotation).to_matrix().transposed() @ sun_seen if rotation else sun_seen
+    assert render_max(scene, sun) > 100.0, "the test's mirror-ball frame is not the one Cycles uses"
+    assert bpy.ops.lightrig.extract_lights(lights=1, lambda_=3.0, world_mode="residual") == {"FINISHED"}
+    (light,) = rig_suns()
+    assert angle_deg(towards(light), sun) < 1.0
+    # The residual world (lat-long in the rig frame) turned the same way: brightest along +X,
+    # which the 30° about X leaves where it is; a residual left unturned puts it on ±Y.
+    axes = [tuple(float(i == k) * s for i in range(3)) for k in range(3) for s in (1.0, -1.0)]
+    seen = {axis: render_max(scene, axis) for axis in axes}
+    assert max(seen, key=seen.get) == (1.0, 0.0, 0.0), seen
 
 
 def test_a_second_run_replaces_the_first(addon):
