@@ -1,6 +1,6 @@
 """The Blender add-on, installed as an extension from the repo into headless bpy 5.0.1: the
-Extract Lights button, its world modes, Mapping rotation and mirror-ball worlds, re-runs, errors, the run in the
-background with its stage shown and Esc, and the importer."""
+Extract Lights button, its world modes, Mapping rotation and mirror-ball worlds, re-runs,
+errors, the run in the background with its stage shown and Esc, and the importer."""
 
 import contextlib
 import importlib
