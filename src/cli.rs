@@ -243,9 +243,12 @@ pub type Target = (PathBuf, Option<&'static dyn crate::exporters::Exporter>);
 
 impl WriterArgs {
     /// Resolves every output's writer before anything is written, so a bad name writes nothing.
+    /// A path given twice is one target, where it was first given.
     pub fn targets(&self, outputs: &[PathBuf]) -> crate::Result<Vec<Target>> {
+        let mut seen = std::collections::HashSet::new();
         outputs
             .iter()
+            .filter(|path| seen.insert(*path))
             .map(|path| {
                 let is_rig = match self.format.as_deref() {
                     Some(f) => f == "rig",

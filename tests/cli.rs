@@ -36,6 +36,20 @@ fn extract_writes_a_valid_rig_and_a_summary() {
 }
 
 #[test]
+fn an_output_given_twice_is_written_and_reported_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let (json, gltf) = (dir.path().join("a.json"), dir.path().join("a.gltf"));
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let out = lightrig(&["extract", path(&map), "-o", path(&json), "-o", path(&gltf), "-o", path(&json), "--lights", "4"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let wrote: Vec<String> = stderr(&out).lines().filter(|l| l.starts_with("wrote ")).map(str::to_owned).collect();
+    assert_eq!(wrote, [format!("wrote {}", json.display()), format!("wrote {}", gltf.display())]);
+    let out = lightrig(&["export", path(&json), "-o", path(&gltf), "-o", path(&gltf)]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(stderr(&out).lines().filter(|l| l.starts_with("wrote ")).count(), 1, "{}", stderr(&out));
+}
+
+#[test]
 fn quiet_prints_nothing_and_verbose_lists_lights() {
     let dir = tempfile::tempdir().unwrap();
     let rig_path = dir.path().join("r.json");
