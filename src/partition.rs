@@ -96,6 +96,43 @@ impl Cluster {
     }
 }
 
+/// What chooses the cluster cut next (module notes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Order {
+    /// Count mode: the largest E·√r.
+    Priority,
+    /// ε mode: the largest radius among clusters of solid angle at least ε.
+    WidestOver(f64),
+}
+
+impl Order {
+    /// The key `cluster` is chosen by, or `None` if it cannot be cut.
+    fn key(self, cluster: &Cluster) -> Option<f64> {
+        match self {
+            Order::Priority => (cluster.radius2 > 0.0 && cluster.next != cluster.centre).then(|| cluster.split_priority()),
+            Order::WidestOver(eps) => (cluster.radius2 > 0.0 && cluster.solid_angle >= eps).then_some(cluster.radius2 as f64),
+        }
+    }
+}
+
+/// A key and the index it belongs to, ordered by key; ties go to the lower index.
+#[derive(PartialEq)]
+struct Queued(f64, usize);
+
+impl Eq for Queued {}
+
+impl Ord for Queued {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0).then(other.1.cmp(&self.1))
+    }
+}
+
+impl PartialOrd for Queued {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
 /// One cluster of a partition.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Cell {
@@ -112,18 +149,36 @@ pub struct Clustering<'a> {
     /// e^w of every point, w the insertion weight: new centres go to the member of largest
     /// d²·e^w (module notes).
     pull: Vec<f64>,
+    order: Order,
+    /// Each cluster's key, queued again whenever a split changes it, so the cluster to cut is
+    /// found in O(log k) rather than by a scan of all k: entries whose key is no longer their
+    /// cluster's are dropped when they come to the top.
+    queue: std::collections::BinaryHeap<Queued>,
 }
 
 impl<'a> Clustering<'a> {
     /// One cluster holding every point, centred on `first`; new centres go to the member of
-    /// largest d²·e^`weight` (0: the farthest, as Hochbaum–Shmoys).
-    pub fn new(points: &'a [Point], first: usize, weight: f64) -> Self {
+    /// largest d²·e^`weight` (0: the farthest, as Hochbaum–Shmoys), in the cluster `order`
+    /// picks.
+    pub fn new(points: &'a [Point], first: usize, weight: f64, order: Order) -> Self {
         let seed = points[first].dir;
         let members =
             (0..points.len() as u32).map(|i| Member { index: i, dist2: (points[i as usize].dir - seed).length_squared() }).collect();
         let pull: Vec<f64> = points.iter().map(|p| if weight == 0.0 { 1.0 } else { p.energy.max(0.0).powf(weight) }).collect();
-        let clusters = vec![Cluster::new(first as u32, members, points, &pull)];
-        Clustering { points, clusters, pull }
+        let mut clustering = Clustering { points, clusters: Vec::new(), pull, order, queue: Default::default() };
+        clustering.push(Cluster::new(first as u32, members, points, &clustering.pull));
+        clustering
+    }
+
+    fn push(&mut self, cluster: Cluster) {
+        self.clusters.push(cluster);
+        self.requeue(self.clusters.len() - 1);
+    }
+
+    fn requeue(&mut self, index: usize) {
+        if let Some(key) = self.order.key(&self.clusters[index]) {
+            self.queue.push(Queued(key, index));
+        }
     }
 
     /// Number of clusters so far.
@@ -136,26 +191,16 @@ impl<'a> Clustering<'a> {
         false
     }
 
-    /// The cluster count mode would split next, with its priority (E·√r); `None` when every
-    /// cluster is a single direction. Ties go to the older cluster.
-    pub fn best_split(&self) -> Option<(usize, f64)> {
-        self.clusters
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| c.radius2 > 0.0 && c.next != c.centre)
-            .map(|(i, c)| (i, c.split_priority()))
-            .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.cmp(&a.0)))
-    }
-
-    /// The cluster ε mode would split next: the one of largest radius among those of solid
-    /// angle at least `eps`.
-    fn widest_over(&self, eps: f64) -> Option<usize> {
-        self.clusters
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| c.radius2 > 0.0 && c.solid_angle >= eps)
-            .max_by(|a, b| a.1.radius2.total_cmp(&b.1.radius2).then(b.0.cmp(&a.0)))
-            .map(|(i, _)| i)
+    /// The cluster to split next, with its key (E·√r in count mode); `None` when none can be
+    /// cut. Ties go to the older cluster.
+    pub fn best_split(&mut self) -> Option<(usize, f64)> {
+        while let Some(&Queued(key, index)) = self.queue.peek() {
+            if self.order.key(&self.clusters[index]) == Some(key) {
+                return Some((index, key));
+            }
+            self.queue.pop();
+        }
+        None
     }
 
     /// Inserts a centre at the insertion point of cluster `target` and moves to it every point
@@ -164,8 +209,8 @@ impl<'a> Clustering<'a> {
         let (points, pull) = (self.points, &self.pull);
         let centre = self.clusters[target].next;
         let c_dir = points[centre as usize].dir;
-        let mut moved = Vec::new();
-        for cluster in self.clusters.iter_mut() {
+        let (mut moved, mut changed) = (Vec::new(), Vec::new());
+        for (index, cluster) in self.clusters.iter_mut().enumerate() {
             let gap = (points[cluster.centre as usize].dir - c_dir).length();
             if gap >= 2.0 * cluster.radius2.sqrt() * (1.0 + 1e-5) {
                 continue; // triangle inequality: none of its points is nearer the new centre
@@ -200,9 +245,14 @@ impl<'a> Clustering<'a> {
                 if cluster.members.len() < cluster.members.capacity() / 4 {
                     cluster.members.shrink_to_fit();
                 }
+                changed.push(index);
             }
         }
-        self.clusters.push(Cluster::new(centre, moved, points, pull));
+        let cluster = Cluster::new(centre, moved, points, pull);
+        for index in changed {
+            self.requeue(index);
+        }
+        self.push(cluster);
     }
 
     /// The clusters, in insertion order.
@@ -249,16 +299,15 @@ pub fn farthest_point_clusters(points: &[Point], first: usize, stop: Stop) -> Ve
     if points.is_empty() {
         return Vec::new();
     }
-    let mut clustering = Clustering::new(points, first, 0.0);
-    loop {
-        let target = match stop {
-            Stop::Count(n) if clustering.len() >= n => None,
-            Stop::Count(_) => clustering.best_split().map(|(i, _)| i),
-            Stop::SolidAngle(eps) => clustering.widest_over(eps),
-        };
-        match target {
-            Some(t) => clustering.split(t),
-            None => break, // enough clusters, all small enough, or only single directions left
+    let order = match stop {
+        Stop::Count(_) => Order::Priority,
+        Stop::SolidAngle(eps) => Order::WidestOver(eps),
+    };
+    let mut clustering = Clustering::new(points, first, 0.0, order);
+    while !matches!(stop, Stop::Count(n) if clustering.len() >= n) {
+        match clustering.best_split() {
+            Some((target, _)) => clustering.split(target),
+            None => break, // all small enough, or only single directions left
         }
     }
     clustering.into_cells()
@@ -269,43 +318,26 @@ pub fn farthest_point_clusters(points: &[Point], first: usize, stop: Stop) -> Ve
 /// 1 rad (the blur of an order-2 residual). `seeds[i]` is the brightest point of component `i`;
 /// `weight` is the insertion weight. Returns each component's cells; a component may get none.
 pub fn share_lights(budget: usize, components: &[Vec<Point>], seeds: &[usize], weight: f64) -> Vec<Vec<Cell>> {
-    use std::cmp::Ordering;
-    use std::collections::BinaryHeap;
-
-    /// A component's claim on the next light; ties go to the lower component index.
-    #[derive(PartialEq)]
-    struct Claim(f64, usize);
-    impl Eq for Claim {}
-    impl Ord for Claim {
-        fn cmp(&self, other: &Self) -> Ordering {
-            self.0.total_cmp(&other.0).then(other.1.cmp(&self.1))
-        }
-    }
-    impl PartialOrd for Claim {
-        fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-            Some(self.cmp(other))
-        }
-    }
-
     let mut clusterings: Vec<Option<Clustering>> = components.iter().map(|_| None).collect();
-    let mut queue: BinaryHeap<Claim> = components
+    // Each component's claim on the next light; ties go to the lower component index.
+    let mut queue: std::collections::BinaryHeap<Queued> = components
         .iter()
         .enumerate()
         .filter(|(_, points)| !points.is_empty())
-        .map(|(i, points)| Claim(points.iter().map(|p| p.energy).sum::<f64>(), i))
+        .map(|(i, points)| Queued(points.iter().map(|p| p.energy).sum::<f64>(), i))
         .collect();
     for _ in 0..budget {
-        let Some(Claim(_, i)) = queue.pop() else { break };
+        let Some(Queued(_, i)) = queue.pop() else { break };
         let clustering = match &mut clusterings[i] {
             Some(c) => {
                 let (target, _) = c.best_split().expect("only splittable components are queued");
                 c.split(target);
                 c
             }
-            slot => slot.insert(Clustering::new(&components[i], seeds[i], weight)),
+            slot => slot.insert(Clustering::new(&components[i], seeds[i], weight, Order::Priority)),
         };
         if let Some((_, priority)) = clustering.best_split() {
-            queue.push(Claim(priority, i));
+            queue.push(Queued(priority, i));
         }
     }
     clusterings.into_iter().map(|c| c.map(Clustering::into_cells).unwrap_or_default()).collect()
@@ -354,6 +386,25 @@ mod tests {
                     assert!(own <= d, "point {i} is nearer another centre");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn the_queue_picks_what_a_scan_of_every_cluster_picks() {
+        let points = patch(LatLong::new(256, 128), 20, 40, 30, 20);
+        for order in [Order::Priority, Order::WidestOver(0.0005)] {
+            let mut clustering = Clustering::new(&points, 0, 0.5, order);
+            loop {
+                let scan = (clustering.clusters.iter().enumerate())
+                    .filter_map(|(i, c)| order.key(c).map(|key| (i, key)))
+                    .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.cmp(&a.0)));
+                assert_eq!(clustering.best_split(), scan, "{order:?} at {} clusters", clustering.len());
+                match scan {
+                    Some((target, _)) => clustering.split(target),
+                    None => break,
+                }
+            }
+            assert!(clustering.len() > 100, "{order:?}: {}", clustering.len());
         }
     }
 
