@@ -524,10 +524,13 @@ impl Validation {
         let unshadowed: Vec<f64> = self.normals.par_iter().map(|&n| rig.unshadowed(n)).collect();
         let unshadowed = relative_rmse(&unshadowed, &self.unshadowed);
         let kernel = self.kernel;
-        let occlusion: f64 = lights
-            .par_iter()
-            .map(|&(d, e)| {
-                let with_rig: f64 = lights.iter().map(|&(o, f)| f * kernel.at(d, o)).sum();
+        let occlusion: f64 = (0..lights.len())
+            .into_par_iter()
+            .map(|i| {
+                let (d, e) = lights[i];
+                // K is symmetric: the pairs after this light, counted for both, and itself.
+                let after: f64 = lights[i + 1..].iter().map(|&(o, f)| f * kernel.at(d, o)).sum();
+                let with_rig = e * kernel.at(d, d) + 2.0 * after;
                 let with_map: f64 = self.sources.dirs.iter().zip(&self.sources.energy).map(|(&p, &f)| f as f64 * kernel.at(d, p)).sum();
                 e * (with_rig - 2.0 * with_map)
             })
