@@ -288,9 +288,10 @@ impl WriterArgs {
     }
 }
 
-/// The most lights `--lights` asks for. The seed method's cost grows faster than the count (its
-/// farthest-point insertion looks at every cluster per light): 61 s at 30000 lights on a 1K map
-/// on 2 cores, over 12 minutes at 100000. `--epsilon` makes more, in seconds.
+/// The most lights `--lights` asks for. The seed method's cost grows as the count squared
+/// (choosing between its candidates sums over every pair of lights; each insertion visits every
+/// cluster): 50 s at 30000 lights on a 1K map on 2 cores, 6.6 minutes at 100000 (BENCHMARKS).
+/// `--epsilon` makes more, in seconds.
 const MAX_LIGHTS: usize = 30_000;
 
 /// A light count, 1 to [`MAX_LIGHTS`] (`--lights`).
