@@ -101,9 +101,11 @@ def _rig_world(name, residual_image, original=None, camera_sees_original=False, 
     else:
         texture = nodes.new("ShaderNodeTexEnvironment")
         texture.image = bpy.data.images.load(residual_image, check_existing=True)
-        vector = source.inputs["Vector"].links[0].from_socket if source is not None and source.inputs["Vector"].is_linked else None
-        frame = source is not None and texture_frame(source)
-        if frame:
+        vector, frame = None, None
+        if source is not None:
+            vector = source.inputs["Vector"].links[0].from_socket if source.inputs["Vector"].is_linked else None
+            frame = texture_frame(source)
+        if frame is not None:
             # The residual is lat-long in the rig frame: turn the mirror ball's directions back.
             if vector is None:
                 vector = nodes.new("ShaderNodeTexCoord").outputs["Generated"]
