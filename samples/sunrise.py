@@ -98,7 +98,7 @@ def _rig_world(name, residual_image, original=None, camera_sees_original=False, 
         original_shader = None
     else:
         source = world.node_tree.nodes[source.name]  # the copy's, which keeps node names
-        output = next(n for n in nodes if n.type == "OUTPUT_WORLD")
+        output = world_output(world.node_tree)
         # What the output showed: a Background, or a mix of them (a backplate world).
         original_shader = output.inputs["Surface"].links[0].from_socket if output.inputs["Surface"].is_linked else None
     background = nodes.new("ShaderNodeBackground")
@@ -152,8 +152,7 @@ def lighting_background(world):
         raise ValueError("The scene has no world")
     if world.node_tree is None:
         raise ValueError("The world has no node tree")
-    outputs = [n for n in world.node_tree.nodes if n.type == "OUTPUT_WORLD"]
-    output = next((n for n in outputs if n.is_active_output), outputs[0] if outputs else None)
+    output = world_output(world.node_tree)
     shader = feed(output.inputs["Surface"]) if output is not None else None
     if shader is None:
         raise ValueError("The world's output is not connected")
@@ -166,6 +165,13 @@ def lighting_background(world):
             'The world\'s output is not fed by a Background node, nor by a Light Path "Is Camera Ray" mix of one'
         )
     return shader.node
+
+
+def world_output(tree):
+    """The World Output node Cycles renders `tree` through, or None: Blender's own choice, the
+    active one of those for Cycles, else of those for all renderers. The rig is Cycles' (its
+    suns' angles are normalised as Cycles does, module notes)."""
+    return tree.get_output_node("CYCLES")
 
 
 def _keyed_by_camera_ray(mix):

@@ -31,12 +31,16 @@ def find_environment(world):
     return texture, background, mapping
 
 
-def left_out(texture, background, mapping):
+def left_out(world, texture, background, mapping):
     """What of the world's lighting the rig cannot carry, as messages for the user: edits of the
     image not saved to its file, a colour space Blender converts it from, a Mapping that bends
     directions (uneven Scale, a Location), nodes that change the image's colours on its way to
-    the Background, and a Strength set by a link."""
+    the Background, a Strength set by a link, and an output of EEVEE's own, which the rig's world
+    does not replace."""
     notes = []
+    tree = world.node_tree
+    if tree.get_output_node("EEVEE") != rig_builder.world_output(tree):
+        notes.append("the world's separate EEVEE output, left as it is")
     image = texture.image
     if image.file_format in READ_BY_LIGHTRIG:  # else Blender decodes it for lightrig (image_file)
         if image.is_dirty:
@@ -133,7 +137,7 @@ class Extraction:
         texture, background, mapping = find_environment(self.original)
         exe = binary.find(binary_preference(context))
         self.strength = background.inputs["Strength"].default_value
-        self.left_out = left_out(texture, background, mapping)
+        self.left_out = left_out(self.original, texture, background, mapping)
         self.rotation = _product(mapping_frame(mapping), rig_builder.texture_frame(texture))
         projection = ["--projection", "mirrorball"] if texture.projection == "MIRROR_BALL" else []
         self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)

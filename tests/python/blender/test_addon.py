@@ -1,7 +1,7 @@
 """The Blender add-on, installed as an extension from the repo into headless bpy 5.0.1: the
 Extract Lights button, its world modes, a rotated or flipped Mapping, mirror-ball and backplate
-worlds, 8-bit images, what it cannot carry, re-runs, errors, the run in the background with its
-stage shown and Esc, and the importer."""
+worlds, several world outputs, 8-bit images, what it cannot carry, re-runs, errors, the run in
+the background with its stage shown and Esc, and the importer."""
 
 import contextlib
 import importlib
@@ -250,7 +250,7 @@ def with_backplate(scene, key="Is Camera Ray"):
 def camera_sees(scene):
     """The Background node camera rays see in the scene's world, following its Light Path
     mixes."""
-    node = nodes_of(scene, "OUTPUT_WORLD")[0].inputs["Surface"].links[0].from_node
+    node = scene.world.node_tree.get_output_node("CYCLES").inputs["Surface"].links[0].from_node
     while node.type != "BACKGROUND":
         node = node.inputs[2 if node.type == "MIX_SHADER" else 0].links[0].from_node
     return node
@@ -267,6 +267,28 @@ def test_a_backplate_world_is_lit_by_the_hdri_the_other_rays_see(addon, tmp_path
     assert residual.inputs["Vector"].links[0].from_node.type == "MAPPING", "the residual turns with the HDRI"
     root = rig_suns()[0].parent
     assert root.matrix_world.to_euler("XYZ").z == pytest.approx(math.radians(-40.0), abs=1e-6)
+
+
+def test_of_two_world_outputs_the_one_cycles_renders_is_read_and_rewired(addon):
+    scene = world_with_hdri()
+    tree = scene.world.node_tree
+    # The HDRI's output made anew, so that an inactive output comes first among the nodes.
+    tree.nodes.remove(nodes_of(scene, "OUTPUT_WORLD")[0])
+    unused, grey = tree.nodes.new("ShaderNodeOutputWorld"), tree.nodes.new("ShaderNodeBackground")
+    unused.name, grey.name = "Unused output", "Grey"
+    tree.links.new(grey.outputs["Background"], unused.inputs["Surface"])
+    used = tree.nodes.new("ShaderNodeOutputWorld")
+    tree.links.new(nodes_of(scene, "BACKGROUND")[0].outputs["Background"], used.inputs["Surface"])
+    used.is_active_output = True
+    assert bpy.ops.lightrig.extract_lights(lights=8, lambda_=0.0) == {"FINISHED"}
+    assert len(rig_suns()) == 8
+    assert camera_sees(scene).inputs["Color"].links[0].from_node.image.name == "sunrise.exr"
+    mix = scene.world.node_tree.get_output_node("CYCLES").inputs["Surface"].links[0].from_node
+    assert mix.type == "MIX_SHADER", "the output Cycles renders is the one rewired"
+    lit = mix.inputs[1].links[0].from_node
+    assert "residual" in lit.inputs["Color"].links[0].from_node.image.name, "other rays see the residual"
+    unused = scene.world.node_tree.nodes["Unused output"]
+    assert unused.inputs["Surface"].links[0].from_node.name == "Grey", "the unused output is left alone"
 
 
 def test_a_mix_keyed_by_another_ray_is_reported(addon):
@@ -292,11 +314,17 @@ def test_what_the_lights_cannot_carry_is_reported(addon):
     mapping.inputs["Location"].default_value = (0.0, 0.0, 0.5)
     tree.links.new(coords.outputs["Generated"], mapping.inputs["Vector"])
     tree.links.new(mapping.outputs["Vector"], texture.inputs["Vector"])
+    eevee = tree.nodes.new("ShaderNodeOutputWorld")
+    eevee.target = "EEVEE"
+    tree.links.new(background.outputs["Background"], eevee.inputs["Surface"])
     op = driven(addon, 8)
     assert until_done(op) == {"FINISHED"} and len(rig_suns()) == 8
     kind, message = op.reports[-1]
     assert kind == {"WARNING"}, op.reports
-    for what in ("unsaved edits", "ACEScg to Linear Rec.709", "uneven Scale", "Location", hue.name, "linked Strength"):
+    for what in (
+        "unsaved edits", "ACEScg to Linear Rec.709", "uneven Scale", "Location", hue.name, "linked Strength",
+        "separate EEVEE output",
+    ):
         assert what in message, message
 
 
