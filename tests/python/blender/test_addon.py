@@ -1,7 +1,7 @@
 """The Blender add-on, installed as an extension from the repo into headless bpy 5.0.1: the
 Extract Lights button, its world modes, a rotated or flipped Mapping, mirror-ball and backplate
 worlds, several world outputs, 8-bit images, what it cannot carry, re-runs, errors, the run in
-the background with its stage shown and Esc, and the importer."""
+the background with its stage shown and Esc, the importer, and the zip's one platform."""
 
 import contextlib
 import importlib
@@ -402,6 +402,19 @@ def test_an_8_bit_world_image_is_read_as_blender_decodes_it(addon, tmp_path):
         total = sum(o.data.energy * o.data.color[c] for o in rig_suns())
         assert total == pytest.approx(4 * math.pi * linear, rel=2e-3)
     assert image.file_format == "PNG" and not image.is_dirty, "the user's image is left as it was"
+
+
+def test_the_zip_is_for_one_platform_and_blender_on_another_refuses_it(addon, tmp_path, capfd):
+    import build  # blender_addon/, on sys.path since the add-on was built (conftest)
+
+    installed = pathlib.Path(importlib.import_module(addon).__file__).parent
+    manifest = (installed / "blender_manifest.toml").read_text()
+    assert 'platforms = ["%s"]' % build.this_platform() in manifest
+    capfd.readouterr()
+    windows = build.build(tmp_path / "windows.zip", binary=LIGHTRIG, platform_name="windows-x64")
+    bpy.ops.extensions.package_install_files(filepath=str(windows), repo="user_default", enable_on_install=True)
+    assert "isn't one of (windows-x64)" in capfd.readouterr().out
+    assert not (installed / "bin" / "lightrig.exe").exists() and (installed / "bin" / "lightrig").exists()
 
 
 def test_a_failing_binary_shows_its_message(addon, tmp_path):
