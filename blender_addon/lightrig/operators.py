@@ -7,7 +7,7 @@ import tempfile
 
 import bpy
 from bpy_extras.io_utils import ImportHelper
-from mathutils import Euler, Matrix
+from mathutils import Euler, Matrix, Vector
 
 from . import rig_builder
 from .core import binary
@@ -21,20 +21,19 @@ WORLD_MODES = [
 
 
 def find_environment(world):
-    """(Environment Texture node, Background node, Mapping node or None) that light `world`, or
-    raises ValueError with a message for the user."""
+    """(Environment Texture node, Background node) that light `world`, or raises ValueError with
+    a message for the user."""
     background = rig_builder.lighting_background(world)
     texture = rig_builder.environment_texture(background)
     if texture is None:
         raise ValueError("No Environment Texture with an image feeds the world's Background")
-    mapping = rig_builder.upstream(texture.inputs["Vector"], "MAPPING")
-    return texture, background, mapping
+    return texture, background
 
 
-def left_out(world, texture, background, mapping):
-    """What of the world's lighting the rig cannot carry, as messages for the user: edits of the
-    image not saved to its file, a colour space Blender converts it from, a Mapping that bends
-    directions (uneven Scale, a Location), nodes that change the image's colours on its way to
+def left_out(world, texture, background):
+    """What of the world's lighting the rig cannot carry, apart from the image's coordinates
+    (`coordinates_frame`), as messages for the user: edits of the image not saved to its file,
+    a colour space Blender converts it from, nodes that change the image's colours on its way to
     the Background, a Strength set by a link, and an output of EEVEE's own, which the rig's world
     does not replace."""
     notes = []
@@ -51,12 +50,6 @@ def left_out(world, texture, background, mapping):
         space = image.colorspace_settings
         if not space.is_data and space.name not in (working, "scene_linear"):
             notes.append("Blender's conversion of the image from %s to %s" % (space.name, working))
-    if mapping is not None:
-        scale = [abs(v) for v in mapping.inputs["Scale"].default_value]
-        if max(scale) - min(scale) > 1e-6 * max(scale):
-            notes.append("the Mapping's uneven Scale")
-        if mapping.vector_type in ("POINT", "TEXTURE") and any(mapping.inputs["Location"].default_value):
-            notes.append("the Mapping's Location")
     colour = rig_builder.feed(background.inputs["Color"])
     if colour.node != texture:
         notes.append("the %s node between the image and the Background" % colour.node.name)
@@ -66,17 +59,88 @@ def left_out(world, texture, background, mapping):
     return notes
 
 
-def mapping_frame(mapping):
-    """The rotation, or reflection for a mirroring Scale, that takes directions in the image's
-    frame to the world's: the Mapping node feeds the texture R·S·d (Point, Vector and Normal
-    types) or S⁻¹·R⁻¹·d (Texture type), so what the image shows at t is seen from d ∝ S⁻¹·R⁻¹·t,
-    respectively R·S·t. Of Scale only the signs count: uneven magnitudes, like a Location, are
-    not carried (`left_out`)."""
-    if mapping is None:
-        return None
+def coordinates_frame(texture):
+    """(frame, notes): the rotation, or reflection, that takes directions in the image's frame to
+    the world's (None for the identity), from the nodes that feed the texture's Vector, and what
+    of them the rig cannot carry. Each Mapping or Vector Rotate node on the way turns the
+    directions the texture looks up, d ↦ A·d, so what the image shows at t is seen from A⁻¹·t;
+    the chain may start at a Texture Coordinate node, whose Object output is the direction in
+    that object's space, M⁻¹·d, so that t is seen from M·t. The frame is the product of those
+    inverses, the texture's nearest last."""
+    frame, notes = None, []
+    socket = rig_builder.feed(texture.inputs["Vector"])
+    while socket is not None:
+        node = socket.node
+        if node.type == "MAPPING":
+            step = _mapping_inverse(node, notes)
+        elif node.type == "VECTOR_ROTATE":
+            step = _vector_rotate_inverse(node, notes)
+        elif node.type == "TEX_COORD":
+            if socket.identifier == "Object" and node.object is not None:
+                frame = _product(_object_frame(node.object, notes), frame)
+            elif socket.identifier not in ("Generated", "Object"):  # both the direction, for a world
+                notes.append("the image's coordinates from the Texture Coordinate's %s output" % socket.name)
+            break
+        else:
+            notes.append("the %s node on the image's Vector" % node.name)
+            break
+        frame = _product(step, frame)
+        socket = rig_builder.feed(node.inputs["Vector"])
+    return frame, notes
+
+
+def _signs(values):
+    return Matrix.Diagonal([math.copysign(1.0, v) for v in values])
+
+
+def _uneven(magnitudes):
+    return max(magnitudes) - min(magnitudes) > 1e-6 * max(magnitudes)
+
+
+def _mapping_inverse(mapping, notes):
+    """The Mapping feeds the texture R·S·d (Point, Vector and Normal types; plus its Location for
+    Point) or S⁻¹·R⁻¹·d (Texture type). Of Scale only the signs count, a mirror: uneven
+    magnitudes, like a Location, bend directions and are noted instead."""
+    scale = mapping.inputs["Scale"].default_value
+    if _uneven([abs(v) for v in scale]):
+        notes.append("the %s's uneven Scale" % mapping.name)
+    if mapping.vector_type in ("POINT", "TEXTURE") and any(mapping.inputs["Location"].default_value):
+        notes.append("the %s's Location" % mapping.name)
     r = Euler(mapping.inputs["Rotation"].default_value, "XYZ").to_matrix()
-    signs = Matrix.Diagonal([math.copysign(1.0, s) for s in mapping.inputs["Scale"].default_value])
-    return r @ signs if mapping.vector_type == "TEXTURE" else signs @ r.transposed()
+    return r @ _signs(scale) if mapping.vector_type == "TEXTURE" else _signs(scale) @ r.transposed()
+
+
+_AXES = {"X_AXIS": (1.0, 0.0, 0.0), "Y_AXIS": (0.0, 1.0, 0.0), "Z_AXIS": (0.0, 0.0, 1.0)}
+
+
+def _vector_rotate_inverse(node, notes):
+    """Vector Rotate feeds the texture R·(d − c) + c, or Rᵀ·(d − c) + c inverted; a Center c
+    other than 0 bends directions."""
+    if any(node.inputs["Center"].default_value):
+        notes.append("the %s's Center" % node.name)
+    if node.rotation_type == "EULER_XYZ":
+        r = Euler(node.inputs["Rotation"].default_value, "XYZ").to_matrix()
+    else:
+        axis = Vector(_AXES.get(node.rotation_type) or node.inputs["Axis"].default_value)
+        if axis.length == 0.0:
+            return None  # Blender leaves the vector as it is
+        r = Matrix.Rotation(node.inputs["Angle"].default_value, 3, axis.normalized())
+    return r if node.invert else r.transposed()
+
+
+def _object_frame(obj, notes):
+    """The object's rotation, with the mirror of a negative scale: its matrix M = T·R·S has
+    columns R·S, which normalised are R·sign(S). Its location and uneven scale bend directions."""
+    m = obj.matrix_world
+    if m.translation.length > 0.0:
+        notes.append("the %s object's location" % obj.name)
+    columns = m.to_3x3().transposed()  # rows of the transpose: the columns of M
+    lengths = [c.length for c in columns]
+    if _uneven(lengths):
+        notes.append("the %s object's uneven scale" % obj.name)
+    if min(lengths) == 0.0:
+        return None  # a flat object: no rotation to read
+    return Matrix([c / n for c, n in zip(columns, lengths)]).transposed()
 
 
 def _product(a, b):
@@ -134,11 +198,12 @@ class Extraction:
 
     def __init__(self, context, lights, lambda_):
         self.original = rig_builder.source_world(context.scene.world)
-        texture, background, mapping = find_environment(self.original)
+        texture, background = find_environment(self.original)
         exe = binary.find(binary_preference(context))
         self.strength = background.inputs["Strength"].default_value
-        self.left_out = left_out(self.original, texture, background, mapping)
-        self.rotation = _product(mapping_frame(mapping), rig_builder.texture_frame(texture))
+        frame, coordinate_notes = coordinates_frame(texture)
+        self.left_out = left_out(self.original, texture, background) + coordinate_notes
+        self.rotation = _product(frame, rig_builder.texture_frame(texture))
         projection = ["--projection", "mirrorball"] if texture.projection == "MIRROR_BALL" else []
         self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
         self.timer = None

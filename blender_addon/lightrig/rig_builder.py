@@ -221,7 +221,8 @@ def build_rig(
         for an empty residual, which lightrig writes no image for).
     world_mode: "residual" (the world becomes the residual), "camera" (camera rays see the
         current world, every other ray the residual) or "keep" (the world is left alone).
-    rotation: a 3x3 rotation, or reflection, applied to the whole rig (the world's Mapping).
+    rotation: a 3x3 rotation, or reflection, applied to the whole rig (what turns the world's
+        texture coordinates).
     original_world: the world whose Environment Texture the rig came from; the residual world
         is made from a copy of it, keeping its texture coordinates.
     world_strength: that world's Background strength, given to the residual too.

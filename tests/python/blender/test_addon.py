@@ -1,7 +1,8 @@
 """The Blender add-on, installed as an extension from the repo into headless bpy 5.0.1: the
-Extract Lights button, its world modes, a rotated or flipped Mapping, mirror-ball and backplate
-worlds, several world outputs, 8-bit images, what it cannot carry, re-runs, errors, the run in
-the background with its stage shown and Esc, the importer, and the zip's one platform."""
+Extract Lights button, its world modes, a rotated or flipped Mapping, an object's and a Vector
+Rotate's turns, mirror-ball and backplate worlds, several world outputs, 8-bit images, what it
+cannot carry, re-runs, errors, the run in the background with its stage shown and Esc, the
+importer, and the zip's one platform."""
 
 import contextlib
 import importlib
@@ -17,7 +18,7 @@ from conftest import LIGHTRIG, ROOT, SAMPLE, angle_deg, lightrig, need
 
 try:
     import bpy
-    from mathutils import Euler, Vector
+    from mathutils import Euler, Matrix, Vector
 except ImportError:
     bpy = None
 
@@ -178,6 +179,88 @@ def test_a_mirroring_mapping_mirrors_the_rig_with_what_the_camera_sees(addon, tm
     assert angle_deg(moved, mirrored) < 0.5
     assert render_max(scene, moved) > 100.0
     assert render_max(scene, turned) < 100.0
+
+
+def vector_chain(scene, turn_type, invert):
+    """Rewires world_with_hdri's Mapping (20° about X) to be fed by a Vector Rotate of
+    `turn_type` (30°) fed by a Texture Coordinate's Object output, the object an empty turned
+    25° about Y and 50° about Z: (the empty, the Vector Rotate)."""
+    tree = scene.world.node_tree
+    coords, mapping = nodes_of(scene, "TEX_COORD")[0], nodes_of(scene, "MAPPING")[0]
+    empty = bpy.data.objects.new("Turn", None)
+    scene.collection.objects.link(empty)
+    empty.rotation_euler = (0.0, math.radians(25.0), math.radians(50.0))
+    coords.object = empty
+    turn = tree.nodes.new("ShaderNodeVectorRotate")
+    turn.rotation_type, turn.invert = turn_type, invert
+    if turn_type == "EULER_XYZ":  # each type has only its own inputs
+        turn.inputs["Rotation"].default_value = (math.radians(10.0), math.radians(-35.0), math.radians(60.0))
+    else:
+        turn.inputs["Angle"].default_value = math.radians(30.0)
+    if turn_type == "AXIS_ANGLE":
+        turn.inputs["Axis"].default_value = (1.0, -2.0, 0.5)
+    tree.links.new(coords.outputs["Object"], turn.inputs["Vector"])
+    tree.links.new(turn.outputs["Vector"], mapping.inputs["Vector"])
+    bpy.context.view_layer.update()
+    return empty, turn
+
+
+@pytest.mark.parametrize("turn_type,invert", [("Z_AXIS", False), ("AXIS_ANGLE", True), ("EULER_XYZ", False)])
+def test_an_object_and_a_vector_rotate_before_the_mapping_turn_the_rig_too(addon, tmp_path, turn_type, invert):
+    rig = rig_of(tmp_path, 4)
+    sun = Vector(rig["lights"][0]["direction"])
+    scene = world_with_hdri(rotation=(math.radians(20.0), 0.0, 0.0))
+    empty, turn = vector_chain(scene, turn_type, invert)
+    op = driven(addon, 4)
+    assert until_done(op) == {"FINISHED"}
+    assert op.reports[-1][0] == {"INFO"}, "turns are carried, not left out: %s" % op.reports
+    moved = towards(rig_suns()[0])
+    # The texture looks up t = Rm·Rv·M⁻¹·d, so the image's t is seen from d = M·Rv⁻¹·Rm⁻¹·t.
+    if turn_type == "EULER_XYZ":
+        rv = Euler(turn.inputs["Rotation"].default_value).to_matrix()
+    else:
+        axis = Vector((0.0, 0.0, 1.0)) if turn_type == "Z_AXIS" else Vector(turn.inputs["Axis"].default_value)
+        rv = Matrix.Rotation(math.radians(30.0), 3, axis.normalized())
+    rv = rv.transposed() if invert else rv
+    rm = Euler((math.radians(20.0), 0.0, 0.0)).to_matrix()
+    seen = empty.matrix_world.to_3x3() @ rv.transposed() @ rm.transposed() @ sun
+    assert angle_deg(moved, seen) < 0.5
+    assert render_max(scene, moved) > 100.0
+    assert render_max(scene, sun) < 100.0
+
+
+def bent_by_object(scene):
+    empty, turn = vector_chain(scene, "Z_AXIS", False)
+    empty.location, empty.scale = (0.0, 0.0, 0.5), (1.0, 2.0, 1.0)
+    turn.inputs["Center"].default_value = (0.1, 0.0, 0.0)
+    bpy.context.view_layer.update()
+    return ["Turn object's location", "Turn object's uneven scale", "Vector Rotate's Center"]
+
+
+def fed_by_window(scene):
+    coords = nodes_of(scene, "TEX_COORD")[0]
+    scene.world.node_tree.links.new(coords.outputs["Window"], nodes_of(scene, "MAPPING")[0].inputs["Vector"])
+    return ["Texture Coordinate's Window output"]
+
+
+def fed_by_vector_math(scene):
+    tree = scene.world.node_tree
+    maths = tree.nodes.new("ShaderNodeVectorMath")
+    tree.links.new(nodes_of(scene, "TEX_COORD")[0].outputs["Generated"], maths.inputs[0])
+    tree.links.new(maths.outputs["Vector"], nodes_of(scene, "MAPPING")[0].inputs["Vector"])
+    return ["Vector Math node on the image's Vector"]
+
+
+@pytest.mark.parametrize("bend", [bent_by_object, fed_by_window, fed_by_vector_math], ids=lambda f: f.__name__)
+def test_image_coordinates_the_rig_cannot_follow_are_reported(addon, bend):
+    scene = world_with_hdri(rotation=(math.radians(20.0), 0.0, 0.0))
+    expected = bend(scene)
+    op = driven(addon, 4)
+    assert until_done(op) == {"FINISHED"}
+    kind, message = op.reports[-1]
+    assert kind == {"WARNING"}, op.reports
+    for what in expected:
+        assert what in message, message
 
 
 def mirror_ball_image(path, size, radiance):
