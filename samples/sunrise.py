@@ -19,6 +19,7 @@ Conventions (lightrig's rig frame is Blender's world frame, so no axis change is
 """
 
 import math
+from collections import namedtuple
 
 import bpy
 from mathutils import Matrix, Vector
@@ -69,22 +70,19 @@ def _remove_previous(name):
     bpy.data.collections.remove(old)
 
 
-def _rig_world(name, residual_image, original=None, camera_sees_original=False, strength=1.0):
-    """A world lit by the residual image (black for `residual_image` None: an empty residual).
+def _rig_world(name, residual_image, original=None, camera_sees_original=False, strength=1.0, rotation=None):
+    """A world lit by the residual image (black for `residual_image` None: an empty residual),
+    at `strength`, turned with the rig by `rotation`.
 
-    With an `original` world that has an Environment Texture, the world is a copy of it in which
-    a second Environment Texture shows the residual through the same texture coordinates (the
-    same Mapping), at the original Background's `strength`; with `camera_sees_original`, camera
-    rays still see the original (Light Path "Is Camera Ray"). Without one, a new world shows
-    the residual alone."""
+    With an `original` world, the world is a copy of it (its other nodes, its volume) whose
+    output shows the residual; with `camera_sees_original`, camera rays still see what the
+    original showed (Light Path "Is Camera Ray"). Without one, a new world shows the residual
+    alone."""
     old = bpy.data.worlds.get(name)
     if old is not None and old.get(TAG) and old is not original:
         bpy.data.worlds.remove(old)
-    try:
-        source = environment_texture(lighting_background(original))
-    except ValueError:  # no world, or none lit by a Background: the residual alone
-        source = None
-    world = original.copy() if source is not None else bpy.data.worlds.new(name)
+    shown = original is not None and original.node_tree is not None and world_output(original.node_tree) is not None
+    world = original.copy() if shown else bpy.data.worlds.new(name)
     world.name = name
     world[TAG] = True
     if original is not None:
@@ -92,15 +90,15 @@ def _rig_world(name, residual_image, original=None, camera_sees_original=False, 
     if bpy.app.version < (5, 0, 0):
         world.use_nodes = True  # always on, and deprecated, from Blender 5.0
     nodes, links = world.node_tree.nodes, world.node_tree.links
-    if source is None:
+    if shown:
+        output = world_output(world.node_tree)
+        # What the output showed: a Background, or a mix of them (a backplate world).
+        surface = output.inputs["Surface"]
+        original_shader = surface.links[0].from_socket if surface.is_linked else None
+    else:
         nodes.clear()
         output = nodes.new("ShaderNodeOutputWorld")
         original_shader = None
-    else:
-        source = world.node_tree.nodes[source.name]  # the copy's, which keeps node names
-        output = world_output(world.node_tree)
-        # What the output showed: a Background, or a mix of them (a backplate world).
-        original_shader = output.inputs["Surface"].links[0].from_socket if output.inputs["Surface"].is_linked else None
     background = nodes.new("ShaderNodeBackground")
     background.inputs["Strength"].default_value = strength
     if residual_image is None:
@@ -108,20 +106,8 @@ def _rig_world(name, residual_image, original=None, camera_sees_original=False, 
     else:
         texture = nodes.new("ShaderNodeTexEnvironment")
         texture.image = bpy.data.images.load(residual_image, check_existing=True)
-        vector, frame = None, None
-        if source is not None:
-            vector = source.inputs["Vector"].links[0].from_socket if source.inputs["Vector"].is_linked else None
-            frame = texture_frame(source)
-        if frame is not None:
-            # The residual is lat-long in the rig frame: turn the mirror ball's directions back.
-            if vector is None:
-                vector = nodes.new("ShaderNodeTexCoord").outputs["Generated"]
-            turn = nodes.new("ShaderNodeMapping")
-            turn.inputs["Rotation"].default_value = frame.transposed().to_euler("XYZ")
-            links.new(vector, turn.inputs["Vector"])
-            vector = turn.outputs["Vector"]
-        if vector is not None:
-            links.new(vector, texture.inputs["Vector"])
+        if rotation is not None:
+            links.new(_residual_lookup(nodes, links, rotation), texture.inputs["Vector"])
         links.new(texture.outputs["Color"], background.inputs["Color"])
     if camera_sees_original and original_shader is not None:
         path = nodes.new("ShaderNodeLightPath")
@@ -135,6 +121,20 @@ def _rig_world(name, residual_image, original=None, camera_sees_original=False, 
     return world
 
 
+def _residual_lookup(nodes, links, rotation):
+    """The Vector at which the residual, a lat-long image in the rig's frame, shows what the
+    world's direction d sees: the rig is put in the world by `rotation` F, so d is F⁻¹·d = Fᵀ·d
+    in the rig. A Mapping of Point type feeds R·S·d (Generated coordinates are d, for a world):
+    R·S = Fᵀ, with S = −1 along X where F is a reflection."""
+    turn_back = Matrix(rotation).transposed()
+    signs = (-1.0 if turn_back.determinant() < 0.0 else 1.0, 1.0, 1.0)
+    mapping = nodes.new("ShaderNodeMapping")
+    mapping.inputs["Rotation"].default_value = (turn_back @ Matrix.Diagonal(signs)).to_euler("XYZ")
+    mapping.inputs["Scale"].default_value = signs
+    links.new(nodes.new("ShaderNodeTexCoord").outputs["Generated"], mapping.inputs["Vector"])
+    return mapping.outputs["Vector"]
+
+
 def source_world(world):
     """The world a rig should be made from: `world`, or, for a world this builder made, the
     world it was made from."""
@@ -143,11 +143,16 @@ def source_world(world):
     return world
 
 
+# An output socket and the group nodes entered, outermost first, on the way to it from the
+# world's own node tree: what a walk needs to leave a group again at its Group Input.
+Fed = namedtuple("Fed", "socket path")
+
+
 def lighting_background(world):
-    """The Background node that lights `world`'s scene: the one its output shows, or, behind a
-    Mix Shader keyed by Light Path "Is Camera Ray" (a backplate for the camera, an HDRI for the
-    rest), the one every ray but the camera's sees. Raises ValueError with a message for the
-    user."""
+    """The Background node that lights `world`'s scene, as the Fed of its output: the one its
+    output shows, or, behind a Mix Shader keyed by Light Path "Is Camera Ray" (a backplate for
+    the camera, an HDRI for the rest), the one every ray but the camera's sees; inside node
+    groups too. Raises ValueError with a message for the user."""
     if world is None:
         raise ValueError("The scene has no world")
     if world.node_tree is None:
@@ -156,15 +161,15 @@ def lighting_background(world):
     shader = feed(output.inputs["Surface"]) if output is not None else None
     if shader is None:
         raise ValueError("The world's output is not connected")
-    while shader.node.type == "MIX_SHADER" and _keyed_by_camera_ray(shader.node):
-        shader = feed(shader.node.inputs[1])  # Fac 0: the rays that are not the camera's
+    while shader.socket.node.type == "MIX_SHADER" and _keyed_by_camera_ray(shader):
+        shader = feed(shader.socket.node.inputs[1], shader.path)  # Fac 0: the rays not the camera's
         if shader is None:
             raise ValueError("The world's Light Path mix shows nothing to the rays that light the scene")
-    if shader.node.type != "BACKGROUND":
+    if shader.socket.node.type != "BACKGROUND":
         raise ValueError(
             'The world\'s output is not fed by a Background node, nor by a Light Path "Is Camera Ray" mix of one'
         )
-    return shader.node
+    return shader
 
 
 def world_output(tree):
@@ -175,41 +180,73 @@ def world_output(tree):
 
 
 def _keyed_by_camera_ray(mix):
-    fac = feed(mix.inputs["Fac"])
-    return fac is not None and fac.node.type == "LIGHT_PATH" and fac.identifier == "Is Camera Ray"
+    fac = feed(mix.socket.node.inputs["Fac"], mix.path)
+    return fac is not None and fac.socket.node.type == "LIGHT_PATH" and fac.socket.identifier == "Is Camera Ray"
 
 
-def feed(socket):
-    """The output socket whose link feeds `socket`, through any Reroute nodes; None if nothing
-    does."""
+def feed(socket, path=()):
+    """The Fed of the output socket whose link feeds `socket`, reached with the group nodes of
+    `path` entered; None if nothing does. The walk goes through Reroutes and muted nodes (as
+    Blender does, along their internal links), into a node group at its active Group Output and
+    out of it at its Group Input."""
+    return _walk(socket, path)[1]
+
+
+def value(socket, path=()):
+    """The value `socket` takes when no node sets it: its own, or the one a node group is given
+    for it (`feed`'s walk ends at an input of no link); None if a node sets it."""
+    last, fed = _walk(socket, path)
+    return last.default_value if fed is None else None
+
+
+def _walk(socket, path):
+    """(the last input socket `feed`'s walk reaches, the Fed that feeds it or None)."""
     while socket.is_linked:
-        source = socket.links[0].from_socket
-        if source.node.type != "REROUTE":
-            return source
-        socket = source.node.inputs[0]
-    return None
+        link = socket.links[0]
+        if link.is_muted:
+            return socket, None
+        source, node = link.from_socket, link.from_node
+        if node.type == "REROUTE":
+            socket = node.inputs[0]
+        elif node.mute:
+            through = next((l.from_socket for l in node.internal_links if l.to_socket == source), None)
+            if through is None:
+                return socket, None
+            socket = through
+        elif node.type == "GROUP" and node.node_tree is not None:
+            inner = next((n for n in node.node_tree.nodes if n.type == "GROUP_OUTPUT" and n.is_active_output), None)
+            if inner is None:
+                return socket, None
+            socket, path = _by_identifier(inner.inputs, source.identifier), path + (node,)
+        elif node.type == "GROUP_INPUT" and path:
+            socket, path = _by_identifier(path[-1].inputs, source.identifier), path[:-1]
+        else:
+            return socket, Fed(source, path)
+    return socket, None
 
 
-def upstream(socket, node_type):
-    """The first node of `node_type` found walking links upstream from `socket`."""
-    seen = set()
-    stack = [link.from_node for link in socket.links]
-    while stack:
-        node = stack.pop()
-        if node.name in seen:
-            continue
-        seen.add(node.name)
-        if node.type == node_type:
-            return node
-        for inp in node.inputs:
-            stack.extend(link.from_node for link in inp.links)
-    return None
+def _by_identifier(sockets, identifier):
+    return next(s for s in sockets if s.identifier == identifier)
 
 
 def environment_texture(background):
-    """The Environment Texture node with an image that feeds `background`'s colour, or None."""
-    texture = upstream(background.inputs["Color"], "TEX_ENVIRONMENT")
-    return texture if texture is not None and texture.image is not None else None
+    """The Fed of the first Environment Texture found upstream of `background`'s (a Fed) colour,
+    or None if there is none or it has no image."""
+    stack = [feed(background.socket.node.inputs["Color"], background.path)]
+    seen = set()
+    while stack:
+        fed = stack.pop()
+        if fed is None:
+            continue
+        node = fed.socket.node
+        key = (node.as_pointer(),) + tuple(group.as_pointer() for group in fed.path)
+        if key in seen:
+            continue
+        seen.add(key)
+        if node.type == "TEX_ENVIRONMENT":
+            return fed if node.image is not None else None
+        stack.extend(feed(socket, fed.path) for socket in node.inputs)
+    return None
 
 
 def build_rig(
@@ -224,10 +261,10 @@ def build_rig(
         for an empty residual, which lightrig writes no image for).
     world_mode: "residual" (the world becomes the residual), "camera" (camera rays see the
         current world, every other ray the residual) or "keep" (the world is left alone).
-    rotation: a 3x3 rotation, or reflection, applied to the whole rig (what turns the world's
-        texture coordinates).
+    rotation: a 3x3 rotation, or reflection, applied to the whole rig and its residual (what
+        turns the world's texture coordinates).
     original_world: the world whose Environment Texture the rig came from; the residual world
-        is made from a copy of it, keeping its texture coordinates.
+        is made from a copy of it.
     world_strength: that world's Background strength, given to the residual too.
     """
     if rig.get("schema") != "lightrig/1":
@@ -268,7 +305,7 @@ def build_rig(
             raise ValueError("world mode %r needs the residual image" % world_mode)
         scene.world = _rig_world(
             name + " world", residual_image, original=original_world,
-            camera_sees_original=(world_mode == "camera"), strength=world_strength,
+            camera_sees_original=(world_mode == "camera"), strength=world_strength, rotation=rotation,
         )
     elif world_mode != "keep":
         raise ValueError("unknown world mode %r" % world_mode)

@@ -21,8 +21,8 @@ WORLD_MODES = [
 
 
 def find_environment(world):
-    """(Environment Texture node, Background node) that light `world`, or raises ValueError with
-    a message for the user."""
+    """(Environment Texture, Background) that light `world`, each a rig_builder.Fed of its
+    output, or raises ValueError with a message for the user."""
     background = rig_builder.lighting_background(world)
     texture = rig_builder.environment_texture(background)
     if texture is None:
@@ -34,13 +34,13 @@ def left_out(world, texture, background):
     """What of the world's lighting the rig cannot carry, apart from the image's coordinates
     (`coordinates_frame`), as messages for the user: edits of the image not saved to its file,
     a colour space Blender converts it from, nodes that change the image's colours on its way to
-    the Background, a Strength set by a link, and an output of EEVEE's own, which the rig's world
-    does not replace."""
+    the Background, and an output of EEVEE's own, which the rig's world does not replace.
+    `texture` and `background` are rig_builder.Fed."""
     notes = []
     tree = world.node_tree
     if tree.get_output_node("EEVEE") != rig_builder.world_output(tree):
         notes.append("the world's separate EEVEE output, left as it is")
-    image = texture.image
+    image = texture.socket.node.image
     if image.file_format in READ_BY_LIGHTRIG:  # else Blender decodes it for lightrig (image_file)
         if image.is_dirty:
             notes.append("the image's unsaved edits (lightrig reads its file)")
@@ -50,31 +50,40 @@ def left_out(world, texture, background):
         space = image.colorspace_settings
         if not space.is_data and space.name not in (working, "scene_linear"):
             notes.append("Blender's conversion of the image from %s to %s" % (space.name, working))
-    colour = rig_builder.feed(background.inputs["Color"])
-    if colour.node != texture:
-        notes.append("the %s node between the image and the Background" % colour.node.name)
-    strength = background.inputs["Strength"]
-    if strength.is_linked:
-        notes.append("the Background's linked Strength (its own value, %g, is used)" % strength.default_value)
+    colour = rig_builder.feed(background.socket.node.inputs["Color"], background.path)
+    if colour.socket.node != texture.socket.node:
+        notes.append("the %s node between the image and the Background" % colour.socket.node.name)
     return notes
 
 
-def coordinates_frame(texture):
-    """(frame, notes): the rotation, or reflection, that takes directions in the image's frame to
-    the world's (None for the identity), from the nodes that feed the texture's Vector, and what
-    of them the rig cannot carry. Each Mapping or Vector Rotate node on the way turns the
-    directions the texture looks up, d ↦ A·d, so what the image shows at t is seen from A⁻¹·t;
-    the chain may start at a Texture Coordinate node, whose Object output is the direction in
-    that object's space, M⁻¹·d, so that t is seen from M·t. The frame is the product of those
-    inverses, the texture's nearest last."""
-    frame, notes = None, []
-    socket = rig_builder.feed(texture.inputs["Vector"])
-    while socket is not None:
-        node = socket.node
+def setting(node, name, path, notes):
+    """The value of `node`'s input `name`, reached with the group nodes of `path` entered: its
+    own, or the one a node group is given for it. One that other nodes compute is noted, and
+    the input's own used."""
+    socket = node.inputs[name]
+    value = rig_builder.value(socket, path)
+    if value is None:
+        notes.append("the %s's linked %s (its own value is used)" % (node.name, name))
+        return socket.default_value
+    return value
+
+
+def coordinates_frame(texture, notes):
+    """The rotation, or reflection, that takes directions in the image's frame to the world's
+    (None for the identity), from the nodes that feed the Vector of `texture` (a
+    rig_builder.Fed); what of them the rig cannot carry goes to `notes`. Each Mapping or Vector
+    Rotate node on the way turns the directions the texture looks up, d ↦ A·d, so what the image
+    shows at t is seen from A⁻¹·t; the chain may start at a Texture Coordinate node, whose Object
+    output is the direction in that object's space, M⁻¹·d, so that t is seen from M·t. The
+    frame is the product of those inverses, the texture's nearest last."""
+    frame = None
+    fed = rig_builder.feed(texture.socket.node.inputs["Vector"], texture.path)
+    while fed is not None:
+        socket, node = fed.socket, fed.socket.node
         if node.type == "MAPPING":
-            step = _mapping_inverse(node, notes)
+            step = _mapping_inverse(node, fed.path, notes)
         elif node.type == "VECTOR_ROTATE":
-            step = _vector_rotate_inverse(node, notes)
+            step = _vector_rotate_inverse(node, fed.path, notes)
         elif node.type == "TEX_COORD":
             if socket.identifier == "Object" and node.object is not None:
                 frame = _product(_object_frame(node.object, notes), frame)
@@ -85,8 +94,8 @@ def coordinates_frame(texture):
             notes.append("the %s node on the image's Vector" % node.name)
             break
         frame = _product(step, frame)
-        socket = rig_builder.feed(node.inputs["Vector"])
-    return frame, notes
+        fed = rig_builder.feed(node.inputs["Vector"], fed.path)
+    return frame
 
 
 def _signs(values):
@@ -97,34 +106,34 @@ def _uneven(magnitudes):
     return max(magnitudes) - min(magnitudes) > 1e-6 * max(magnitudes)
 
 
-def _mapping_inverse(mapping, notes):
+def _mapping_inverse(mapping, path, notes):
     """The Mapping feeds the texture R·S·d (Point, Vector and Normal types; plus its Location for
     Point) or S⁻¹·R⁻¹·d (Texture type). Of Scale only the signs count, a mirror: uneven
     magnitudes, like a Location, bend directions and are noted instead."""
-    scale = mapping.inputs["Scale"].default_value
+    scale = setting(mapping, "Scale", path, notes)
     if _uneven([abs(v) for v in scale]):
         notes.append("the %s's uneven Scale" % mapping.name)
-    if mapping.vector_type in ("POINT", "TEXTURE") and any(mapping.inputs["Location"].default_value):
+    if mapping.vector_type in ("POINT", "TEXTURE") and any(setting(mapping, "Location", path, notes)):
         notes.append("the %s's Location" % mapping.name)
-    r = Euler(mapping.inputs["Rotation"].default_value, "XYZ").to_matrix()
+    r = Euler(setting(mapping, "Rotation", path, notes), "XYZ").to_matrix()
     return r @ _signs(scale) if mapping.vector_type == "TEXTURE" else _signs(scale) @ r.transposed()
 
 
 _AXES = {"X_AXIS": (1.0, 0.0, 0.0), "Y_AXIS": (0.0, 1.0, 0.0), "Z_AXIS": (0.0, 0.0, 1.0)}
 
 
-def _vector_rotate_inverse(node, notes):
+def _vector_rotate_inverse(node, path, notes):
     """Vector Rotate feeds the texture R·(d − c) + c, or Rᵀ·(d − c) + c inverted; a Center c
     other than 0 bends directions."""
-    if any(node.inputs["Center"].default_value):
+    if any(setting(node, "Center", path, notes)):
         notes.append("the %s's Center" % node.name)
     if node.rotation_type == "EULER_XYZ":
-        r = Euler(node.inputs["Rotation"].default_value, "XYZ").to_matrix()
+        r = Euler(setting(node, "Rotation", path, notes), "XYZ").to_matrix()
     else:
-        axis = Vector(_AXES.get(node.rotation_type) or node.inputs["Axis"].default_value)
+        axis = Vector(_AXES.get(node.rotation_type) or setting(node, "Axis", path, notes))
         if axis.length == 0.0:
             return None  # Blender leaves the vector as it is
-        r = Matrix.Rotation(node.inputs["Angle"].default_value, 3, axis.normalized())
+        r = Matrix.Rotation(setting(node, "Angle", path, notes), 3, axis.normalized())
     return r if node.invert else r.transposed()
 
 
@@ -200,9 +209,10 @@ class Extraction:
         self.original = rig_builder.source_world(context.scene.world)
         texture, background = find_environment(self.original)
         exe = binary.find(binary_preference(context))
-        self.strength = background.inputs["Strength"].default_value
-        frame, coordinate_notes = coordinates_frame(texture)
-        self.left_out = left_out(self.original, texture, background) + coordinate_notes
+        self.left_out = left_out(self.original, texture, background)
+        self.strength = setting(background.socket.node, "Strength", background.path, self.left_out)
+        frame = coordinates_frame(texture, self.left_out)
+        texture = texture.socket.node
         self.rotation = _product(frame, rig_builder.texture_frame(texture))
         projection = ["--projection", "mirrorball"] if texture.projection == "MIRROR_BALL" else []
         self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)

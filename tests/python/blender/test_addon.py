@@ -1,8 +1,8 @@
 """The Blender add-on, installed as an extension from the repo into headless bpy 5.0.1: the
 Extract Lights button, its world modes, a rotated or flipped Mapping, an object's and a Vector
-Rotate's turns, mirror-ball and backplate worlds, several world outputs, 8-bit images, what it
-cannot carry, re-runs, errors, the run in the background with its stage shown and Esc, the
-importer, and the zip's one platform."""
+Rotate's turns, mirror-ball, backplate and node-group worlds, several world outputs, 8-bit
+images, what it cannot carry, re-runs, errors, the run in the background with its stage shown
+and Esc, the importer, and the zip's one platform."""
 
 import contextlib
 import importlib
@@ -374,6 +374,74 @@ def test_of_two_world_outputs_the_one_cycles_renders_is_read_and_rewired(addon):
     assert unused.inputs["Surface"].links[0].from_node.name == "Grey", "the unused output is left alone"
 
 
+def grouped_world(strength, angle, computed_rotation=False):
+    """A world whose HDRI is a node group's, the way HDRI add-ons package one: the group's
+    Rotation (a Euler, or a Z angle that Combine XYZ makes one) and Strength inputs feed its
+    Mapping and Background, and a muted Hue/Saturation node, which Blender bypasses, sits between
+    its texture and Background. (the scene, the group)"""
+    empty_scene()
+    scene = bpy.context.scene
+    scene.world = bpy.data.worlds.new("Grouped")
+    group = bpy.data.node_groups.new("HDRI controls", "ShaderNodeTree")
+    rotation_socket = "NodeSocketFloat" if computed_rotation else "NodeSocketVector"
+    group.interface.new_socket("Rotation", in_out="INPUT", socket_type=rotation_socket)
+    group.interface.new_socket("Strength", in_out="INPUT", socket_type="NodeSocketFloat")
+    group.interface.new_socket("Shader", in_out="OUTPUT", socket_type="NodeSocketShader")
+    inner = group.nodes
+    given, out = inner.new("NodeGroupInput"), inner.new("NodeGroupOutput")
+    coords, mapping = inner.new("ShaderNodeTexCoord"), inner.new("ShaderNodeMapping")
+    tex, hue, bg = inner.new("ShaderNodeTexEnvironment"), inner.new("ShaderNodeHueSaturation"), inner.new("ShaderNodeBackground")
+    tex.image = bpy.data.images.load(SUNRISE)
+    hue.inputs["Hue"].default_value, hue.mute = 0.2, True
+    group.links.new(coords.outputs["Generated"], mapping.inputs["Vector"])
+    if computed_rotation:
+        combine = inner.new("ShaderNodeCombineXYZ")
+        group.links.new(given.outputs["Rotation"], combine.inputs["Z"])
+        group.links.new(combine.outputs["Vector"], mapping.inputs["Rotation"])
+    else:
+        group.links.new(given.outputs["Rotation"], mapping.inputs["Rotation"])
+    group.links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
+    group.links.new(tex.outputs["Color"], hue.inputs["Color"])
+    group.links.new(hue.outputs["Color"], bg.inputs["Color"])
+    group.links.new(given.outputs["Strength"], bg.inputs["Strength"])
+    group.links.new(bg.outputs["Background"], out.inputs["Shader"])
+    tree = scene.world.node_tree
+    tree.nodes.clear()
+    node, output = tree.nodes.new("ShaderNodeGroup"), tree.nodes.new("ShaderNodeOutputWorld")
+    node.node_tree = group
+    node.inputs["Rotation"].default_value = angle if computed_rotation else (0.0, 0.0, angle)
+    node.inputs["Strength"].default_value = strength
+    tree.links.new(node.outputs["Shader"], output.inputs["Surface"])
+    return scene, group
+
+
+def test_an_hdri_inside_a_node_group_is_found_with_the_values_the_group_is_given(addon, tmp_path):
+    rig = rig_of(tmp_path, 4, "--lambda", 0)
+    sun = rig["lights"][0]["direction"]
+    scene, group = grouped_world(strength=1.5, angle=math.radians(40.0))
+    inside = len(group.nodes)
+    op = driven(addon, 4, lambda_=0.0)
+    assert until_done(op) == {"FINISHED"}
+    assert op.reports[-1][0] == {"INFO"}, "a group, and a muted node in it, hide nothing: %s" % op.reports
+    total = sum(o.data.energy * o.data.color[1] for o in rig_suns())
+    assert total == pytest.approx(1.5 * rig["energy"]["lights"][1], rel=1e-5), "the group's Strength"
+    moved = towards(rig_suns()[0])
+    turn = math.degrees(math.atan2(moved[1], moved[0]) - math.atan2(sun[1], sun[0]))
+    assert abs((turn + 180.0) % 360.0 - 180.0) == pytest.approx(40.0, abs=0.5), "the group's Rotation"
+    assert render_max(scene, moved) > 100.0, "the camera still sees the group's HDRI"
+    residual = next(n for n in nodes_of(scene, "TEX_ENVIRONMENT") if "residual" in n.image.name)
+    assert residual.inputs["Vector"].links[0].from_node.type == "MAPPING", "the residual turns with the rig"
+    assert len(group.nodes) == inside, "the group, which other worlds may share, is left as it was"
+
+
+def test_a_rotation_computed_inside_a_group_is_reported(addon):
+    grouped_world(strength=1.0, angle=math.radians(40.0), computed_rotation=True)
+    op = driven(addon, 4)
+    assert until_done(op) == {"FINISHED"}
+    kind, message = op.reports[-1]
+    assert kind == {"WARNING"} and "Mapping's linked Rotation" in message, op.reports
+
+
 def test_a_mix_keyed_by_another_ray_is_reported(addon):
     with_backplate(world_with_hdri(), key="Is Shadow Ray")
     with pytest.raises(RuntimeError, match="Is Camera Ray"):
@@ -510,7 +578,7 @@ def test_a_failing_binary_shows_its_message(addon, tmp_path):
     assert rig_suns() == []
 
 
-def driven(addon, lights, world_mode="camera"):
+def driven(addon, lights, world_mode="camera", lambda_=-1.0):
     """The button's operator as Blender's event loop drives it after invoke: headless bpy has no
     window, so no event loop, and an operator's Python class cannot be made outside one; its own
     modal methods are put on a plain object and given events by hand."""
@@ -518,7 +586,7 @@ def driven(addon, lights, world_mode="camera"):
     methods = {name: getattr(operator, name) for name in ("modal", "_start", "_end")}
     Driven = type("Driven", (), {**methods, "report": lambda self, kind, message: self.reports.append((kind, message))})
     op = Driven()
-    op.lights, op.lambda_, op.world_mode, op.reports = lights, -1.0, world_mode, []
+    op.lights, op.lambda_, op.world_mode, op.reports = lights, lambda_, world_mode, []
     assert op._start(bpy.context)
     return op
 
