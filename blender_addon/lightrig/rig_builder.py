@@ -190,10 +190,49 @@ def feed(socket, path=()):
 
 
 def value(socket, path=()):
-    """The value `socket` takes when no node sets it: its own, or the one a node group is given
-    for it (`feed`'s walk ends at an input of no link); None if a node sets it."""
+    """The value `socket` takes when it is the same for every ray: its own, the one a node group
+    is given for it, or what Value, Combine XYZ and Math nodes make of such values (a slider's
+    angle in degrees made a rotation, say); None if other nodes set it."""
     last, fed = _walk(socket, path)
-    return last.default_value if fed is None else None
+    node = fed.socket.node if fed is not None else None
+    if node is None:
+        result = last.default_value
+    elif node.type == "VALUE":
+        result = node.outputs[0].default_value
+    elif node.type == "COMBXYZ":
+        result = [value(s, fed.path) for s in node.inputs]
+        result = None if None in result else Vector(result)
+    elif node.type == "MATH" and node.operation in _MATH:
+        operation, arity = _MATH[node.operation]
+        args = [value(s, fed.path) for s in node.inputs[:arity]]
+        if None in args:
+            return None
+        result = operation(*args)
+        result = min(max(result, 0.0), 1.0) if node.use_clamp else result
+    else:
+        return None
+    if result is None:
+        return None
+    # Blender's implicit conversions (a group's input may be of another type than the socket it
+    # feeds): a float fills a vector, a vector is averaged into a float.
+    vector = hasattr(result, "__len__")
+    if socket.type == "VECTOR" and not vector:
+        return Vector((result, result, result))
+    if socket.type == "VALUE" and vector:
+        return sum(result[:3]) / 3.0
+    return result
+
+
+# The Math operations `value` evaluates, as Blender defines them (a division by 0 gives 0).
+_MATH = {
+    "ADD": (lambda a, b: a + b, 2),
+    "SUBTRACT": (lambda a, b: a - b, 2),
+    "MULTIPLY": (lambda a, b: a * b, 2),
+    "DIVIDE": (lambda a, b: a / b if b != 0.0 else 0.0, 2),
+    "MULTIPLY_ADD": (lambda a, b, c: a * b + c, 3),
+    "RADIANS": (math.radians, 1),
+    "DEGREES": (math.degrees, 1),
+}
 
 
 def _walk(socket, path):

@@ -374,16 +374,18 @@ def test_of_two_world_outputs_the_one_cycles_renders_is_read_and_rewired(addon):
     assert unused.inputs["Surface"].links[0].from_node.name == "Grey", "the unused output is left alone"
 
 
-def grouped_world(strength, angle, computed_rotation=False):
+def grouped_world(strength, angle, rotation_from="euler"):
     """A world whose HDRI is a node group's, the way HDRI add-ons package one: the group's
-    Rotation (a Euler, or a Z angle that Combine XYZ makes one) and Strength inputs feed its
-    Mapping and Background, and a muted Hue/Saturation node, which Blender bypasses, sits between
-    its texture and Background. (the scene, the group)"""
+    Rotation and Strength inputs feed its Mapping and Background, and a muted Hue/Saturation
+    node, which Blender bypasses, sits between its texture and Background. The Mapping's
+    Rotation is the group's input itself ("euler"), an angle in degrees that Math and Combine
+    XYZ make a turn about Z ("degrees"), or that angle times a noise texture ("noise"), which is
+    not the same for every ray. (the scene, the group)"""
     empty_scene()
     scene = bpy.context.scene
     scene.world = bpy.data.worlds.new("Grouped")
     group = bpy.data.node_groups.new("HDRI controls", "ShaderNodeTree")
-    rotation_socket = "NodeSocketFloat" if computed_rotation else "NodeSocketVector"
+    rotation_socket = "NodeSocketVector" if rotation_from == "euler" else "NodeSocketFloat"
     group.interface.new_socket("Rotation", in_out="INPUT", socket_type=rotation_socket)
     group.interface.new_socket("Strength", in_out="INPUT", socket_type="NodeSocketFloat")
     group.interface.new_socket("Shader", in_out="OUTPUT", socket_type="NodeSocketShader")
@@ -394,12 +396,21 @@ def grouped_world(strength, angle, computed_rotation=False):
     tex.image = bpy.data.images.load(SUNRISE)
     hue.inputs["Hue"].default_value, hue.mute = 0.2, True
     group.links.new(coords.outputs["Generated"], mapping.inputs["Vector"])
-    if computed_rotation:
-        combine = inner.new("ShaderNodeCombineXYZ")
-        group.links.new(given.outputs["Rotation"], combine.inputs["Z"])
-        group.links.new(combine.outputs["Vector"], mapping.inputs["Rotation"])
-    else:
+    if rotation_from == "euler":
         group.links.new(given.outputs["Rotation"], mapping.inputs["Rotation"])
+    else:
+        radians, combine = inner.new("ShaderNodeMath"), inner.new("ShaderNodeCombineXYZ")
+        radians.operation = "RADIANS"
+        group.links.new(given.outputs["Rotation"], radians.inputs[0])
+        group.links.new(combine.outputs["Vector"], mapping.inputs["Rotation"])
+        if rotation_from == "degrees":
+            group.links.new(radians.outputs[0], combine.inputs["Z"])
+        else:
+            noise, times = inner.new("ShaderNodeTexNoise"), inner.new("ShaderNodeMath")
+            times.operation = "MULTIPLY"
+            group.links.new(radians.outputs[0], times.inputs[0])
+            group.links.new(noise.outputs["Fac"], times.inputs[1])
+            group.links.new(times.outputs[0], combine.inputs["Z"])
     group.links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
     group.links.new(tex.outputs["Color"], hue.inputs["Color"])
     group.links.new(hue.outputs["Color"], bg.inputs["Color"])
@@ -409,16 +420,17 @@ def grouped_world(strength, angle, computed_rotation=False):
     tree.nodes.clear()
     node, output = tree.nodes.new("ShaderNodeGroup"), tree.nodes.new("ShaderNodeOutputWorld")
     node.node_tree = group
-    node.inputs["Rotation"].default_value = angle if computed_rotation else (0.0, 0.0, angle)
+    node.inputs["Rotation"].default_value = (0.0, 0.0, angle) if rotation_from == "euler" else math.degrees(angle)
     node.inputs["Strength"].default_value = strength
     tree.links.new(node.outputs["Shader"], output.inputs["Surface"])
     return scene, group
 
 
-def test_an_hdri_inside_a_node_group_is_found_with_the_values_the_group_is_given(addon, tmp_path):
+@pytest.mark.parametrize("rotation_from", ["euler", "degrees"])
+def test_an_hdri_inside_a_node_group_is_found_with_the_values_the_group_is_given(addon, tmp_path, rotation_from):
     rig = rig_of(tmp_path, 4, "--lambda", 0)
     sun = rig["lights"][0]["direction"]
-    scene, group = grouped_world(strength=1.5, angle=math.radians(40.0))
+    scene, group = grouped_world(strength=1.5, angle=math.radians(40.0), rotation_from=rotation_from)
     inside = len(group.nodes)
     op = driven(addon, 4, lambda_=0.0)
     assert until_done(op) == {"FINISHED"}
@@ -434,8 +446,24 @@ def test_an_hdri_inside_a_node_group_is_found_with_the_values_the_group_is_given
     assert len(group.nodes) == inside, "the group, which other worlds may share, is left as it was"
 
 
-def test_a_rotation_computed_inside_a_group_is_reported(addon):
-    grouped_world(strength=1.0, angle=math.radians(40.0), computed_rotation=True)
+def test_settings_are_read_with_blenders_implicit_conversions(addon):
+    value = importlib.import_module(addon + ".rig_builder").value
+    tree = world_with_hdri().world.node_tree
+    number, combine = tree.nodes.new("ShaderNodeValue"), tree.nodes.new("ShaderNodeCombineXYZ")
+    mapping, maths = tree.nodes.new("ShaderNodeMapping"), tree.nodes.new("ShaderNodeMath")
+    number.outputs[0].default_value = 0.25
+    combine.inputs["X"].default_value, combine.inputs["Z"].default_value = 3.0, 6.0
+    tree.links.new(number.outputs[0], mapping.inputs["Rotation"])
+    tree.links.new(combine.outputs["Vector"], maths.inputs[0])
+    assert tuple(value(mapping.inputs["Rotation"])) == (0.25, 0.25, 0.25), "a float fills a vector"
+    assert value(maths.inputs[0]) == pytest.approx(3.0), "a vector is averaged into a float"
+    maths.operation, maths.inputs[1].default_value = "DIVIDE", 0.0
+    tree.links.new(maths.outputs[0], mapping.inputs["Location"])
+    assert tuple(value(mapping.inputs["Location"])) == (0.0, 0.0, 0.0), "Blender's division by 0"
+
+
+def test_a_rotation_that_differs_by_ray_is_reported(addon):
+    grouped_world(strength=1.0, angle=math.radians(40.0), rotation_from="noise")
     op = driven(addon, 4)
     assert until_done(op) == {"FINISHED"}
     kind, message = op.reports[-1]
