@@ -200,6 +200,18 @@ def scaled_rig(rig, strength):
     return rig
 
 
+# Scene properties of the last rig the button made: its picture (an image) and what it holds.
+PICTURE, SUMMARY = "lightrig_picture", "lightrig_summary"
+
+
+def summary(rig):
+    """How many lights a rig has and how its energy splits, in a line."""
+    lit = rig_builder.luminance(rig["energy"]["lights"])
+    total = rig_builder.luminance(rig["energy"]["map"]) or 1.0
+    return "%d lights, %.1f%% of the energy in lights, %.1f%% in the residual" % (
+        len(rig["lights"]), 100 * lit / total, 100 * (1 - lit / total))
+
+
 class Extraction:
     """One run of the binary on the world's HDRI, from its start to the rig built in the scene.
     What the rig needs of the world is read at the start, so that the run can go on in the
@@ -222,7 +234,9 @@ class Extraction:
             source = image_file(texture.image, self.folder.name)
             self.rig_path = os.path.join(self.folder.name, "rig.json")
             script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
+            self.picture_path = os.path.join(self.folder.name, "lights.png")
             self.run = binary.Run(exe, ["extract", source, "-o", self.rig_path, "-o", script,
+                                        "--overlay", self.picture_path,
                                         "--lights", str(lights), "--lambda", repr(lambda_)] + projection)
         except BaseException:
             self.folder.cleanup()
@@ -248,7 +262,22 @@ class Extraction:
         if residual_image and residual_image.packed_file is None:
             residual_image.pack()  # the temporary folder goes away
             residual_image.name = self.name + " residual"
+        self._keep_picture(context.scene, rig)
         return root, rig
+
+    def _keep_picture(self, scene, rig):
+        """Packs the binary's picture of the rig on its map (each light's texels outlined, a
+        cross where it points) as the image "NAME lights", which the panel shows with `summary`
+        (scene[PICTURE], scene[SUMMARY])."""
+        name = self.name + " lights"
+        previous = bpy.data.images.get(name)
+        if previous is not None and previous.get(rig_builder.TAG):
+            bpy.data.images.remove(previous)
+        picture = bpy.data.images.load(self.picture_path)
+        picture.pack()
+        picture.name = name
+        picture[rig_builder.TAG] = True
+        scene[PICTURE], scene[SUMMARY] = picture, summary(rig)
 
     def close(self, context):
         """Stops the run if it still goes, and removes its timer, status text and files."""
@@ -326,14 +355,7 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
             return {"CANCELLED"}
         finally:
             self._extraction.close(context)
-        energy = rig["energy"]
-        lit = rig_builder.luminance(energy["lights"])
-        total = rig_builder.luminance(energy["map"]) or 1.0
-        self.report(
-            {"INFO"},
-            "lightrig: %d lights, %.1f%% of the energy in lights, %.1f%% in the residual"
-            % (len(rig["lights"]), 100 * lit / total, 100 * (1 - lit / total)),
-        )
+        self.report({"INFO"}, "lightrig: %s (picture: image %r)" % (summary(rig), context.scene[PICTURE].name))
         if self._extraction.left_out:
             self.report({"WARNING"}, "lightrig: the lights leave out " + "; ".join(self._extraction.left_out))
         context.view_layer.objects.active = root

@@ -1,8 +1,9 @@
-"""The Light Rig panel in World properties."""
+"""The Light Rig panel in World properties: the button, its options, and a picture of the last
+rig it made."""
 
 import bpy
 
-from .operators import LIGHTRIG_OT_extract
+from .operators import PICTURE, SUMMARY, LIGHTRIG_OT_extract
 
 
 class LIGHTRIG_PT_world(bpy.types.Panel):
@@ -25,6 +26,13 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
         op.lights = settings.lights
         op.lambda_ = settings.lambda_
         op.world_mode = settings.world_mode
+        picture = context.scene.get(PICTURE)
+        if picture is not None:  # the last rig made: where its lights are, at a glance
+            box = layout.box()
+            box.label(text=context.scene.get(SUMMARY, ""), icon="LIGHT_SUN")
+            picture.preview_ensure()
+            box.template_icon(icon_value=picture.preview.icon_id, scale=10.0)
+            box.label(text="Image Editor: %s" % picture.name, icon="IMAGE_DATA")
 
 
 class LightRigSettings(bpy.types.PropertyGroup):

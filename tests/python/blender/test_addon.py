@@ -2,7 +2,7 @@
 Extract Lights button, its world modes, a rotated or flipped Mapping, an object's and a Vector
 Rotate's turns, mirror-ball, backplate and node-group worlds, several world outputs, 8-bit
 images, what it cannot carry, re-runs, errors, the run in the background with its stage shown
-and Esc, the importer, and the zip's one platform."""
+and Esc, the panel's picture of the rig, the importer, and the zip's one platform."""
 
 import contextlib
 import importlib
@@ -89,6 +89,49 @@ def test_button_builds_the_rig_the_binary_finds(addon, tmp_path):
     assert bpy.data.collections.get("LightRig sunrise") is not None
 
 
+class Layout:
+    """Stands in for a panel's UILayout, which only a window has: records what is drawn."""
+
+    def __init__(self):
+        self.calls = []
+
+    def __getattr__(self, name):
+        def draw(*args, **kwargs):
+            self.calls.append((name, kwargs))
+            return self  # box() and operator() give something to draw in or set
+
+        return draw
+
+
+def test_the_panel_shows_the_rig_drawn_on_its_map(addon, tmp_path):
+    import numpy as np
+
+    scene = world_with_hdri()
+    assert bpy.ops.lightrig.extract_lights(lights=16) == {"FINISHED"}
+    picture = scene["lightrig_picture"]
+    assert picture.name == "LightRig sunrise lights" and picture.packed_file is not None
+    # The command line's overlay of the same rig, pixel for pixel.
+    lightrig("-q", "extract", SUNRISE, "-o", tmp_path / "rig.json", "--lights", 16, "--overlay", tmp_path / "o.png")
+    made = bpy.data.images.load(str(tmp_path / "o.png"))
+    assert tuple(picture.size) == tuple(made.size) == (1024, 512)
+    pixels = [np.empty(1024 * 512 * 4, np.float32) for _ in range(2)]
+    picture.pixels.foreach_get(pixels[0])
+    made.pixels.foreach_get(pixels[1])
+    assert np.array_equal(*pixels)
+    bpy.data.images.remove(made)
+    layout = Layout()
+    panels = importlib.import_module(addon + ".panels")
+    panels.LIGHTRIG_PT_world.draw(type("Panel", (), {"layout": layout})(), bpy.context)
+    labels = [kwargs.get("text") for name, kwargs in layout.calls if name == "label"]
+    assert "16 lights, 100.0% of the energy in lights, 0.0% in the residual" in labels
+    icons = [kwargs["icon_value"] for name, kwargs in layout.calls if name == "template_icon"]
+    assert icons == [picture.preview.icon_id]
+    # A second run replaces the picture with its own.
+    assert bpy.ops.lightrig.extract_lights(lights=8) == {"FINISHED"}
+    assert [i.name for i in bpy.data.images if "lights" in i.name] == ["LightRig sunrise lights"]
+    assert scene["lightrig_summary"].startswith("8 lights")
+
+
 def test_default_world_shows_the_hdri_to_the_camera_and_the_residual_to_the_rest(addon):
     scene = world_with_hdri()
     bpy.ops.lightrig.extract_lights(lights=16, lambda_=0.0)  # λ = 0 leaves a residual
@@ -111,7 +154,8 @@ def test_an_empty_residual_leaves_only_the_camera_seeing_the_hdri(addon):
     # Every ray but the camera's sees the black background that stands for the empty residual.
     lit = mix.inputs[1].links[0].from_node
     assert lit.type == "BACKGROUND" and tuple(lit.inputs["Color"].default_value)[:3] == (0.0, 0.0, 0.0)
-    assert not lit.inputs["Color"].is_linked and len(bpy.data.images) == 1
+    assert not lit.inputs["Color"].is_linked
+    assert sorted(i.name for i in bpy.data.images) == ["LightRig sunrise lights", "sunrise.exr"], "no residual image"
 
 
 def test_world_strength_scales_the_lights(addon, tmp_path):
@@ -481,11 +525,10 @@ def test_what_the_lights_cannot_carry_is_reported(addon):
     scene = world_with_hdri()
     tree = scene.world.node_tree
     texture, background = nodes_of(scene, "TEX_ENVIRONMENT")[0], nodes_of(scene, "BACKGROUND")[0]
-    hue, value = tree.nodes.new("ShaderNodeHueSaturation"), tree.nodes.new("ShaderNodeValue")
+    hue, path = tree.nodes.new("ShaderNodeHueSaturation"), tree.nodes.new("ShaderNodeLightPath")
     tree.links.new(texture.outputs["Color"], hue.inputs["Color"])
     tree.links.new(hue.outputs["Color"], background.inputs["Color"])
-    value.outputs[0].default_value = 3.0
-    tree.links.new(value.outputs[0], background.inputs["Strength"])
+    tree.links.new(path.outputs["Is Camera Ray"], background.inputs["Strength"])  # differs by ray
     texture.image.colorspace_settings.name = "ACEScg"
     texture.image.pixels[0] = 5.0  # an edit in Blender, not saved
     coords, mapping = tree.nodes.new("ShaderNodeTexCoord"), tree.nodes.new("ShaderNodeMapping")
