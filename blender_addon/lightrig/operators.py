@@ -58,8 +58,8 @@ def left_out(world, texture, background):
 
 def setting(node, name, path, notes):
     """The value of `node`'s input `name`, reached with the group nodes of `path` entered: its
-    own, or the one a node group is given for it. One that other nodes compute is noted, and
-    the input's own used."""
+    own, the one a node group is given for it, or what constant nodes make (rig_builder.value).
+    One that other nodes set is noted, and the input's own used."""
     socket = node.inputs[name]
     value = rig_builder.value(socket, path)
     if value is None:
