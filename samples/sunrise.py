@@ -13,19 +13,22 @@ Conventions (lightrig's rig frame is Blender's world frame, so no axis change is
   Cycles normalises the sun disk, so E holds for any angle (../shared/REFERENCE.md).
 - The sun's angle is the light's angular diameter; a sun shines along its local -Z, so its
   rotation turns +Z towards the light's direction.
-- A mirror ball is the exception: lightrig's camera looks along +X at it (Debevec's frame, the
-  lat-long centre), Cycles' along +Y (the ball's centre shows -Y, its right +X, its top +Z), so
-  Blender sees at Rz(90 deg).d what lightrig's rig puts at d (`texture_frame`).
+- A rig may be turned as a whole (`build_rig`'s rotation: how the add-on follows the world's
+  texture coordinates); the residual world turns with it.
 """
 
 import math
-from collections import namedtuple
 
 import bpy
 from mathutils import Matrix, Vector
 
+
 REC709 = (0.2126, 0.7152, 0.0722)
+
+
 TAG = "lightrig"  # custom property on every datablock the builder creates
+
+
 ORIGINAL = "lightrig_original"  # on a world the builder made: the world it was made from
 
 
@@ -46,15 +49,6 @@ def sun_strength_and_colour(irradiance):
     if y <= 0.0:
         return 0.0, (1.0, 1.0, 1.0)
     return y, tuple(c / y for c in irradiance)
-
-
-def texture_frame(texture):
-    """The rotation that takes directions of lightrig's rig frame to those of `texture`'s image
-    as Blender maps it: None (the identity) for equirectangular, Rz(90 deg) for a mirror ball
-    (module notes)."""
-    if texture.projection == "MIRROR_BALL":
-        return Matrix.Rotation(math.radians(90.0), 3, "Z")
-    return None
 
 
 def _remove_previous(name):
@@ -143,149 +137,11 @@ def source_world(world):
     return world
 
 
-# An output socket and the group nodes entered, outermost first, on the way to it from the
-# world's own node tree: what a walk needs to leave a group again at its Group Input.
-Fed = namedtuple("Fed", "socket path")
-
-
-def lighting_background(world):
-    """The Background node that lights `world`'s scene, as the Fed of its output: the one its
-    output shows, or, behind a Mix Shader keyed by Light Path "Is Camera Ray" (a backplate for
-    the camera, an HDRI for the rest), the one every ray but the camera's sees; inside node
-    groups too. Raises ValueError with a message for the user."""
-    if world is None:
-        raise ValueError("The scene has no world")
-    if world.node_tree is None:
-        raise ValueError("The world has no node tree")
-    output = world_output(world.node_tree)
-    shader = feed(output.inputs["Surface"]) if output is not None else None
-    if shader is None:
-        raise ValueError("The world's output is not connected")
-    while shader.socket.node.type == "MIX_SHADER" and _keyed_by_camera_ray(shader):
-        shader = feed(shader.socket.node.inputs[1], shader.path)  # Fac 0: the rays not the camera's
-        if shader is None:
-            raise ValueError("The world's Light Path mix shows nothing to the rays that light the scene")
-    if shader.socket.node.type != "BACKGROUND":
-        raise ValueError(
-            'The world\'s output is not fed by a Background node, nor by a Light Path "Is Camera Ray" mix of one'
-        )
-    return shader
-
-
 def world_output(tree):
     """The World Output node Cycles renders `tree` through, or None: Blender's own choice, the
     active one of those for Cycles, else of those for all renderers. The rig is Cycles' (its
     suns' angles are normalised as Cycles does, module notes)."""
     return tree.get_output_node("CYCLES")
-
-
-def _keyed_by_camera_ray(mix):
-    fac = feed(mix.socket.node.inputs["Fac"], mix.path)
-    return fac is not None and fac.socket.node.type == "LIGHT_PATH" and fac.socket.identifier == "Is Camera Ray"
-
-
-def feed(socket, path=()):
-    """The Fed of the output socket whose link feeds `socket`, reached with the group nodes of
-    `path` entered; None if nothing does. The walk goes through Reroutes and muted nodes (as
-    Blender does, along their internal links), into a node group at its active Group Output and
-    out of it at its Group Input."""
-    return _walk(socket, path)[1]
-
-
-def value(socket, path=()):
-    """The value `socket` takes when it is the same for every ray: its own, the one a node group
-    is given for it, or what Value, Combine XYZ and Math nodes make of such values (a slider's
-    angle in degrees made a rotation, say); None if other nodes set it."""
-    last, fed = _walk(socket, path)
-    node = fed.socket.node if fed is not None else None
-    if node is None:
-        result = last.default_value
-    elif node.type == "VALUE":
-        result = node.outputs[0].default_value
-    elif node.type == "COMBXYZ":
-        result = [value(s, fed.path) for s in node.inputs]
-        result = None if None in result else Vector(result)
-    elif node.type == "MATH" and node.operation in _MATH:
-        operation, arity = _MATH[node.operation]
-        args = [value(s, fed.path) for s in node.inputs[:arity]]
-        if None in args:
-            return None
-        result = operation(*args)
-        result = min(max(result, 0.0), 1.0) if node.use_clamp else result
-    else:
-        return None
-    if result is None:
-        return None
-    # Blender's implicit conversions (a group's input may be of another type than the socket it
-    # feeds): a float fills a vector, a vector is averaged into a float.
-    vector = hasattr(result, "__len__")
-    if socket.type == "VECTOR" and not vector:
-        return Vector((result, result, result))
-    if socket.type == "VALUE" and vector:
-        return sum(result[:3]) / 3.0
-    return result
-
-
-# The Math operations `value` evaluates, as Blender defines them (a division by 0 gives 0).
-_MATH = {
-    "ADD": (lambda a, b: a + b, 2),
-    "SUBTRACT": (lambda a, b: a - b, 2),
-    "MULTIPLY": (lambda a, b: a * b, 2),
-    "DIVIDE": (lambda a, b: a / b if b != 0.0 else 0.0, 2),
-    "MULTIPLY_ADD": (lambda a, b, c: a * b + c, 3),
-    "RADIANS": (math.radians, 1),
-    "DEGREES": (math.degrees, 1),
-}
-
-
-def _walk(socket, path):
-    """(the last input socket `feed`'s walk reaches, the Fed that feeds it or None)."""
-    while socket.is_linked:
-        link = socket.links[0]
-        if link.is_muted:
-            return socket, None
-        source, node = link.from_socket, link.from_node
-        if node.type == "REROUTE":
-            socket = node.inputs[0]
-        elif node.mute:
-            through = next((l.from_socket for l in node.internal_links if l.to_socket == source), None)
-            if through is None:
-                return socket, None
-            socket = through
-        elif node.type == "GROUP" and node.node_tree is not None:
-            inner = next((n for n in node.node_tree.nodes if n.type == "GROUP_OUTPUT" and n.is_active_output), None)
-            if inner is None:
-                return socket, None
-            socket, path = _by_identifier(inner.inputs, source.identifier), path + (node,)
-        elif node.type == "GROUP_INPUT" and path:
-            socket, path = _by_identifier(path[-1].inputs, source.identifier), path[:-1]
-        else:
-            return socket, Fed(source, path)
-    return socket, None
-
-
-def _by_identifier(sockets, identifier):
-    return next(s for s in sockets if s.identifier == identifier)
-
-
-def environment_texture(background):
-    """The Fed of the first Environment Texture found upstream of `background`'s (a Fed) colour,
-    or None if there is none or it has no image."""
-    stack = [feed(background.socket.node.inputs["Color"], background.path)]
-    seen = set()
-    while stack:
-        fed = stack.pop()
-        if fed is None:
-            continue
-        node = fed.socket.node
-        key = (node.as_pointer(),) + tuple(group.as_pointer() for group in fed.path)
-        if key in seen:
-            continue
-        seen.add(key)
-        if node.type == "TEX_ENVIRONMENT":
-            return fed if node.image is not None else None
-        stack.extend(feed(socket, fed.path) for socket in node.inputs)
-    return None
 
 
 def build_rig(

@@ -1,194 +1,22 @@
 """Operators: Extract Lights (World properties) and File > Import > Light Rig (.json)."""
 
 import json
-import math
 import os
 import tempfile
 
 import bpy
 from bpy_extras.io_utils import ImportHelper
-from mathutils import Euler, Matrix, Vector
 
-from . import rig_builder
+from . import rig_builder, world
 from .core import binary
 from .preferences import binary_preference
+
 
 WORLD_MODES = [
     ("camera", "Camera sees HDRI", "The camera still sees the original HDRI; every other ray sees only the residual"),
     ("residual", "Residual world", "Replace the world with the residual the lights leave"),
     ("keep", "Keep world", "Leave the world alone (light is then counted twice)"),
 ]
-
-
-def find_environment(world):
-    """(Environment Texture, Background) that light `world`, each a rig_builder.Fed of its
-    output, or raises ValueError with a message for the user."""
-    background = rig_builder.lighting_background(world)
-    texture = rig_builder.environment_texture(background)
-    if texture is None:
-        raise ValueError("No Environment Texture with an image feeds the world's Background")
-    return texture, background
-
-
-def left_out(world, texture, background):
-    """What of the world's lighting the rig cannot carry, apart from the image's coordinates
-    (`coordinates_frame`), as messages for the user: edits of the image not saved to its file,
-    a colour space Blender converts it from, nodes that change the image's colours on its way to
-    the Background, and an output of EEVEE's own, which the rig's world does not replace.
-    `texture` and `background` are rig_builder.Fed."""
-    notes = []
-    tree = world.node_tree
-    if tree.get_output_node("EEVEE") != rig_builder.world_output(tree):
-        notes.append("the world's separate EEVEE output, left as it is")
-    image = texture.socket.node.image
-    if image.file_format in READ_BY_LIGHTRIG:  # else Blender decodes it for lightrig (image_file)
-        if image.is_dirty:
-            notes.append("the image's unsaved edits (lightrig reads its file)")
-        # lightrig reads the file's values as they are; Blender converts them into the working
-        # space (a choice of the blend file's from Blender 5.0) unless they are data (Non-Color).
-        working = getattr(getattr(bpy.data, "colorspace", None), "working_space", "Linear Rec.709")
-        space = image.colorspace_settings
-        if not space.is_data and space.name not in (working, "scene_linear"):
-            notes.append("Blender's conversion of the image from %s to %s" % (space.name, working))
-    colour = rig_builder.feed(background.socket.node.inputs["Color"], background.path)
-    if colour.socket.node != texture.socket.node:
-        notes.append("the %s node between the image and the Background" % colour.socket.node.name)
-    return notes
-
-
-def setting(node, name, path, notes):
-    """The value of `node`'s input `name`, reached with the group nodes of `path` entered: its
-    own, the one a node group is given for it, or what constant nodes make (rig_builder.value).
-    One that other nodes set is noted, and the input's own used."""
-    socket = node.inputs[name]
-    value = rig_builder.value(socket, path)
-    if value is None:
-        notes.append("the %s's linked %s (its own value is used)" % (node.name, name))
-        return socket.default_value
-    return value
-
-
-def coordinates_frame(texture, notes):
-    """The rotation, or reflection, that takes directions in the image's frame to the world's
-    (None for the identity), from the nodes that feed the Vector of `texture` (a
-    rig_builder.Fed); what of them the rig cannot carry goes to `notes`. Each Mapping or Vector
-    Rotate node on the way turns the directions the texture looks up, d ↦ A·d, so what the image
-    shows at t is seen from A⁻¹·t; the chain may start at a Texture Coordinate node, whose Object
-    output is the direction in that object's space, M⁻¹·d, so that t is seen from M·t. The
-    frame is the product of those inverses, the texture's nearest last."""
-    frame = None
-    fed = rig_builder.feed(texture.socket.node.inputs["Vector"], texture.path)
-    while fed is not None:
-        socket, node = fed.socket, fed.socket.node
-        if node.type == "MAPPING":
-            step = _mapping_inverse(node, fed.path, notes)
-        elif node.type == "VECTOR_ROTATE":
-            step = _vector_rotate_inverse(node, fed.path, notes)
-        elif node.type == "TEX_COORD":
-            if socket.identifier == "Object" and node.object is not None:
-                frame = _product(_object_frame(node.object, notes), frame)
-            elif socket.identifier not in ("Generated", "Object"):  # both the direction, for a world
-                notes.append("the image's coordinates from the Texture Coordinate's %s output" % socket.name)
-            break
-        else:
-            notes.append("the %s node on the image's Vector" % node.name)
-            break
-        frame = _product(step, frame)
-        fed = rig_builder.feed(node.inputs["Vector"], fed.path)
-    return frame
-
-
-def _signs(values):
-    return Matrix.Diagonal([math.copysign(1.0, v) for v in values])
-
-
-def _uneven(magnitudes):
-    return max(magnitudes) - min(magnitudes) > 1e-6 * max(magnitudes)
-
-
-def _mapping_inverse(mapping, path, notes):
-    """The Mapping feeds the texture R·S·d (Point, Vector and Normal types; plus its Location for
-    Point) or S⁻¹·R⁻¹·d (Texture type). Of Scale only the signs count, a mirror: uneven
-    magnitudes, like a Location, bend directions and are noted instead."""
-    scale = setting(mapping, "Scale", path, notes)
-    if _uneven([abs(v) for v in scale]):
-        notes.append("the %s's uneven Scale" % mapping.name)
-    if mapping.vector_type in ("POINT", "TEXTURE") and any(setting(mapping, "Location", path, notes)):
-        notes.append("the %s's Location" % mapping.name)
-    r = Euler(setting(mapping, "Rotation", path, notes), "XYZ").to_matrix()
-    return r @ _signs(scale) if mapping.vector_type == "TEXTURE" else _signs(scale) @ r.transposed()
-
-
-_AXES = {"X_AXIS": (1.0, 0.0, 0.0), "Y_AXIS": (0.0, 1.0, 0.0), "Z_AXIS": (0.0, 0.0, 1.0)}
-
-
-def _vector_rotate_inverse(node, path, notes):
-    """Vector Rotate feeds the texture R·(d − c) + c, or Rᵀ·(d − c) + c inverted; a Center c
-    other than 0 bends directions."""
-    if any(setting(node, "Center", path, notes)):
-        notes.append("the %s's Center" % node.name)
-    if node.rotation_type == "EULER_XYZ":
-        r = Euler(setting(node, "Rotation", path, notes), "XYZ").to_matrix()
-    else:
-        axis = Vector(_AXES.get(node.rotation_type) or setting(node, "Axis", path, notes))
-        if axis.length == 0.0:
-            return None  # Blender leaves the vector as it is
-        r = Matrix.Rotation(setting(node, "Angle", path, notes), 3, axis.normalized())
-    return r if node.invert else r.transposed()
-
-
-def _object_frame(obj, notes):
-    """The object's rotation, with the mirror of a negative scale: its matrix M = T·R·S has
-    columns R·S, which normalised are R·sign(S). Its location and uneven scale bend directions."""
-    m = obj.matrix_world
-    if m.translation.length > 0.0:
-        notes.append("the %s object's location" % obj.name)
-    columns = m.to_3x3().transposed()  # rows of the transpose: the columns of M
-    lengths = [c.length for c in columns]
-    if _uneven(lengths):
-        notes.append("the %s object's uneven scale" % obj.name)
-    if min(lengths) == 0.0:
-        return None  # a flat object: no rotation to read
-    return Matrix([c / n for c, n in zip(columns, lengths)]).transposed()
-
-
-def _product(a, b):
-    """a @ b for rotations that may be None (the identity)."""
-    if a is None or b is None:
-        return b if a is None else a
-    return a @ b
-
-
-# The image formats lightrig reads; Blender's others (PNG, JPEG, TIFF, ...) are at most 16-bit
-# display-referred, which Blender decodes to linear light itself.
-READ_BY_LIGHTRIG = {"OPEN_EXR", "HDR"}
-
-
-def image_file(image, folder):
-    """A file path of `image`'s pixels: its own file, a packed image written out, or, for a
-    format lightrig does not read, the pixels as Blender decodes them (its edits and colour
-    space included) saved as a linear OpenEXR copy."""
-    if image.file_format not in READ_BY_LIGHTRIG:
-        path = os.path.join(folder, "decoded.exr")
-        kept = image.file_format
-        image.file_format = "OPEN_EXR"  # what save writes; the image itself stays as it was
-        try:
-            image.save(filepath=path, save_copy=True)
-        except RuntimeError as e:
-            raise ValueError("Blender could not write the %s image for lightrig: %s" % (kept, e)) from e
-        finally:
-            image.file_format = kept
-        return path
-    if image.packed_file is not None:
-        ext = os.path.splitext(image.filepath)[1] or ".exr"
-        path = os.path.join(folder, "packed" + ext)
-        with open(path, "wb") as f:
-            f.write(image.packed_file.data)
-        return path
-    path = bpy.path.abspath(image.filepath, library=image.library)
-    if not os.path.isfile(path):
-        raise ValueError("The environment image %s is not on disk" % path)
-    return path
 
 
 def scaled_rig(rig, strength):
@@ -219,19 +47,19 @@ class Extraction:
 
     def __init__(self, context, lights, lambda_):
         self.original = rig_builder.source_world(context.scene.world)
-        texture, background = find_environment(self.original)
+        texture, background = world.find_environment(self.original)
         exe = binary.find(binary_preference(context))
-        self.left_out = left_out(self.original, texture, background)
-        self.strength = setting(background.socket.node, "Strength", background.path, self.left_out)
-        frame = coordinates_frame(texture, self.left_out)
+        self.left_out = world.left_out(self.original, texture, background)
+        self.strength = world.setting(background.socket.node, "Strength", background.path, self.left_out)
+        frame = world.coordinates_frame(texture, self.left_out)
         texture = texture.socket.node
-        self.rotation = _product(frame, rig_builder.texture_frame(texture))
+        self.rotation = world.product(frame, world.texture_frame(texture))
         projection = ["--projection", "mirrorball"] if texture.projection == "MIRROR_BALL" else []
         self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
         self.timer = None
         self.folder = tempfile.TemporaryDirectory(prefix="lightrig-")
         try:
-            source = image_file(texture.image, self.folder.name)
+            source = world.image_file(texture.image, self.folder.name)
             self.rig_path = os.path.join(self.folder.name, "rig.json")
             script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
             self.picture_path = os.path.join(self.folder.name, "lights.png")

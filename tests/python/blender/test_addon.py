@@ -14,7 +14,7 @@ import time
 
 import pytest
 
-from conftest import LIGHTRIG, ROOT, SAMPLE, angle_deg, lightrig, need
+from conftest import LIGHTRIG, SAMPLE, angle_deg, lightrig
 
 try:
     import bpy
@@ -491,7 +491,7 @@ def test_an_hdri_inside_a_node_group_is_found_with_the_values_the_group_is_given
 
 
 def test_settings_are_read_with_blenders_implicit_conversions(addon):
-    value = importlib.import_module(addon + ".rig_builder").value
+    value = importlib.import_module(addon + ".world").value
     tree = world_with_hdri().world.node_tree
     number, combine = tree.nodes.new("ShaderNodeValue"), tree.nodes.new("ShaderNodeCombineXYZ")
     mapping, maths = tree.nodes.new("ShaderNodeMapping"), tree.nodes.new("ShaderNodeMath")
@@ -592,7 +592,7 @@ def test_file_import_reads_a_rig_file(addon, tmp_path):
     rig = rig_of(tmp_path, 12)
     empty_scene()
     assert bpy.ops.lightrig.import_rig(filepath=str(tmp_path / "rig.json")) == {"FINISHED"}
-    assert len(rig_suns()) == 12
+    assert [o.name for o in rig_suns()] == sorted(light["id"] for light in rig["lights"])
     broken = tmp_path / "broken.json"
     broken.write_text("{]")
     with pytest.raises(RuntimeError, match="Could not import"):

@@ -1,0 +1,339 @@
+"""Reading the world's HDRI set-up as Cycles renders it: the Background that lights the scene,
+its Environment Texture and the image's file, the turns of the texture's coordinates, the
+values of its settings, and what of it a rig cannot carry.
+
+The world's nodes are walked as Cycles evaluates them: from the World Output Cycles renders,
+through Reroutes and muted nodes, into node groups and out of them again, with the settings
+that constant nodes make evaluated (`feed`, `value`).
+
+A mirror ball is read in lightrig's frame and shown in Cycles': lightrig's camera looks along
++X at it (Debevec's frame, the lat-long centre), Cycles' along +Y (the ball's centre shows -Y,
+its right +X, its top +Z), so Blender sees at Rz(90 deg).d what lightrig's rig puts at d
+(`texture_frame`).
+"""
+
+import math
+import os
+from collections import namedtuple
+
+import bpy
+from mathutils import Euler, Matrix, Vector
+
+from . import rig_builder
+
+# An output socket and the group nodes entered, outermost first, on the way to it from the
+# world's own node tree: what a walk needs to leave a group again at its Group Input.
+Fed = namedtuple("Fed", "socket path")
+
+
+def find_environment(world):
+    """(Environment Texture, Background) that light `world`, each a Fed of its output, or
+    raises ValueError with a message for the user."""
+    background = lighting_background(world)
+    texture = environment_texture(background)
+    if texture is None:
+        raise ValueError("No Environment Texture with an image feeds the world's Background")
+    return texture, background
+
+
+def left_out(world, texture, background):
+    """What of the world's lighting the rig cannot carry, apart from the image's coordinates
+    (`coordinates_frame`), as messages for the user: edits of the image not saved to its file,
+    a colour space Blender converts it from, nodes that change the image's colours on its way to
+    the Background, and an output of EEVEE's own, which the rig's world does not replace.
+    `texture` and `background` are Fed."""
+    notes = []
+    tree = world.node_tree
+    if tree.get_output_node("EEVEE") != rig_builder.world_output(tree):
+        notes.append("the world's separate EEVEE output, left as it is")
+    image = texture.socket.node.image
+    if image.file_format in READ_BY_LIGHTRIG:  # else Blender decodes it for lightrig (image_file)
+        if image.is_dirty:
+            notes.append("the image's unsaved edits (lightrig reads its file)")
+        # lightrig reads the file's values as they are; Blender converts them into the working
+        # space (a choice of the blend file's from Blender 5.0) unless they are data (Non-Color).
+        working = getattr(getattr(bpy.data, "colorspace", None), "working_space", "Linear Rec.709")
+        space = image.colorspace_settings
+        if not space.is_data and space.name not in (working, "scene_linear"):
+            notes.append("Blender's conversion of the image from %s to %s" % (space.name, working))
+    colour = feed(background.socket.node.inputs["Color"], background.path)
+    if colour.socket.node != texture.socket.node:
+        notes.append("the %s node between the image and the Background" % colour.socket.node.name)
+    return notes
+
+
+def setting(node, name, path, notes):
+    """The value of `node`'s input `name`, reached with the group nodes of `path` entered: its
+    own, the one a node group is given for it, or what constant nodes make (`value`). One that
+    other nodes set is noted, and the input's own used."""
+    socket = node.inputs[name]
+    found = value(socket, path)
+    if found is None:
+        notes.append("the %s's linked %s (its own value is used)" % (node.name, name))
+        return socket.default_value
+    return found
+
+
+def coordinates_frame(texture, notes):
+    """The rotation, or reflection, that takes directions in the image's frame to the world's
+    (None for the identity), from the nodes that feed the Vector of `texture` (a Fed); what of
+    them the rig cannot carry goes to `notes`. Each Mapping or Vector Rotate node on the way
+    turns the directions the texture looks up, d ↦ A·d, so what the image shows at t is seen
+    from A⁻¹·t; the chain may start at a Texture Coordinate node, whose Object output is the
+    direction in that object's space, M⁻¹·d, so that t is seen from M·t. The frame is the
+    product of those inverses, the texture's nearest last."""
+    frame = None
+    fed = feed(texture.socket.node.inputs["Vector"], texture.path)
+    while fed is not None:
+        socket, node = fed.socket, fed.socket.node
+        if node.type == "MAPPING":
+            step = _mapping_inverse(node, fed.path, notes)
+        elif node.type == "VECTOR_ROTATE":
+            step = _vector_rotate_inverse(node, fed.path, notes)
+        elif node.type == "TEX_COORD":
+            if socket.identifier == "Object" and node.object is not None:
+                frame = product(_object_frame(node.object, notes), frame)
+            elif socket.identifier not in ("Generated", "Object"):  # both the direction, for a world
+                notes.append("the image's coordinates from the Texture Coordinate's %s output" % socket.name)
+            break
+        else:
+            notes.append("the %s node on the image's Vector" % node.name)
+            break
+        frame = product(step, frame)
+        fed = feed(node.inputs["Vector"], fed.path)
+    return frame
+
+
+def _signs(values):
+    return Matrix.Diagonal([math.copysign(1.0, v) for v in values])
+
+
+def _uneven(magnitudes):
+    return max(magnitudes) - min(magnitudes) > 1e-6 * max(magnitudes)
+
+
+def _mapping_inverse(mapping, path, notes):
+    """The Mapping feeds the texture R·S·d (Point, Vector and Normal types; plus its Location for
+    Point) or S⁻¹·R⁻¹·d (Texture type). Of Scale only the signs count, a mirror: uneven
+    magnitudes, like a Location, bend directions and are noted instead."""
+    scale = setting(mapping, "Scale", path, notes)
+    if _uneven([abs(v) for v in scale]):
+        notes.append("the %s's uneven Scale" % mapping.name)
+    if mapping.vector_type in ("POINT", "TEXTURE") and any(setting(mapping, "Location", path, notes)):
+        notes.append("the %s's Location" % mapping.name)
+    r = Euler(setting(mapping, "Rotation", path, notes), "XYZ").to_matrix()
+    return r @ _signs(scale) if mapping.vector_type == "TEXTURE" else _signs(scale) @ r.transposed()
+
+
+_AXES = {"X_AXIS": (1.0, 0.0, 0.0), "Y_AXIS": (0.0, 1.0, 0.0), "Z_AXIS": (0.0, 0.0, 1.0)}
+
+
+def _vector_rotate_inverse(node, path, notes):
+    """Vector Rotate feeds the texture R·(d − c) + c, or Rᵀ·(d − c) + c inverted; a Center c
+    other than 0 bends directions."""
+    if any(setting(node, "Center", path, notes)):
+        notes.append("the %s's Center" % node.name)
+    if node.rotation_type == "EULER_XYZ":
+        r = Euler(setting(node, "Rotation", path, notes), "XYZ").to_matrix()
+    else:
+        axis = Vector(_AXES.get(node.rotation_type) or setting(node, "Axis", path, notes))
+        if axis.length == 0.0:
+            return None  # Blender leaves the vector as it is
+        r = Matrix.Rotation(setting(node, "Angle", path, notes), 3, axis.normalized())
+    return r if node.invert else r.transposed()
+
+
+def _object_frame(obj, notes):
+    """The object's rotation, with the mirror of a negative scale: its matrix M = T·R·S has
+    columns R·S, which normalised are R·sign(S). Its location and uneven scale bend directions."""
+    m = obj.matrix_world
+    if m.translation.length > 0.0:
+        notes.append("the %s object's location" % obj.name)
+    columns = m.to_3x3().transposed()  # rows of the transpose: the columns of M
+    lengths = [c.length for c in columns]
+    if _uneven(lengths):
+        notes.append("the %s object's uneven scale" % obj.name)
+    if min(lengths) == 0.0:
+        return None  # a flat object: no rotation to read
+    return Matrix([c / n for c, n in zip(columns, lengths)]).transposed()
+
+
+def product(a, b):
+    """a @ b for rotations that may be None (the identity)."""
+    if a is None or b is None:
+        return b if a is None else a
+    return a @ b
+
+
+def texture_frame(texture):
+    """The rotation that takes directions of lightrig's rig frame to those of `texture`'s image
+    as Blender maps it: None (the identity) for equirectangular, Rz(90 deg) for a mirror ball
+    (module notes)."""
+    if texture.projection == "MIRROR_BALL":
+        return Matrix.Rotation(math.radians(90.0), 3, "Z")
+    return None
+
+
+# The image formats lightrig reads; Blender's others (PNG, JPEG, TIFF, ...) are at most 16-bit
+# display-referred, which Blender decodes to linear light itself.
+READ_BY_LIGHTRIG = {"OPEN_EXR", "HDR"}
+
+
+def image_file(image, folder):
+    """A file path of `image`'s pixels: its own file, a packed image written out, or, for a
+    format lightrig does not read, the pixels as Blender decodes them (its edits and colour
+    space included) saved as a linear OpenEXR copy."""
+    if image.file_format not in READ_BY_LIGHTRIG:
+        path = os.path.join(folder, "decoded.exr")
+        kept = image.file_format
+        image.file_format = "OPEN_EXR"  # what save writes; the image itself stays as it was
+        try:
+            image.save(filepath=path, save_copy=True)
+        except RuntimeError as e:
+            raise ValueError("Blender could not write the %s image for lightrig: %s" % (kept, e)) from e
+        finally:
+            image.file_format = kept
+        return path
+    if image.packed_file is not None:
+        ext = os.path.splitext(image.filepath)[1] or ".exr"
+        path = os.path.join(folder, "packed" + ext)
+        with open(path, "wb") as f:
+            f.write(image.packed_file.data)
+        return path
+    path = bpy.path.abspath(image.filepath, library=image.library)
+    if not os.path.isfile(path):
+        raise ValueError("The environment image %s is not on disk" % path)
+    return path
+
+
+def lighting_background(world):
+    """The Background node that lights `world`'s scene, as the Fed of its output: the one its
+    output shows, or, behind a Mix Shader keyed by Light Path "Is Camera Ray" (a backplate for
+    the camera, an HDRI for the rest), the one every ray but the camera's sees; inside node
+    groups too. Raises ValueError with a message for the user."""
+    if world is None:
+        raise ValueError("The scene has no world")
+    if world.node_tree is None:
+        raise ValueError("The world has no node tree")
+    output = rig_builder.world_output(world.node_tree)
+    shader = feed(output.inputs["Surface"]) if output is not None else None
+    if shader is None:
+        raise ValueError("The world's output is not connected")
+    while shader.socket.node.type == "MIX_SHADER" and _keyed_by_camera_ray(shader):
+        shader = feed(shader.socket.node.inputs[1], shader.path)  # Fac 0: the rays not the camera's
+        if shader is None:
+            raise ValueError("The world's Light Path mix shows nothing to the rays that light the scene")
+    if shader.socket.node.type != "BACKGROUND":
+        raise ValueError(
+            'The world\'s output is not fed by a Background node, nor by a Light Path "Is Camera Ray" mix of one'
+        )
+    return shader
+
+
+def _keyed_by_camera_ray(mix):
+    fac = feed(mix.socket.node.inputs["Fac"], mix.path)
+    return fac is not None and fac.socket.node.type == "LIGHT_PATH" and fac.socket.identifier == "Is Camera Ray"
+
+
+def feed(socket, path=()):
+    """The Fed of the output socket whose link feeds `socket`, reached with the group nodes of
+    `path` entered; None if nothing does. The walk goes through Reroutes and muted nodes (as
+    Blender does, along their internal links), into a node group at its active Group Output and
+    out of it at its Group Input."""
+    return _walk(socket, path)[1]
+
+
+def value(socket, path=()):
+    """The value `socket` takes when it is the same for every ray: its own, the one a node group
+    is given for it, or what Value, Combine XYZ and Math nodes make of such values (a slider's
+    angle in degrees made a rotation, say); None if other nodes set it."""
+    last, fed = _walk(socket, path)
+    node = fed.socket.node if fed is not None else None
+    if node is None:
+        result = last.default_value
+    elif node.type == "VALUE":
+        result = node.outputs[0].default_value
+    elif node.type == "COMBXYZ":
+        result = [value(s, fed.path) for s in node.inputs]
+        result = None if None in result else Vector(result)
+    elif node.type == "MATH" and node.operation in _MATH:
+        operation, arity = _MATH[node.operation]
+        args = [value(s, fed.path) for s in node.inputs[:arity]]
+        if None in args:
+            return None
+        result = operation(*args)
+        result = min(max(result, 0.0), 1.0) if node.use_clamp else result
+    else:
+        return None
+    if result is None:
+        return None
+    # Blender's implicit conversions (a group's input may be of another type than the socket it
+    # feeds): a float fills a vector, a vector is averaged into a float.
+    vector = hasattr(result, "__len__")
+    if socket.type == "VECTOR" and not vector:
+        return Vector((result, result, result))
+    if socket.type == "VALUE" and vector:
+        return sum(result[:3]) / 3.0
+    return result
+
+
+# The Math operations `value` evaluates, as Blender defines them (a division by 0 gives 0).
+_MATH = {
+    "ADD": (lambda a, b: a + b, 2),
+    "SUBTRACT": (lambda a, b: a - b, 2),
+    "MULTIPLY": (lambda a, b: a * b, 2),
+    "DIVIDE": (lambda a, b: a / b if b != 0.0 else 0.0, 2),
+    "MULTIPLY_ADD": (lambda a, b, c: a * b + c, 3),
+    "RADIANS": (math.radians, 1),
+    "DEGREES": (math.degrees, 1),
+}
+
+
+def _walk(socket, path):
+    """(the last input socket `feed`'s walk reaches, the Fed that feeds it or None)."""
+    while socket.is_linked:
+        link = socket.links[0]
+        if link.is_muted:
+            return socket, None
+        source, node = link.from_socket, link.from_node
+        if node.type == "REROUTE":
+            socket = node.inputs[0]
+        elif node.mute:
+            through = next((l.from_socket for l in node.internal_links if l.to_socket == source), None)
+            if through is None:
+                return socket, None
+            socket = through
+        elif node.type == "GROUP" and node.node_tree is not None:
+            inner = next((n for n in node.node_tree.nodes if n.type == "GROUP_OUTPUT" and n.is_active_output), None)
+            if inner is None:
+                return socket, None
+            socket, path = _by_identifier(inner.inputs, source.identifier), path + (node,)
+        elif node.type == "GROUP_INPUT" and path:
+            socket, path = _by_identifier(path[-1].inputs, source.identifier), path[:-1]
+        else:
+            return socket, Fed(source, path)
+    return socket, None
+
+
+def _by_identifier(sockets, identifier):
+    return next(s for s in sockets if s.identifier == identifier)
+
+
+def environment_texture(background):
+    """The Fed of the first Environment Texture found upstream of `background`'s (a Fed) colour,
+    or None if there is none or it has no image."""
+    stack = [feed(background.socket.node.inputs["Color"], background.path)]
+    seen = set()
+    while stack:
+        fed = stack.pop()
+        if fed is None:
+            continue
+        node = fed.socket.node
+        key = (node.as_pointer(),) + tuple(group.as_pointer() for group in fed.path)
+        if key in seen:
+            continue
+        seen.add(key)
+        if node.type == "TEX_ENVIRONMENT":
+            return fed if node.image is not None else None
+        stack.extend(feed(socket, fed.path) for socket in node.inputs)
+    return None
