@@ -22,12 +22,12 @@ classes = (
 def register():
     for cls in classes:
         bpy.utils.register_class(cls)
-    bpy.types.WindowManager.lightrig = bpy.props.PointerProperty(type=panels.LightRigSettings)
+    bpy.types.Scene.lightrig = bpy.props.PointerProperty(type=panels.LightRigSettings)
     bpy.types.TOPBAR_MT_file_import.append(operators.menu_import)
 
 
 def unregister():
     bpy.types.TOPBAR_MT_file_import.remove(operators.menu_import)
-    del bpy.types.WindowManager.lightrig
+    del bpy.types.Scene.lightrig
     for cls in reversed(classes):
         bpy.utils.unregister_class(cls)

@@ -47,13 +47,9 @@ class Extraction:
 
     def __init__(self, context, lights, lambda_):
         self.original = rig_builder.source_world(context.scene.world)
-        texture, background = world.find_environment(self.original)
+        reading = world.read(self.original)
         exe = binary.find(binary_preference(context))
-        self.left_out = world.left_out(self.original, texture, background)
-        self.strength = world.setting(background.socket.node, "Strength", background.path, self.left_out)
-        frame = world.coordinates_frame(texture, self.left_out)
-        texture = texture.socket.node
-        self.rotation = world.product(frame, world.texture_frame(texture))
+        texture, self.strength, self.rotation, self.left_out = reading
         projection = ["--projection", "mirrorball"] if texture.projection == "MIRROR_BALL" else []
         self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
         self.timer = None

@@ -1,8 +1,9 @@
-"""The Light Rig panel in World properties: the button, its options, and a picture of the last
-rig it made."""
+"""The Light Rig panel in World properties: the button and its options, what the world's HDRI
+will give (or why it cannot), and a picture of the last rig made."""
 
 import bpy
 
+from . import rig_builder, world
 from .operators import PICTURE, SUMMARY, LIGHTRIG_OT_extract
 
 
@@ -18,14 +19,27 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
 
     def draw(self, context):
         layout = self.layout
-        settings = context.window_manager.lightrig
+        settings = context.scene.lightrig
         layout.prop(settings, "lights")
         layout.prop(settings, "lambda_")
         layout.prop(settings, "world_mode")
-        op = layout.operator(LIGHTRIG_OT_extract.bl_idname, icon="LIGHT_SUN")
+        # The world as the button would read it, so that a problem shows before the click.
+        try:
+            reading = world.read(rig_builder.source_world(context.scene.world))
+        except ValueError as e:
+            reading = None
+            layout.label(text=str(e), icon="ERROR")
+        row = layout.row()
+        row.enabled = reading is not None
+        op = row.operator(LIGHTRIG_OT_extract.bl_idname, icon="LIGHT_SUN")
         op.lights = settings.lights
         op.lambda_ = settings.lambda_
         op.world_mode = settings.world_mode
+        if reading is not None and reading.left_out:
+            box = layout.box()
+            box.label(text="The lights will leave out", icon="INFO")
+            for note in reading.left_out:
+                box.label(text=note)
         picture = context.scene.get(PICTURE)
         if picture is not None:  # the last rig made: where its lights are, at a glance
             box = layout.box()
@@ -36,7 +50,8 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
 
 
 class LightRigSettings(bpy.types.PropertyGroup):
-    """The panel's options, passed to the operator."""
+    """The panel's options, kept with the scene (and saved with the file), passed to the
+    operator."""
 
     lights: LIGHTRIG_OT_extract.__annotations__["lights"]
     lambda_: LIGHTRIG_OT_extract.__annotations__["lambda_"]

@@ -26,6 +26,21 @@ from . import rig_builder
 Fed = namedtuple("Fed", "socket path")
 
 
+# What a rig needs of a world: its Environment Texture node, its Background's strength, the
+# rotation (or reflection) that takes the rig's frame to the world's, and what it cannot carry.
+Reading = namedtuple("Reading", "texture strength rotation left_out")
+
+
+def read(world):
+    """The Reading of `world`, or raises ValueError with a message for the user."""
+    texture, background = find_environment(world)
+    notes = left_out(world, texture, background)
+    strength = setting(background.socket.node, "Strength", background.path, notes)
+    frame = coordinates_frame(texture, notes)
+    node = texture.socket.node
+    return Reading(node, strength, _product(frame, texture_frame(node)), notes)
+
+
 def find_environment(world):
     """(Environment Texture, Background) that light `world`, each a Fed of its output, or
     raises ValueError with a message for the user."""
@@ -92,14 +107,14 @@ def coordinates_frame(texture, notes):
             step = _vector_rotate_inverse(node, fed.path, notes)
         elif node.type == "TEX_COORD":
             if socket.identifier == "Object" and node.object is not None:
-                frame = product(_object_frame(node.object, notes), frame)
+                frame = _product(_object_frame(node.object, notes), frame)
             elif socket.identifier not in ("Generated", "Object"):  # both the direction, for a world
                 notes.append("the image's coordinates from the Texture Coordinate's %s output" % socket.name)
             break
         else:
             notes.append("the %s node on the image's Vector" % node.name)
             break
-        frame = product(step, frame)
+        frame = _product(step, frame)
         fed = feed(node.inputs["Vector"], fed.path)
     return frame
 
@@ -158,7 +173,7 @@ def _object_frame(obj, notes):
     return Matrix([c / n for c, n in zip(columns, lengths)]).transposed()
 
 
-def product(a, b):
+def _product(a, b):
     """a @ b for rotations that may be None (the identity)."""
     if a is None or b is None:
         return b if a is None else a

@@ -90,17 +90,37 @@ def test_button_builds_the_rig_the_binary_finds(addon, tmp_path):
 
 
 class Layout:
-    """Stands in for a panel's UILayout, which only a window has: records what is drawn."""
+    """Stands in for a panel's UILayout, which only a window has: records what is drawn, each
+    call's result (a row, a box, an operator's properties) a Layout of its own."""
 
     def __init__(self):
         self.calls = []
 
     def __getattr__(self, name):
         def draw(*args, **kwargs):
-            self.calls.append((name, kwargs))
-            return self  # box() and operator() give something to draw in or set
+            child = Layout()
+            self.calls.append((name, kwargs, child))
+            return child
 
         return draw
+
+    def drawn(self, kind):
+        """(keyword arguments, result) of every `kind` call in this layout and those in it."""
+        for name, kwargs, child in self.calls:
+            if name == kind:
+                yield kwargs, child
+            yield from child.drawn(kind)
+
+
+def draw_panel(addon):
+    layout = Layout()
+    panels = importlib.import_module(addon + ".panels")
+    panels.LIGHTRIG_PT_world.draw(type("Panel", (), {"layout": layout})(), bpy.context)
+    return layout
+
+
+def labels(layout):
+    return [kwargs.get("text") for kwargs, _ in layout.drawn("label")]
 
 
 def test_the_panel_shows_the_rig_drawn_on_its_map(addon, tmp_path):
@@ -119,17 +139,55 @@ def test_the_panel_shows_the_rig_drawn_on_its_map(addon, tmp_path):
     made.pixels.foreach_get(pixels[1])
     assert np.array_equal(*pixels)
     bpy.data.images.remove(made)
-    layout = Layout()
-    panels = importlib.import_module(addon + ".panels")
-    panels.LIGHTRIG_PT_world.draw(type("Panel", (), {"layout": layout})(), bpy.context)
-    labels = [kwargs.get("text") for name, kwargs in layout.calls if name == "label"]
-    assert "16 lights, 100.0% of the energy in lights, 0.0% in the residual" in labels
-    icons = [kwargs["icon_value"] for name, kwargs in layout.calls if name == "template_icon"]
-    assert icons == [picture.preview.icon_id]
+    layout = draw_panel(addon)
+    assert "16 lights, 100.0% of the energy in lights, 0.0% in the residual" in labels(layout)
+    assert [kwargs["icon_value"] for kwargs, _ in layout.drawn("template_icon")] == [picture.preview.icon_id]
     # A second run replaces the picture with its own.
     assert bpy.ops.lightrig.extract_lights(lights=8) == {"FINISHED"}
     assert [i.name for i in bpy.data.images if "lights" in i.name] == ["LightRig sunrise lights"]
     assert scene["lightrig_summary"].startswith("8 lights")
+
+
+def the_button(layout):
+    """(the button's row, its operator's properties) in a drawn panel."""
+    (row,) = [child for name, _, child in layout.calls if name == "row"]
+    (_, op), = row.drawn("operator")
+    return row, op
+
+
+def test_the_panel_says_before_the_click_why_the_button_cannot_run(addon):
+    scene = world_with_hdri()
+    scene.world.node_tree.nodes.remove(nodes_of(scene, "TEX_ENVIRONMENT")[0])
+    layout = draw_panel(addon)
+    row, _ = the_button(layout)
+    assert row.enabled is False
+    assert [(k["text"], k["icon"]) for k, _ in layout.drawn("label")] == [
+        ("No Environment Texture with an image feeds the world's Background", "ERROR")]
+
+
+def test_the_panel_names_before_the_click_what_the_lights_will_leave_out(addon):
+    scene = world_with_hdri()
+    scene.lightrig.lights, scene.lightrig.world_mode = 12, "residual"
+    tree = scene.world.node_tree
+    hue = tree.nodes.new("ShaderNodeHueSaturation")
+    tree.links.new(nodes_of(scene, "TEX_ENVIRONMENT")[0].outputs["Color"], hue.inputs["Color"])
+    tree.links.new(hue.outputs["Color"], nodes_of(scene, "BACKGROUND")[0].inputs["Color"])
+    layout = draw_panel(addon)
+    row, op = the_button(layout)
+    assert row.enabled is True and (op.lights, op.world_mode) == (12, "residual")
+    assert labels(layout)[-2:] == ["The lights will leave out", "the Hue/Saturation/Value node between the image and the Background"]
+
+
+def test_the_panels_options_are_kept_with_the_scene_and_saved_with_the_file(addon, tmp_path):
+    scene = world_with_hdri()
+    scene.lightrig.lights, scene.lightrig.lambda_, scene.lightrig.world_mode = 7, 0.5, "keep"
+    path = tmp_path / "options.blend"
+    bpy.ops.wm.save_as_mainfile(filepath=str(path))
+    empty_scene()
+    assert bpy.context.scene.lightrig.lights == 64, "a new file starts from the defaults"
+    bpy.ops.wm.open_mainfile(filepath=str(path))
+    options = bpy.context.scene.lightrig
+    assert (options.lights, options.lambda_, options.world_mode) == (7, 0.5, "keep")
 
 
 def test_default_world_shows_the_hdri_to_the_camera_and_the_residual_to_the_rest(addon):
