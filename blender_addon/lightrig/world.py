@@ -47,7 +47,11 @@ def find_environment(world):
     background = lighting_background(world)
     texture = environment_texture(background)
     if texture is None:
-        raise ValueError("No Environment Texture with an image feeds the world's Background")
+        sky = _upstream(background, "TEX_SKY") is not None
+        raise ValueError(
+            "No Environment Texture with an image feeds the world's Background"
+            + (": a Sky Texture is procedural; bake it to an HDRI first" if sky else "")
+        )
     return texture, background
 
 
@@ -337,6 +341,13 @@ def _by_identifier(sockets, identifier):
 def environment_texture(background):
     """The Fed of the first Environment Texture found upstream of `background`'s (a Fed) colour,
     or None if there is none or it has no image."""
+    texture = _upstream(background, "TEX_ENVIRONMENT")
+    return texture if texture is not None and texture.socket.node.image is not None else None
+
+
+def _upstream(background, node_type):
+    """The Fed of the first node of `node_type` found walking upstream of `background`'s (a Fed)
+    colour, or None."""
     stack = [feed(background.socket.node.inputs["Color"], background.path)]
     seen = set()
     while stack:
@@ -348,7 +359,7 @@ def environment_texture(background):
         if key in seen:
             continue
         seen.add(key)
-        if node.type == "TEX_ENVIRONMENT":
-            return fed if node.image is not None else None
+        if node.type == node_type:
+            return fed
         stack.extend(feed(socket, fed.path) for socket in node.inputs)
     return None

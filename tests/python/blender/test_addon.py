@@ -643,6 +643,11 @@ def test_a_scene_without_world_or_texture_is_reported(addon):
     bpy.context.scene.world = world
     with pytest.raises(RuntimeError, match="Environment Texture"):
         bpy.ops.lightrig.extract_lights()
+    tree = world.node_tree
+    background = tree.get_output_node("CYCLES").inputs["Surface"].links[0].from_node
+    tree.links.new(tree.nodes.new("ShaderNodeTexSky").outputs["Color"], background.inputs["Color"])
+    with pytest.raises(RuntimeError, match="a Sky Texture is procedural; bake it to an HDRI first"):
+        bpy.ops.lightrig.extract_lights()
     assert rig_suns() == []
 
 
