@@ -22,13 +22,8 @@ import math
 import bpy
 from mathutils import Matrix, Vector
 
-
 REC709 = (0.2126, 0.7152, 0.0722)
-
-
 TAG = "lightrig"  # custom property on every datablock the builder creates
-
-
 ORIGINAL = "lightrig_original"  # on a world the builder made: the world it was made from
 
 

@@ -11,7 +11,6 @@ from . import rig_builder, world
 from .core import binary
 from .preferences import binary_preference
 
-
 WORLD_MODES = [
     ("camera", "Camera sees HDRI", "The camera still sees the original HDRI; every other ray sees only the residual"),
     ("residual", "Residual world", "Replace the world with the residual the lights leave"),

@@ -21,6 +21,7 @@ from mathutils import Euler, Matrix, Vector
 
 from . import rig_builder
 
+
 # An output socket and the group nodes entered, outermost first, on the way to it from the
 # world's own node tree: what a walk needs to leave a group again at its Group Input.
 Fed = namedtuple("Fed", "socket path")
