@@ -2,7 +2,6 @@
 albedo 0.8 renders 0.8·3/π = 0.76394, through the Blender script and through Blender's own glTF
 importer (../shared/REFERENCE.md measured 0.76391 for a sun of strength 3)."""
 
-import json
 import pathlib
 import runpy
 import sys
