@@ -1,7 +1,8 @@
 """lightrig: a button that turns the world's HDRI into a light rig.
 
 World properties > Light Rig > Extract Lights runs the lightrig program on the world's
-Environment Texture and builds the rig (Sun lights under one empty) with the same builder the
+Environment Texture, or on the world baked by Cycles when it is not one image (a Sky Texture,
+say: bake.py), and builds the rig (Sun lights under one empty) with the same builder the
 `lightrig export --format blender` scripts embed. File > Import > Light Rig (.json) reads a rig
 file made on the command line.
 """

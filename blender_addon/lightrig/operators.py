@@ -7,7 +7,7 @@ import tempfile
 import bpy
 from bpy_extras.io_utils import ImportHelper
 
-from . import rig_builder, world
+from . import bake, rig_builder, world
 from .core import binary
 from .preferences import binary_preference
 
@@ -33,28 +33,36 @@ PICTURE, SUMMARY = "lightrig_picture", "lightrig_summary"
 
 def summary(rig):
     """How many lights a rig has and how its energy splits, in a line."""
-    lit = rig_builder.luminance(rig["energy"]["lights"])
-    total = rig_builder.luminance(rig["energy"]["map"]) or 1.0
+    energy = {part: rig_builder.luminance(rig["energy"][part]) for part in ("map", "lights", "residual")}
+    total = energy["map"] or 1.0
     return "%d lights, %.1f%% of the energy in lights, %.1f%% in the residual" % (
-        len(rig["lights"]), 100 * lit / total, 100 * (1 - lit / total))
+        len(rig["lights"]), 100 * energy["lights"] / total, 100 * energy["residual"] / total)
 
 
 class Extraction:
-    """One run of the binary on the world's HDRI, from its start to the rig built in the scene.
-    What the rig needs of the world is read at the start, so that the run can go on in the
-    background while Blender stays responsive (LIGHTRIG_OT_extract.invoke)."""
+    """One run of the binary on the world's HDRI (or on the world baked, world.plan), from its
+    start to the rig built in the scene. What the rig needs of the world is read, and a bake
+    made, at the start, so that the run can go on in the background while Blender stays
+    responsive (LIGHTRIG_OT_extract.invoke)."""
 
-    def __init__(self, context, lights, lambda_):
+    def __init__(self, context, lights, lambda_, source="AUTO", bake_size="1024"):
         self.original = rig_builder.source_world(context.scene.world)
-        reading = world.read(self.original)
+        reading = world.plan(self.original, source)
         exe = binary.find(binary_preference(context))
-        texture, self.strength, self.rotation, self.left_out = reading
-        projection = ["--projection", "mirrorball"] if texture.projection == "MIRROR_BALL" else []
-        self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
+        texture, self.strength, self.rotation, self.left_out, self.baked_because = reading
+        projection = ["--projection", "mirrorball"] if texture and texture.projection == "MIRROR_BALL" else []
+        if texture is None:
+            self.name = "LightRig " + self.original.name
+        else:
+            self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
         self.timer = None
         self.folder = tempfile.TemporaryDirectory(prefix="lightrig-")
         try:
-            source = world.image_file(texture.image, self.folder.name)
+            if texture is None:
+                source = os.path.join(self.folder.name, "baked.exr")
+                bake.bake(self.original, source, int(bake_size))
+            else:
+                source = world.image_file(texture.image, self.folder.name)
             self.rig_path = os.path.join(self.folder.name, "rig.json")
             script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
             self.picture_path = os.path.join(self.folder.name, "lights.png")
@@ -126,6 +134,8 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
         default=-1.0,
     )
     world_mode: bpy.props.EnumProperty(name="World", items=WORLD_MODES, default="camera")
+    source: bpy.props.EnumProperty(name="Source", items=world.SOURCES, default="AUTO")
+    bake_size: bpy.props.EnumProperty(name="Bake Size", items=bake.SIZES, default="1024")
 
     def execute(self, context):
         """The whole run at once: for scripts and background Blender."""
@@ -159,7 +169,7 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
     def _start(self, context):
         """Starts the run; whether it started (else the reason is reported)."""
         try:
-            self._extraction = Extraction(context, self.lights, self.lambda_)
+            self._extraction = Extraction(context, self.lights, self.lambda_, self.source, self.bake_size)
         except (ValueError, binary.BinaryError) as e:
             self.report({"ERROR"}, str(e))
             return False
@@ -178,7 +188,8 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
             return {"CANCELLED"}
         finally:
             self._extraction.close(context)
-        self.report({"INFO"}, "lightrig: %s (picture: image %r)" % (summary(rig), context.scene[PICTURE].name))
+        baked = " from the world baked by Cycles" if self._extraction.baked_because else ""
+        self.report({"INFO"}, "lightrig: %s%s (picture: image %r)" % (summary(rig), baked, context.scene[PICTURE].name))
         if self._extraction.left_out:
             self.report({"WARNING"}, "lightrig: the lights leave out " + "; ".join(self._extraction.left_out))
         context.view_layer.objects.active = root

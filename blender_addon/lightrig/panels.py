@@ -23,9 +23,12 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
         layout.prop(settings, "lights")
         layout.prop(settings, "lambda_")
         layout.prop(settings, "world_mode")
+        layout.prop(settings, "source")
+        if settings.source != "IMAGE":
+            layout.prop(settings, "bake_size")
         # The world as the button would read it, so that a problem shows before the click.
         try:
-            reading = world.read(rig_builder.source_world(context.scene.world))
+            reading = world.plan(rig_builder.source_world(context.scene.world), settings.source)
         except ValueError as e:
             reading = None
             layout.label(text=str(e), icon="ERROR")
@@ -35,6 +38,13 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
         op.lights = settings.lights
         op.lambda_ = settings.lambda_
         op.world_mode = settings.world_mode
+        op.source, op.bake_size = settings.source, settings.bake_size
+        if reading is not None and reading.baked_because:
+            box = layout.box()
+            width = int(settings.bake_size)
+            box.label(text="The world will be baked by Cycles, %d × %d" % (width, width // 2), icon="RENDER_STILL")
+            for line in reading.baked_because:
+                box.label(text=line)
         if reading is not None and reading.left_out:
             box = layout.box()
             box.label(text="The lights will leave out", icon="INFO")
@@ -56,3 +66,5 @@ class LightRigSettings(bpy.types.PropertyGroup):
     lights: LIGHTRIG_OT_extract.__annotations__["lights"]
     lambda_: LIGHTRIG_OT_extract.__annotations__["lambda_"]
     world_mode: LIGHTRIG_OT_extract.__annotations__["world_mode"]
+    source: LIGHTRIG_OT_extract.__annotations__["source"]
+    bake_size: LIGHTRIG_OT_extract.__annotations__["bake_size"]

@@ -1,6 +1,7 @@
 """Reading the world's HDRI set-up as Cycles renders it: the Background that lights the scene,
 its Environment Texture and the image's file, the turns of the texture's coordinates, the
-values of its settings, and what of it a rig cannot carry.
+values of its settings, and what of it a rig cannot carry; and, from that, whether the button
+reads the image's file or bakes the world (`plan`, bake.py).
 
 The world's nodes are walked as Cycles evaluates them: from the World Output Cycles renders,
 through Reroutes and muted nodes, into node groups and out of them again, with the settings
@@ -19,7 +20,7 @@ from collections import namedtuple
 import bpy
 from mathutils import Euler, Matrix, Vector
 
-from . import rig_builder
+from . import bake, rig_builder
 
 
 # An output socket and the group nodes entered, outermost first, on the way to it from the
@@ -27,31 +28,75 @@ from . import rig_builder
 Fed = namedtuple("Fed", "socket path")
 
 
-# What a rig needs of a world: its Environment Texture node, its Background's strength, the
-# rotation (or reflection) that takes the rig's frame to the world's, and what it cannot carry.
-Reading = namedtuple("Reading", "texture strength rotation left_out")
+# What a rig needs of a world: its Environment Texture node (None for a world that is baked),
+# its Background's strength, the rotation (or reflection) that takes the rig's frame to the
+# world's, what it cannot carry, and why the world is baked (lines for the user; empty if not).
+Reading = namedtuple("Reading", "texture strength rotation left_out baked_because")
+
+
+class NotAnImage(ValueError):
+    """A world that lights the scene, though not from one Environment Texture: a bake sees it."""
+
+
+# Where the lights are found (the Source option).
+SOURCES = [
+    ("AUTO", "Automatic", "The world's image file when the rig can carry the world as it is, else a bake of the world"),
+    ("IMAGE", "Image File", "The file of the world's Environment Texture, read as it is"),
+    ("BAKE", "Bake World", "The world as Cycles shows it to the rays that light the scene, rendered to a lat-long map"),
+]
+
+EEVEE_OUTPUT = "the world's separate EEVEE output, left as it is"
+
+
+def plan(world, source="AUTO"):
+    """The Reading the button works from, for `source` (SOURCES): the image's file (`read`), or
+    a bake of the world when asked for, when the world is not lit by one image (a Sky Texture,
+    two HDRIs mixed) or, for AUTO, when the image would leave out what the bake keeps (all
+    but an EEVEE output). Raises ValueError with a message for the user."""
+    try:
+        reading = read(world)
+    except NotAnImage as e:
+        if source == "IMAGE":
+            raise
+        return baked(world, [str(e)])
+    kept = [note for note in reading.left_out if note != EEVEE_OUTPUT]
+    if source == "BAKE":
+        return baked(world, ["Source is Bake World"])
+    if source == "AUTO" and kept:
+        return baked(world, ["The image alone would leave out:"] + kept)
+    return reading
+
+
+def baked(world, because):
+    """The Reading of `world` baked (bake.py): in the world's own frame at strength 1, leaving
+    out only an EEVEE output and what the Light Path tells rays other than the camera's."""
+    notes = _eevee_apart(world)
+    for name in sorted(bake.light_path_outputs(world.node_tree) - {"Is Camera Ray"}):
+        notes.append("the Light Path's %s, baked as a camera ray sees it" % name)
+    return Reading(None, 1.0, None, notes, because)
 
 
 def read(world):
-    """The Reading of `world`, or raises ValueError with a message for the user."""
+    """The Reading of `world`'s image, or raises ValueError (NotAnImage for a world a bake
+    can see) with a message for the user."""
     texture, background = find_environment(world)
     notes = left_out(world, texture, background)
     strength = setting(background.socket.node, "Strength", background.path, notes)
     frame = coordinates_frame(texture, notes)
     node = texture.socket.node
-    return Reading(node, strength, _product(frame, texture_frame(node)), notes)
+    return Reading(node, strength, _product(frame, texture_frame(node)), notes, [])
 
 
 def find_environment(world):
     """(Environment Texture, Background) that light `world`, each a Fed of its output, or
-    raises ValueError with a message for the user."""
+    raises ValueError (NotAnImage for a world lit otherwise) with a message for the user."""
     background = lighting_background(world)
     texture = environment_texture(background)
     if texture is None:
         sky = _upstream(background, "TEX_SKY") is not None
-        raise ValueError(
+        raise NotAnImage(
             "No Environment Texture with an image feeds the world's Background"
-            + (": a Sky Texture is procedural; bake it to an HDRI first" if sky else "")
+            + (": a Sky Texture is procedural" if sky else "")
         )
     return texture, background
 
@@ -62,10 +107,7 @@ def left_out(world, texture, background):
     a colour space Blender converts it from, nodes that change the image's colours on its way to
     the Background, and an output of EEVEE's own, which the rig's world does not replace.
     `texture` and `background` are Fed."""
-    notes = []
-    tree = world.node_tree
-    if tree.get_output_node("EEVEE") != rig_builder.world_output(tree):
-        notes.append("the world's separate EEVEE output, left as it is")
+    notes = _eevee_apart(world)
     image = texture.socket.node.image
     if image.file_format in READ_BY_LIGHTRIG:  # else Blender decodes it for lightrig (image_file)
         if image.is_dirty:
@@ -80,6 +122,13 @@ def left_out(world, texture, background):
     if colour.socket.node != texture.socket.node:
         notes.append("the %s node between the image and the Background" % colour.socket.node.name)
     return notes
+
+
+def _eevee_apart(world):
+    """[EEVEE_OUTPUT] if `world` has an output of EEVEE's own, which the rig's world does not
+    replace, else []."""
+    tree = world.node_tree
+    return [EEVEE_OUTPUT] if tree.get_output_node("EEVEE") != rig_builder.world_output(tree) else []
 
 
 def setting(node, name, path, notes):
@@ -244,7 +293,7 @@ def lighting_background(world):
         if shader is None:
             raise ValueError("The world's Light Path mix shows nothing to the rays that light the scene")
     if shader.socket.node.type != "BACKGROUND":
-        raise ValueError(
+        raise NotAnImage(
             'The world\'s output is not fed by a Background node, nor by a Light Path "Is Camera Ray" mix of one'
         )
     return shader

@@ -158,11 +158,17 @@ def the_button(layout):
 def test_the_panel_says_before_the_click_why_the_button_cannot_run(addon):
     scene = world_with_hdri()
     scene.world.node_tree.nodes.remove(nodes_of(scene, "TEX_ENVIRONMENT")[0])
+    scene.lightrig.source = "IMAGE"
     layout = draw_panel(addon)
     row, _ = the_button(layout)
     assert row.enabled is False
     assert [(k["text"], k["icon"]) for k, _ in layout.drawn("label")] == [
         ("No Environment Texture with an image feeds the world's Background", "ERROR")]
+    scene.lightrig.source = "AUTO"  # a bake would see the Background's colour, but not without an output
+    scene.world.node_tree.nodes.remove(nodes_of(scene, "BACKGROUND")[0])
+    row, _ = the_button(layout := draw_panel(addon))
+    assert row.enabled is False
+    assert [(k["text"], k["icon"]) for k, _ in layout.drawn("label")] == [("The world's output is not connected", "ERROR")]
 
 
 def test_the_panel_names_before_the_click_what_the_lights_will_leave_out(addon):
@@ -172,15 +178,23 @@ def test_the_panel_names_before_the_click_what_the_lights_will_leave_out(addon):
     hue = tree.nodes.new("ShaderNodeHueSaturation")
     tree.links.new(nodes_of(scene, "TEX_ENVIRONMENT")[0].outputs["Color"], hue.inputs["Color"])
     tree.links.new(hue.outputs["Color"], nodes_of(scene, "BACKGROUND")[0].inputs["Color"])
+    hue_note = "the Hue/Saturation/Value node between the image and the Background"
     layout = draw_panel(addon)
     row, op = the_button(layout)
-    assert row.enabled is True and (op.lights, op.world_mode) == (12, "residual")
-    assert labels(layout)[-2:] == ["The lights will leave out", "the Hue/Saturation/Value node between the image and the Background"]
+    assert row.enabled is True and (op.lights, op.world_mode, op.source) == (12, "residual", "AUTO")
+    assert labels(layout)[-3:] == [
+        "The world will be baked by Cycles, 1024 × 512", "The image alone would leave out:", hue_note]
+    scene.lightrig.source, scene.lightrig.bake_size = "IMAGE", "2048"
+    layout = draw_panel(addon)
+    _, op = the_button(layout)
+    assert (op.source, op.bake_size) == ("IMAGE", "2048")
+    assert labels(layout)[-2:] == ["The lights will leave out", hue_note]
 
 
 def test_the_panels_options_are_kept_with_the_scene_and_saved_with_the_file(addon, tmp_path):
     scene = world_with_hdri()
     scene.lightrig.lights, scene.lightrig.lambda_, scene.lightrig.world_mode = 7, 0.5, "keep"
+    scene.lightrig.source, scene.lightrig.bake_size = "BAKE", "4096"
     path = tmp_path / "options.blend"
     bpy.ops.wm.save_as_mainfile(filepath=str(path))
     empty_scene()
@@ -188,6 +202,7 @@ def test_the_panels_options_are_kept_with_the_scene_and_saved_with_the_file(addo
     bpy.ops.wm.open_mainfile(filepath=str(path))
     options = bpy.context.scene.lightrig
     assert (options.lights, options.lambda_, options.world_mode) == (7, 0.5, "keep")
+    assert (options.source, options.bake_size) == ("BAKE", "4096")
 
 
 def test_default_world_shows_the_hdri_to_the_camera_and_the_residual_to_the_rest(addon):
@@ -357,7 +372,7 @@ def fed_by_vector_math(scene):
 def test_image_coordinates_the_rig_cannot_follow_are_reported(addon, bend):
     scene = world_with_hdri(rotation=(math.radians(20.0), 0.0, 0.0))
     expected = bend(scene)
-    op = driven(addon, 4)
+    op = driven(addon, 4, source="IMAGE")
     assert until_done(op) == {"FINISHED"}
     kind, message = op.reports[-1]
     assert kind == {"WARNING"}, op.reports
@@ -386,8 +401,9 @@ def mirror_ball_image(path, size, radiance):
     bpy.data.images.remove(image)
 
 
+@pytest.mark.parametrize("source", ["IMAGE", "BAKE"])
 @pytest.mark.parametrize("rotation", [None, (math.radians(30.0), 0.0, 0.0)], ids=["plain", "mapping"])
-def test_a_mirror_ball_world_gives_the_lights_and_residual_cycles_shows(addon, tmp_path, rotation):
+def test_a_mirror_ball_world_gives_the_lights_and_residual_cycles_shows(addon, tmp_path, rotation, source):
     import numpy as np
 
     sun_seen = Vector((0.5, -0.6, 0.4)).normalized()  # in the image's frame, off every axis
@@ -399,7 +415,7 @@ def test_a_mirror_ball_world_gives_the_lights_and_residual_cycles_shows(addon, t
     # The Mapping feeds R·d to the texture, so the image's t is seen from d = Rᵀ·t.
     sun = Euler(rotation).to_matrix().transposed() @ sun_seen if rotation else sun_seen
     assert render_max(scene, sun) > 100.0, "the test's mirror-ball frame is not the one Cycles uses"
-    assert bpy.ops.lightrig.extract_lights(lights=1, lambda_=3.0, world_mode="residual") == {"FINISHED"}
+    assert bpy.ops.lightrig.extract_lights(lights=1, lambda_=3.0, world_mode="residual", source=source) == {"FINISHED"}
     (light,) = rig_suns()
     assert angle_deg(towards(light), sun) < 1.0
     # The residual world (lat-long in the rig frame) turned the same way: brightest along +X,
@@ -452,6 +468,108 @@ def test_a_backplate_world_is_lit_by_the_hdri_the_other_rays_see(addon, tmp_path
     assert residual.inputs["Vector"].links[0].from_node.type == "MAPPING", "the residual turns with the HDRI"
     root = rig_suns()[0].parent
     assert root.matrix_world.to_euler("XYZ").z == pytest.approx(math.radians(-40.0), abs=1e-6)
+
+
+def read_exr(path):
+    """(H, W, 3) float64 RGB of an OpenEXR file, top row first."""
+    import numpy as np
+    import OpenEXR
+
+    with OpenEXR.File(str(path)) as f:
+        channels = f.channels()
+        pixels = channels["RGB"].pixels if "RGB" in channels else channels["RGBA"].pixels[..., :3]
+    return np.asarray(pixels, dtype=np.float64)
+
+
+def datablock_counts():
+    return [len(c) for c in (bpy.data.scenes, bpy.data.objects, bpy.data.cameras, bpy.data.worlds, bpy.data.node_groups)]
+
+
+def test_an_image_world_baked_is_its_image_and_the_bake_leaves_nothing_behind(addon, tmp_path):
+    import numpy as np
+
+    bake = importlib.import_module(addon + ".bake")
+    scene = with_backplate(world_with_hdri())  # the bake sees the HDRI, not the camera's plate
+    nodes_of(scene, "TEX_ENVIRONMENT")[0].interpolation = "Closest"  # each pixel shows one texel
+    before = datablock_counts()
+    bake.bake(scene.world, str(tmp_path / "baked.exr"), 1024)
+    baked, image = read_exr(tmp_path / "baked.exr"), read_exr(SUNRISE)
+    assert baked.shape == image.shape == (512, 1024, 3)
+    assert np.abs(baked - image).sum() / image.sum() < 1e-3, "same frame, same linear values"
+    assert datablock_counts() == before, "its scene, camera and world copy are removed"
+    assert camera_sees(scene).name == "Backplate", "the world itself is left as it was"
+    # The artist's render slot stays the active one; the bake has a slot of its own.
+    slots = next(i for i in bpy.data.images if i.type == "RENDER_RESULT").render_slots
+    slots.active_index = 2
+    bake.bake(scene.world, str(tmp_path / "again.exr"), 256)
+    assert slots.active_index == 2 and [s.name for s in slots].count("lightrig bake") == 1
+
+
+def test_a_sky_texture_world_is_baked_and_its_sun_becomes_a_light(addon):
+    empty_scene()
+    scene = bpy.context.scene
+    scene.world = bpy.data.worlds.new("Sky")
+    tree = scene.world.node_tree
+    sky = tree.nodes.new("ShaderNodeTexSky")
+    sky.sun_elevation, sky.sun_rotation = math.radians(30.0), math.radians(60.0)
+    tree.links.new(sky.outputs["Color"], nodes_of(scene, "BACKGROUND")[0].inputs["Color"])
+    assert labels(draw_panel(addon))[-2:] == [
+        "The world will be baked by Cycles, 1024 × 512",
+        "No Environment Texture with an image feeds the world's Background: a Sky Texture is procedural",
+    ]
+    op = driven(addon, 16)
+    assert until_done(op) == {"FINISHED"}
+    kind, message = op.reports[-1]
+    assert kind == {"INFO"} and "16 lights" in message and "from the world baked by Cycles" in message
+    sun = max(rig_suns(), key=lambda o: o.data.energy)
+    # Blender's sun is `sun_elevation` above the horizon, `sun_rotation` clockwise from +Y.
+    e, r = sky.sun_elevation, sky.sun_rotation
+    assert angle_deg(towards(sun), (math.cos(e) * math.sin(r), math.cos(e) * math.cos(r), math.sin(e))) < 0.2
+    assert 0.4 < math.degrees(sun.data.angle) < 0.8, "about the sky's 0.545° disc"
+    assert sun.parent.name == "LightRig Sky"
+    assert camera_sees(scene).name == "Background", "the camera still sees the sky"
+
+
+def added_backgrounds(scene):
+    """world_with_hdri's world with its Background added to a second one of the same image."""
+    tree = scene.world.node_tree
+    out, first = nodes_of(scene, "OUTPUT_WORLD")[0], nodes_of(scene, "BACKGROUND")[0]
+    second, add = tree.nodes.new("ShaderNodeBackground"), tree.nodes.new("ShaderNodeAddShader")
+    tree.links.new(nodes_of(scene, "TEX_ENVIRONMENT")[0].outputs["Color"], second.inputs["Color"])
+    tree.links.new(first.outputs["Background"], add.inputs[0])
+    tree.links.new(second.outputs["Background"], add.inputs[1])
+    tree.links.new(add.outputs["Shader"], out.inputs["Surface"])
+
+
+def multiplied_colour(scene):
+    """world_with_hdri's world with the image multiplied by 2 on its way to the Background."""
+    tree = scene.world.node_tree
+    mix = tree.nodes.new("ShaderNodeMix")
+    mix.data_type, mix.blend_type, mix.clamp_result = "RGBA", "MULTIPLY", False
+    socket = {s.identifier: s for s in (*mix.inputs, *mix.outputs)}  # a Mix has A, B, Result of each type
+    socket["Factor_Float"].default_value = 1.0
+    socket["B_Color"].default_value = (2.0, 2.0, 2.0, 1.0)
+    tree.links.new(nodes_of(scene, "TEX_ENVIRONMENT")[0].outputs["Color"], socket["A_Color"])
+    tree.links.new(socket["Result_Color"], nodes_of(scene, "BACKGROUND")[0].inputs["Color"])
+
+
+@pytest.mark.parametrize("doubled", [added_backgrounds, multiplied_colour], ids=lambda f: f.__name__)
+def test_a_world_the_image_alone_cannot_give_is_baked_with_what_its_nodes_do(addon, tmp_path, doubled):
+    scene = world_with_hdri(rotation=(0.0, 0.0, math.radians(40.0)))
+    doubled(scene)
+    with pytest.raises(RuntimeError) if doubled is added_backgrounds else contextlib.nullcontext():
+        bpy.ops.lightrig.extract_lights(lights=16, source="IMAGE")  # one Background, or a warning
+    assert bpy.ops.lightrig.extract_lights(lights=16) == {"FINISHED"}
+    image = rig_of(tmp_path, 16)
+    suns = [o for o in rig_suns() if o.parent.name == "LightRig HDRI"]  # a bake is named after its world
+    assert len(suns) == 16
+    total = sum(o.data.energy * o.data.color[1] for o in suns)
+    # Cycles' bilinear lookup of the image loses 0.2% of its energy at the bake's size.
+    assert total == pytest.approx(2.0 * image["energy"]["lights"][1], rel=5e-3)
+    brightest = max(image["lights"], key=lambda l: sum(l["irradiance"]))
+    turned = Euler((0.0, 0.0, math.radians(-40.0))).to_matrix() @ Vector(brightest["direction"])
+    assert angle_deg(towards(max(suns, key=lambda o: o.data.energy)), turned) < 1.0, "the Mapping's turn is baked in"
+    assert suns[0].parent.matrix_world.to_3x3() == Matrix.Identity(3), "a bake is in the world's own frame"
 
 
 def test_of_two_world_outputs_the_one_cycles_renders_is_read_and_rewired(addon):
@@ -566,17 +684,21 @@ def test_settings_are_read_with_blenders_implicit_conversions(addon):
 
 def test_a_rotation_that_differs_by_ray_is_reported(addon):
     grouped_world(strength=1.0, angle=math.radians(40.0), rotation_from="noise")
-    op = driven(addon, 4)
+    op = driven(addon, 4, source="IMAGE")
     assert until_done(op) == {"FINISHED"}
     kind, message = op.reports[-1]
     assert kind == {"WARNING"} and "Mapping's linked Rotation" in message, op.reports
 
 
-def test_a_mix_keyed_by_another_ray_is_reported(addon):
+def test_a_mix_keyed_by_another_ray_is_baked_as_the_camera_sees_it_and_reported(addon):
     with_backplate(world_with_hdri(), key="Is Shadow Ray")
     with pytest.raises(RuntimeError, match="Is Camera Ray"):
-        bpy.ops.lightrig.extract_lights(lights=8)
+        bpy.ops.lightrig.extract_lights(lights=8, source="IMAGE")
     assert rig_suns() == []
+    op = driven(addon, 8)
+    assert until_done(op) == {"FINISHED"} and len(rig_suns()) == 8
+    kind, message = op.reports[-1]
+    assert kind == {"WARNING"} and "the Light Path's Is Shadow Ray, baked as a camera ray sees it" in message, op.reports
 
 
 def test_what_the_lights_cannot_carry_is_reported(addon):
@@ -597,7 +719,7 @@ def test_what_the_lights_cannot_carry_is_reported(addon):
     eevee = tree.nodes.new("ShaderNodeOutputWorld")
     eevee.target = "EEVEE"
     tree.links.new(background.outputs["Background"], eevee.inputs["Surface"])
-    op = driven(addon, 8)
+    op = driven(addon, 8, source="IMAGE")
     assert until_done(op) == {"FINISHED"} and len(rig_suns()) == 8
     kind, message = op.reports[-1]
     assert kind == {"WARNING"}, op.reports
@@ -642,12 +764,12 @@ def test_a_scene_without_world_or_texture_is_reported(addon):
     world = bpy.data.worlds.new("Plain")
     bpy.context.scene.world = world
     with pytest.raises(RuntimeError, match="Environment Texture"):
-        bpy.ops.lightrig.extract_lights()
+        bpy.ops.lightrig.extract_lights(source="IMAGE")
     tree = world.node_tree
     background = tree.get_output_node("CYCLES").inputs["Surface"].links[0].from_node
     tree.links.new(tree.nodes.new("ShaderNodeTexSky").outputs["Color"], background.inputs["Color"])
-    with pytest.raises(RuntimeError, match="a Sky Texture is procedural; bake it to an HDRI first"):
-        bpy.ops.lightrig.extract_lights()
+    with pytest.raises(RuntimeError, match="a Sky Texture is procedural"):
+        bpy.ops.lightrig.extract_lights(source="IMAGE")
     assert rig_suns() == []
 
 
@@ -712,7 +834,7 @@ def test_a_failing_binary_shows_its_message(addon, tmp_path):
     assert rig_suns() == []
 
 
-def driven(addon, lights, world_mode="camera", lambda_=-1.0):
+def driven(addon, lights, world_mode="camera", lambda_=-1.0, source="AUTO", bake_size="1024"):
     """The button's operator as Blender's event loop drives it after invoke: headless bpy has no
     window, so no event loop, and an operator's Python class cannot be made outside one; its own
     modal methods are put on a plain object and given events by hand."""
@@ -721,6 +843,7 @@ def driven(addon, lights, world_mode="camera", lambda_=-1.0):
     Driven = type("Driven", (), {**methods, "report": lambda self, kind, message: self.reports.append((kind, message))})
     op = Driven()
     op.lights, op.lambda_, op.world_mode, op.reports = lights, lambda_, world_mode, []
+    op.source, op.bake_size = source, bake_size
     assert op._start(bpy.context)
     return op
 

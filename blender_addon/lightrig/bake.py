@@ -1,0 +1,126 @@
+"""Baking a world into a lat-long map: what Cycles shows the rays that light a scene, rendered
+through an equirectangular camera, for the worlds a rig cannot be read from as one image file
+(a Sky Texture, two HDRIs mixed, an image tinted by nodes, ...).
+
+The camera looks along +X with +Z up, rotation (90°, 0, −90°): Cycles' equirectangular camera
+then shows the default Environment Texture mapping, the lat-long frame lightrig reads, so the
+bake needs no turn. Each pixel is the mean over its own rectangle of the image (a box filter
+one pixel wide), sampled until the pixel is converged (adaptive sampling: the few pixels on a
+sun's rim take the most samples). An image world baked at its own size with Closest
+interpolation gives its file back to 3e-5 (tests/python/blender/test_addon.py).
+"""
+
+import math
+
+import bpy
+
+# Samples per pixel: at least the first, at most the second, more while the pixel's noise is
+# above the threshold. A 0.545° sun baked at 1024 × 512 comes within 0.1% of its energy at
+# 1024 samples (0.3% at a fixed 64, 1.7% at 16), in 5 s on 2 cores.
+MIN_SAMPLES, MAX_SAMPLES, NOISE_THRESHOLD = 16, 1024, 0.002
+
+# Baked sizes (width; the height is half): the sun of a sky is a few pixels wide at 1024.
+SIZES = [
+    ("1024", "1024 × 512", "About 5 s; a 0.5° sun becomes a light about 0.7° wide"),
+    ("2048", "2048 × 1024", "About 15 s; sharper suns and edges"),
+    ("4096", "4096 × 2048", "About a minute"),
+]
+
+
+def bake(world, path, width):
+    """Renders what `world` shows the rays that light a scene (`_lighting_copy`) as a `width` ×
+    `width`/2 float OpenEXR at `path`, in Blender's world frame, which is lightrig's. Everything
+    it makes for the render is removed again, and the artist's renders are kept (`_own_render_slot`)."""
+    made = []  # (the bpy.data collection, the datablock), to remove in reverse
+    try:
+        scene = _bake_scene(_lighting_copy(world, made), width, made)
+        scene.render.filepath = path
+        with _own_render_slot():
+            try:
+                bpy.ops.render.render(write_still=True, scene=scene.name)
+            except RuntimeError as e:
+                raise ValueError("Cycles could not bake the world: %s" % e) from e
+    finally:
+        for collection, datablock in reversed(made):
+            collection.remove(datablock)
+
+
+def _bake_scene(world, width, made):
+    scene = bpy.data.scenes.new("lightrig bake")
+    made.append((bpy.data.scenes, scene))
+    scene.world = world
+    world.cycles.sampling_method = "NONE"  # no importance map to build: nothing is shaded
+    scene.render.engine = "CYCLES"
+    cycles = scene.cycles
+    cycles.device = "CPU"
+    cycles.use_denoising = False
+    cycles.use_adaptive_sampling = True
+    cycles.adaptive_min_samples, cycles.samples = MIN_SAMPLES, MAX_SAMPLES
+    cycles.adaptive_threshold = NOISE_THRESHOLD
+    cycles.pixel_filter_type, cycles.filter_width = "BOX", 1.0
+    render = scene.render
+    render.resolution_x, render.resolution_y, render.resolution_percentage = width, width // 2, 100
+    render.use_file_extension = False
+    render.image_settings.file_format = "OPEN_EXR"
+    render.image_settings.color_depth = "32"  # scene-linear floats: no view transform applies
+    lens = bpy.data.cameras.new("lightrig bake")
+    made.append((bpy.data.cameras, lens))
+    lens.type, lens.panorama_type = "PANO", "EQUIRECTANGULAR"
+    camera = bpy.data.objects.new("lightrig bake", lens)
+    made.append((bpy.data.objects, camera))
+    camera.rotation_euler = (math.pi / 2, 0.0, -math.pi / 2)  # module notes
+    scene.collection.objects.link(camera)
+    scene.camera = camera
+    return scene
+
+
+def _lighting_copy(world, made):
+    """A copy of `world` in which Light Path's "Is Camera Ray" is 0 (in its node groups too,
+    copied), so that the camera sees what the other rays see: the HDRI behind a backplate."""
+    copy = world.copy()
+    made.append((bpy.data.worlds, copy))
+    _as_lit(copy.node_tree, made)
+    return copy
+
+
+def _as_lit(tree, made):
+    for node in list(tree.nodes):
+        if node.type == "LIGHT_PATH":
+            for link in list(node.outputs["Is Camera Ray"].links):
+                zero = tree.nodes.new("ShaderNodeValue")
+                zero.outputs[0].default_value = 0.0
+                tree.links.new(zero.outputs[0], link.to_socket)
+        elif node.type == "GROUP" and node.node_tree is not None and light_path_outputs(node.node_tree):
+            node.node_tree = node.node_tree.copy()
+            made.append((bpy.data.node_groups, node.node_tree))
+            _as_lit(node.node_tree, made)
+
+
+def light_path_outputs(tree):
+    """The names of the Light Path outputs that feed other nodes in `tree` and its node groups."""
+    names = set()
+    for node in tree.nodes:
+        if node.type == "LIGHT_PATH":
+            names.update(socket.name for socket in node.outputs if socket.is_linked)
+        elif node.type == "GROUP" and node.node_tree is not None:
+            names |= light_path_outputs(node.node_tree)
+    return names
+
+
+class _own_render_slot:
+    """Renders into the Render Result's slot "lightrig bake" (made once, kept: the bake can be
+    looked at there), so that the artist's renders stay in their slots."""
+
+    def __enter__(self):
+        self.result = next((i for i in bpy.data.images if i.type == "RENDER_RESULT"), None)
+        if self.result is not None:
+            slots = self.result.render_slots
+            self.active = slots.active_index
+            slots.active = next((s for s in slots if s.name == SLOT), None) or slots.new(name=SLOT)
+
+    def __exit__(self, *exc):
+        if self.result is not None:
+            self.result.render_slots.active_index = self.active
+
+
+SLOT = "lightrig bake"
