@@ -9,7 +9,6 @@ import runpy
 import shutil
 import sys
 
-import numpy as np
 import pytest
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
@@ -189,3 +188,30 @@ def test_rig_renders_like_the_map_in_cycles(results_of, name, variant):
     mean, block = results_of(name)[variant]
     assert abs(mean - 1) < canon.THRESHOLDS["mean"], f"{variant}: mean luminance ratio {mean}"
     assert block < canon.THRESHOLDS["block"], f"{variant}: block error {block}"
+
+
+def test_a_sky_texture_world_renders_like_the_rig_the_add_on_bakes_from_it(addon, tmp_path):
+    """A procedural world, which only a bake can give lightrig: Blender's default Sky Texture
+    with a low sun, the reference twice (its own noise), and the add-on's rig with its defaults,
+    the camera still seeing the sky."""
+    need(bpy is not None, "bpy==5.0.1 (pip)")
+    images = {}
+    for variant, seed in (("reference", 1), ("reference (seed 2)", 2), ("add-on", 0)):
+        scene = build_scene()
+        scene.world = bpy.data.worlds.new("Sky")
+        tree = scene.world.node_tree
+        sky = tree.nodes.new("ShaderNodeTexSky")
+        sky.sun_elevation, sky.sun_rotation = math.radians(25.0), math.radians(140.0)
+        background = next(n for n in tree.nodes if n.type == "BACKGROUND")
+        tree.links.new(sky.outputs["Color"], background.inputs["Color"])
+        scene.cycles.samples = SAMPLES if variant == "add-on" else 2 * SAMPLES
+        if variant == "add-on":
+            assert bpy.ops.lightrig.extract_lights() == {"FINISHED"}
+        images[variant] = render(scene, tmp_path / f"sky.{seed}.exr", seed=seed)
+    results = canon.record(OUT, "blender sky texture", "cycles", images)
+    print(json.dumps(results))
+    mean, block = results["reference (seed 2)"]
+    assert abs(mean - 1) < 0.002 and block < 0.005, f"the reference's own noise is {(mean, block)}"
+    mean, block = results["add-on"]
+    assert abs(mean - 1) < canon.THRESHOLDS["mean"], f"mean luminance ratio {mean}"
+    assert block < canon.THRESHOLDS["block"], f"block error {block}"
