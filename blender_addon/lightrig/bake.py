@@ -7,7 +7,7 @@ then shows the default Environment Texture mapping, the lat-long frame lightrig 
 bake needs no turn. Each pixel is the mean over its own rectangle of the image (a box filter
 one pixel wide), sampled until the pixel is converged (adaptive sampling: the few pixels on a
 sun's rim take the most samples). An image world baked at its own size with Closest
-interpolation gives its file back to 3e-5 (tests/python/blender/test_addon.py).
+interpolation gives its file back to 2.6e-5 (tests/python/blender/test_addon.py).
 """
 
 import math
@@ -15,15 +15,15 @@ import math
 import bpy
 
 # Samples per pixel: at least the first, at most the second, more while the pixel's noise is
-# above the threshold. A 0.545° sun baked at 1024 × 512 comes within 0.1% of its energy at
-# 1024 samples (0.3% at a fixed 64, 1.7% at 16), in 5 s on 2 cores.
+# above the threshold. A 0.545° sun baked so at 1024 × 512 holds 0.15% more energy than baked
+# at 4096 × 2048 (at a fixed 64 samples a pixel 0.4% more, at 16 1.6% less).
 MIN_SAMPLES, MAX_SAMPLES, NOISE_THRESHOLD = 16, 1024, 0.002
 
-# Baked sizes (width; the height is half): the sun of a sky is a few pixels wide at 1024.
+# Baked sizes (width; the height is half), with the time a sky takes on 2 cores.
 SIZES = [
-    ("1024", "1024 × 512", "About 5 s; a 0.5° sun becomes a light about 0.7° wide"),
-    ("2048", "2048 × 1024", "About 15 s; sharper suns and edges"),
-    ("4096", "4096 × 2048", "About a minute"),
+    ("1024", "1024 × 512", "About 5 s; a sky's 0.545° sun is 2 pixels wide"),
+    ("2048", "2048 × 1024", "About 20 s; sharper edges"),
+    ("4096", "4096 × 2048", "About 75 s"),
 ]
 
 
@@ -107,6 +107,9 @@ def light_path_outputs(tree):
     return names
 
 
+SLOT = "lightrig bake"
+
+
 class _own_render_slot:
     """Renders into the Render Result's slot "lightrig bake" (made once, kept: the bake can be
     looked at there), so that the artist's renders stay in their slots."""
@@ -121,6 +124,3 @@ class _own_render_slot:
     def __exit__(self, *exc):
         if self.result is not None:
             self.result.render_slots.active_index = self.active
-
-
-SLOT = "lightrig bake"

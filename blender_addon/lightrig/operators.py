@@ -41,9 +41,9 @@ def summary(rig):
 
 class Extraction:
     """One run of the binary on the world's HDRI (or on the world baked, world.plan), from its
-    start to the rig built in the scene. What the rig needs of the world is read, and a bake
-    made, at the start, so that the run can go on in the background while Blender stays
-    responsive (LIGHTRIG_OT_extract.invoke)."""
+    start to the rig built in the scene. What the rig needs of the world is read at the start,
+    so that the run can go on in the background while Blender stays responsive; a bake, which
+    Blender waits for, is made when `begin` is called (LIGHTRIG_OT_extract.invoke)."""
 
     def __init__(self, context, lights, lambda_, source="AUTO", bake_size="1024"):
         self.original = rig_builder.source_world(context.scene.world)
@@ -55,26 +55,42 @@ class Extraction:
             self.name = "LightRig " + self.original.name
         else:
             self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
-        self.timer = None
+        self.timer, self.run = None, None
+        self.bake_width = int(bake_size)
         self.folder = tempfile.TemporaryDirectory(prefix="lightrig-")
         try:
             if texture is None:
-                source = os.path.join(self.folder.name, "baked.exr")
-                bake.bake(self.original, source, int(bake_size))
+                self.map_path = os.path.join(self.folder.name, "baked.exr")
             else:
-                source = world.image_file(texture.image, self.folder.name)
-            self.rig_path = os.path.join(self.folder.name, "rig.json")
-            script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
-            self.picture_path = os.path.join(self.folder.name, "lights.png")
-            self.run = binary.Run(exe, ["extract", source, "-o", self.rig_path, "-o", script,
-                                        "--overlay", self.picture_path,
-                                        "--lights", str(lights), "--lambda", repr(lambda_)] + projection)
+                self.map_path = world.image_file(texture.image, self.folder.name)
         except BaseException:
             self.folder.cleanup()
             raise
+        self.rig_path = os.path.join(self.folder.name, "rig.json")
+        script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
+        self.picture_path = os.path.join(self.folder.name, "lights.png")
+        self.command = [exe, "extract", self.map_path, "-o", self.rig_path, "-o", script, "--overlay", self.picture_path,
+                        "--lights", str(lights), "--lambda", repr(lambda_)] + projection
+
+    def begin(self):
+        """Bakes the world if it is baked, then starts the binary on the map; the binary.Run."""
+        if self.baked_because:
+            bake.bake(self.original, self.map_path, self.bake_width)
+        self.run = binary.Run(self.command[0], self.command[1:])
+        return self.run
+
+    def complete(self):
+        """The whole run at once: begin, and wait for the binary's end."""
+        self.begin()
+        self.run.wait()
 
     def status(self):
-        """The run's stage for the status bar."""
+        """What comes first, or the run's stage, for the status bar."""
+        if self.run is None:
+            if self.baked_because:
+                return "lightrig: baking the world with Cycles, %d × %d (Blender waits for it)" % (
+                    self.bake_width, self.bake_width // 2)
+            return "lightrig: starting"
         stage = self.run.stage() or "starting"
         return "lightrig: %s, %.0f s (Esc to cancel)" % (stage, self.run.seconds())
 
@@ -112,7 +128,8 @@ class Extraction:
 
     def close(self, context):
         """Stops the run if it still goes, and removes its timer, status text and files."""
-        self.run.cancel()
+        if self.run is not None:
+            self.run.cancel()
         if self.timer is not None:
             context.window_manager.event_timer_remove(self.timer)
             context.workspace.status_text_set(None)
@@ -141,10 +158,12 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
         """The whole run at once: for scripts and background Blender."""
         if not self._start(context):
             return {"CANCELLED"}
-        return self._end(context, self._extraction.run.wait)
+        return self._end(context, self._extraction.complete)
 
     def invoke(self, context, event):
-        """The button: the run goes on in the background, its stage in the status bar."""
+        """The button: the run goes on in the background, its stage in the status bar. It
+        begins at the first timer event, once the status bar has said what comes first (a
+        bake, which Blender waits for)."""
         if context.window is None:
             return self.execute(context)
         if not self._start(context):
@@ -161,7 +180,10 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
             return {"CANCELLED"}
         if event.type != "TIMER":
             return {"PASS_THROUGH"}
-        if self._extraction.run.finished():
+        if self._extraction.run is None:
+            if not self._guarded(context, self._extraction.begin):
+                return {"CANCELLED"}
+        elif self._extraction.run.finished():
             return self._end(context, self._extraction.run.check)
         context.workspace.status_text_set(self._extraction.status())
         return {"PASS_THROUGH"}
@@ -175,19 +197,28 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
             return False
         return True
 
-    def _end(self, context, outcome):
-        """Builds the rig once `outcome()` has not raised, reports what it holds, closes the run."""
+    def _guarded(self, context, step):
+        """step()'s result, or None after reporting why it failed (and closing the run)."""
         try:
-            outcome()
-            root, rig = self._extraction.build(context, self.world_mode)
+            return step()
         except (ValueError, binary.BinaryError) as e:
             self.report({"ERROR"}, str(e))
-            return {"CANCELLED"}
         except ReferenceError:
             self.report({"ERROR"}, "lightrig: the world was removed while its lights were found")
+        self._extraction.close(context)
+        return None
+
+    def _end(self, context, outcome):
+        """Builds the rig once `outcome()` has not raised, reports what it holds, closes the run."""
+        def finish():
+            outcome()
+            return self._extraction.build(context, self.world_mode)
+
+        built = self._guarded(context, finish)
+        if built is None:
             return {"CANCELLED"}
-        finally:
-            self._extraction.close(context)
+        self._extraction.close(context)
+        root, rig = built
         baked = " from the world baked by Cycles" if self._extraction.baked_because else ""
         self.report({"INFO"}, "lightrig: %s%s (picture: image %r)" % (summary(rig), baked, context.scene[PICTURE].name))
         if self._extraction.left_out:

@@ -505,19 +505,42 @@ def test_an_image_world_baked_is_its_image_and_the_bake_leaves_nothing_behind(ad
     assert slots.active_index == 2 and [s.name for s in slots].count("lightrig bake") == 1
 
 
-def test_a_sky_texture_world_is_baked_and_its_sun_becomes_a_light(addon):
+def sky_world(elevation, rotation):
+    """A new world, a Sky Texture (Blender's default model) on its Background: (scene, texture)."""
     empty_scene()
     scene = bpy.context.scene
     scene.world = bpy.data.worlds.new("Sky")
     tree = scene.world.node_tree
     sky = tree.nodes.new("ShaderNodeTexSky")
-    sky.sun_elevation, sky.sun_rotation = math.radians(30.0), math.radians(60.0)
+    sky.sun_elevation, sky.sun_rotation = elevation, rotation
     tree.links.new(sky.outputs["Color"], nodes_of(scene, "BACKGROUND")[0].inputs["Color"])
+    return scene, sky
+
+
+def test_a_baked_world_removed_or_cancelled_before_its_bake_makes_nothing(addon):
+    scene, _ = sky_world(elevation=0.5, rotation=0.0)
+    op = driven(addon, 8)
+    assert op.modal(bpy.context, event("ESC")) == {"CANCELLED"}
+    assert op._extraction.run is None and not os.path.exists(op._extraction.folder.name)
+    op = driven(addon, 8)
+    world = scene.world
+    scene.world = None
+    bpy.data.worlds.remove(world)
+    assert until_done(op) == {"CANCELLED"}
+    assert op.reports[-1] == ({"ERROR"}, "lightrig: the world was removed while its lights were found")
+    assert rig_suns() == [] and not os.path.exists(op._extraction.folder.name)
+    assert "lightrig bake" not in bpy.data.scenes, "nothing of the bake is left"
+
+
+def test_a_sky_texture_world_is_baked_and_its_sun_becomes_a_light(addon):
+    scene, sky = sky_world(elevation=math.radians(30.0), rotation=math.radians(60.0))
     assert labels(draw_panel(addon))[-2:] == [
         "The world will be baked by Cycles, 1024 × 512",
         "No Environment Texture with an image feeds the world's Background: a Sky Texture is procedural",
     ]
     op = driven(addon, 16)
+    # The status bar says what Blender is waiting for before the bake begins, at the first timer.
+    assert op._extraction.status() == "lightrig: baking the world with Cycles, 1024 × 512 (Blender waits for it)"
     assert until_done(op) == {"FINISHED"}
     kind, message = op.reports[-1]
     assert kind == {"INFO"} and "16 lights" in message and "from the world baked by Cycles" in message
@@ -839,7 +862,7 @@ def driven(addon, lights, world_mode="camera", lambda_=-1.0, source="AUTO", bake
     window, so no event loop, and an operator's Python class cannot be made outside one; its own
     modal methods are put on a plain object and given events by hand."""
     operator = importlib.import_module(addon + ".operators").LIGHTRIG_OT_extract
-    methods = {name: getattr(operator, name) for name in ("modal", "_start", "_end")}
+    methods = {name: getattr(operator, name) for name in ("modal", "_start", "_guarded", "_end")}
     Driven = type("Driven", (), {**methods, "report": lambda self, kind, message: self.reports.append((kind, message))})
     op = Driven()
     op.lights, op.lambda_, op.world_mode, op.reports = lights, lambda_, world_mode, []
@@ -879,6 +902,7 @@ def test_the_button_runs_in_the_background_and_shows_what_it_does(addon):
 def test_esc_stops_the_run_and_makes_nothing(addon):
     world_with_hdri()
     op = driven(addon, 1024)
+    assert op.modal(bpy.context, event("TIMER")) == {"PASS_THROUGH"}  # the run begins
     process = op._extraction.run._process
     assert op.modal(bpy.context, event("ESC")) == {"CANCELLED"}
     assert process.returncode < 0, "the binary was stopped by a signal, not waited for"
