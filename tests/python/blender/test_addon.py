@@ -517,21 +517,6 @@ def sky_world(elevation, rotation):
     return scene, sky
 
 
-def test_a_baked_world_removed_or_cancelled_before_its_bake_makes_nothing(addon):
-    scene, _ = sky_world(elevation=0.5, rotation=0.0)
-    op = driven(addon, 8)
-    assert op.modal(bpy.context, event("ESC")) == {"CANCELLED"}
-    assert op._extraction.run is None and not os.path.exists(op._extraction.folder.name)
-    op = driven(addon, 8)
-    world = scene.world
-    scene.world = None
-    bpy.data.worlds.remove(world)
-    assert until_done(op) == {"CANCELLED"}
-    assert op.reports[-1] == ({"ERROR"}, "lightrig: the world was removed while its lights were found")
-    assert rig_suns() == [] and not os.path.exists(op._extraction.folder.name)
-    assert "lightrig bake" not in bpy.data.scenes, "nothing of the bake is left"
-
-
 def test_a_sky_texture_world_is_baked_and_its_sun_becomes_a_light(addon):
     scene, sky = sky_world(elevation=math.radians(30.0), rotation=math.radians(60.0))
     assert labels(draw_panel(addon))[-2:] == [
@@ -910,15 +895,24 @@ def test_esc_stops_the_run_and_makes_nothing(addon):
     assert op.reports == [({"WARNING"}, "lightrig: cancelled, no lights made")]
 
 
-def test_a_world_removed_during_the_run_is_reported(addon):
-    scene = world_with_hdri()
+def test_esc_before_a_bake_makes_nothing(addon):
+    sky_world(elevation=0.5, rotation=0.0)
     op = driven(addon, 8)
+    assert op.modal(bpy.context, event("ESC")) == {"CANCELLED"}
+    assert op._extraction.run is None and not os.path.exists(op._extraction.folder.name)
+
+
+@pytest.mark.parametrize("baked", [False, True], ids=["image", "baked"])
+def test_a_world_removed_during_the_run_is_reported(addon, baked):
+    scene = sky_world(elevation=0.5, rotation=0.0)[0] if baked else world_with_hdri()
+    op = driven(addon, 8)  # a bake begins at the first timer event, after the world is gone
     world = scene.world
     scene.world = None
     bpy.data.worlds.remove(world)
     assert until_done(op) == {"CANCELLED"}
     assert op.reports[-1] == ({"ERROR"}, "lightrig: the world was removed while its lights were found")
-    assert rig_suns() == []
+    assert rig_suns() == [] and not os.path.exists(op._extraction.folder.name)
+    assert "lightrig bake" not in bpy.data.scenes, "nothing of a bake is left"
 
 
 def test_a_failure_in_the_background_shows_its_message(addon, tmp_path):
