@@ -429,22 +429,46 @@ def nodes_of(scene, kind):
     return [n for n in scene.world.node_tree.nodes if n.type == kind]
 
 
+def backplate_mix(tree, key="Is Camera Ray"):
+    """A Mix Shader in `tree` keyed by Light Path `key` that shows the camera a grey Background
+    ("Backplate"); its input 1 is for every other ray."""
+    plate = tree.nodes.new("ShaderNodeBackground")
+    plate.name = "Backplate"
+    plate.inputs["Color"].default_value = (0.5, 0.5, 0.5, 1.0)
+    plate.inputs["Strength"].default_value = 7.0
+    path, mix = tree.nodes.new("ShaderNodeLightPath"), tree.nodes.new("ShaderNodeMixShader")
+    tree.links.new(path.outputs[key], mix.inputs["Fac"])
+    tree.links.new(plate.outputs["Background"], mix.inputs[2])
+    return mix
+
+
 def with_backplate(scene, key="Is Camera Ray"):
     """Rewires world_with_hdri's world the way artists show a backplate: a Mix Shader keyed by
     Light Path `key` shows the camera a grey Background and every other ray the HDRI's (through
     a Reroute)."""
     tree = scene.world.node_tree
     out, hdri = nodes_of(scene, "OUTPUT_WORLD")[0], nodes_of(scene, "BACKGROUND")[0]
-    plate = tree.nodes.new("ShaderNodeBackground")
-    plate.name = "Backplate"
-    plate.inputs["Color"].default_value = (0.5, 0.5, 0.5, 1.0)
-    plate.inputs["Strength"].default_value = 7.0
-    path, mix, reroute = (tree.nodes.new(t) for t in ("ShaderNodeLightPath", "ShaderNodeMixShader", "NodeReroute"))
-    tree.links.new(path.outputs[key], mix.inputs["Fac"])
+    mix, reroute = backplate_mix(tree, key), tree.nodes.new("NodeReroute")
     tree.links.new(hdri.outputs["Background"], reroute.inputs[0])
     tree.links.new(reroute.outputs[0], mix.inputs[1])
-    tree.links.new(plate.outputs["Background"], mix.inputs[2])
     tree.links.new(mix.outputs["Shader"], out.inputs["Surface"])
+    return scene
+
+
+def with_grouped_backplate(scene):
+    """world_with_hdri's world with the backplate mix inside a node group, given the HDRI's
+    Background."""
+    group = bpy.data.node_groups.new("Backplate", "ShaderNodeTree")
+    group.interface.new_socket("Lighting", in_out="INPUT", socket_type="NodeSocketShader")
+    group.interface.new_socket("Shader", in_out="OUTPUT", socket_type="NodeSocketShader")
+    mix = backplate_mix(group)
+    group.links.new(group.nodes.new("NodeGroupInput").outputs["Lighting"], mix.inputs[1])
+    group.links.new(mix.outputs["Shader"], group.nodes.new("NodeGroupOutput").inputs["Shader"])
+    tree = scene.world.node_tree
+    node = tree.nodes.new("ShaderNodeGroup")
+    node.node_tree = group
+    tree.links.new(nodes_of(scene, "BACKGROUND")[0].outputs["Background"], node.inputs["Lighting"])
+    tree.links.new(node.outputs["Shader"], nodes_of(scene, "OUTPUT_WORLD")[0].inputs["Surface"])
     return scene
 
 
@@ -485,19 +509,21 @@ def datablock_counts():
     return [len(c) for c in (bpy.data.scenes, bpy.data.objects, bpy.data.cameras, bpy.data.worlds, bpy.data.node_groups)]
 
 
-def test_an_image_world_baked_is_its_image_and_the_bake_leaves_nothing_behind(addon, tmp_path):
+@pytest.mark.parametrize("backplate", [with_backplate, with_grouped_backplate], ids=lambda f: f.__name__)
+def test_an_image_world_baked_is_its_image_and_the_bake_leaves_nothing_behind(addon, tmp_path, backplate):
     import numpy as np
 
     bake = importlib.import_module(addon + ".bake")
-    scene = with_backplate(world_with_hdri())  # the bake sees the HDRI, not the camera's plate
+    scene = backplate(world_with_hdri())  # the bake sees the HDRI, not the camera's plate
     nodes_of(scene, "TEX_ENVIRONMENT")[0].interpolation = "Closest"  # each pixel shows one texel
     before = datablock_counts()
     bake.bake(scene.world, str(tmp_path / "baked.exr"), 1024)
     baked, image = read_exr(tmp_path / "baked.exr"), read_exr(SUNRISE)
     assert baked.shape == image.shape == (512, 1024, 3)
     assert np.abs(baked - image).sum() / image.sum() < 1e-3, "same frame, same linear values"
-    assert datablock_counts() == before, "its scene, camera and world copy are removed"
-    assert camera_sees(scene).name == "Backplate", "the world itself is left as it was"
+    assert datablock_counts() == before, "its scene, camera, world and node group copies are removed"
+    paths = [n for t in (scene.world.node_tree, *bpy.data.node_groups) for n in t.nodes if n.type == "LIGHT_PATH"]
+    assert [p.outputs["Is Camera Ray"].is_linked for p in paths] == [True], "the world itself is left as it was"
     # The artist's render slot stays the active one; the bake has a slot of its own.
     slots = next(i for i in bpy.data.images if i.type == "RENDER_RESULT").render_slots
     slots.active_index = 2
