@@ -73,6 +73,44 @@ fn an_exr_without_colour_channels_is_refused_by_name() {
     assert!(err.to_string().contains("no colour channels") && err.to_string().contains('Z'), "{err}");
 }
 
+/// An 8×4 OpenEXR file of one part whose channels are `channels`: (name, every pixel's value).
+fn exr_of_channels(channels: &[(String, f32)]) -> Vec<u8> {
+    use exr::prelude::*;
+    let list = channels.iter().map(|(name, value)| AnyChannel::new(name.as_str(), FlatSamples::F32(vec![*value; 32]))).collect();
+    let layer = Layer::new((8, 4), LayerAttributes::default(), Encoding::FAST_LOSSLESS, AnyChannels::sort(list));
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    Image::from_layer(layer).write().to_buffered(&mut bytes).unwrap();
+    bytes.into_inner()
+}
+
+/// The channels of a multilayer file's layer `prefix`, one for each of `names`, with `values`.
+fn layer(prefix: &str, names: &str, values: &[f32]) -> Vec<(String, f32)> {
+    names.chars().zip(values).map(|(c, v)| (format!("{prefix}{c}"), *v)).collect()
+}
+
+#[test]
+fn a_multilayer_exr_is_read_from_its_combined_or_only_colour_layer() {
+    let read = |channels: Vec<Vec<(String, f32)>>| load_bytes(&exr_of_channels(&channels.concat()), "m.exr", &LoadOptions::default());
+    // Blender's multilayer render: its image is the Combined pass, among others with colour.
+    let blender = read(vec![
+        layer("ViewLayer.Combined.", "RGBA", &[1.0, 2.0, 3.0, 1.0]),
+        layer("ViewLayer.DiffCol.", "RGB", &[9.0; 3]),
+        layer("ViewLayer.Depth.", "Z", &[5.0]),
+    ]);
+    assert!(blender.unwrap().map.pixels.iter().all(|&p| p == [1.0, 2.0, 3.0]));
+    let only = read(vec![layer("beauty.", "RGB", &[4.0, 5.0, 6.0]), layer("depth.", "Z", &[1.0])]);
+    assert_eq!(only.unwrap().map.pixels[0], [4.0, 5.0, 6.0]);
+    let grey = read(vec![layer("lum.", "Y", &[7.0]), layer("mask.", "A", &[1.0])]);
+    assert_eq!(grey.unwrap().map.pixels[0], [7.0; 3]);
+    // The file's own channels come before any layer's.
+    let own = read(vec![layer("", "RGB", &[1.0; 3]), layer("other.", "RGB", &[2.0; 3])]);
+    assert_eq!(own.unwrap().map.pixels[0], [1.0; 3]);
+    // Of two colour layers, neither Combined, none is guessed at.
+    let err = read(vec![layer("beauty.", "RGB", &[1.0; 3]), layer("diffuse.", "RGB", &[2.0; 3])]).unwrap_err();
+    assert!(matches!(err, lightrig::Error::Unsupported(_)));
+    assert!(err.to_string().contains("several colour layers") && err.to_string().contains("beauty, diffuse"), "{err}");
+}
+
 #[test]
 fn radiance_hdr_matches_the_exr_of_the_same_map() {
     let options = LoadOptions::default();

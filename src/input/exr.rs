@@ -1,18 +1,40 @@
 //! OpenEXR reader, on the `exr` crate: every compression it decodes (DWAA/DWAB included), half
-//! or float samples, and either R, G, B channels or a single luminance channel Y.
+//! or float samples, and either R, G, B channels or a single luminance channel Y — the file's
+//! own, or one layer's of a multilayer file (`colour_layer`).
 //!
 //! The header is read first so that the size limit is checked before any pixel is allocated, and
 //! the samples are collected straight into the interleaved buffer (no per-channel copies).
 
 use super::{Limits, RawImage};
 use crate::error::{Error, Result};
+use exr::meta::header::Header;
 use exr::prelude::{read, ReadChannels, ReadLayers, ReadSpecificChannel};
 use std::io::Cursor;
 
-/// Which colour channels a part holds.
+/// Which colour channels a layer holds.
+#[derive(Clone, Copy, PartialEq)]
 enum Layout {
     Rgb,
     Luminance,
+}
+
+/// A layer whose colour can be read: its part, the prefix of its channels' names ("" for the
+/// file's own R, G, B; "ViewLayer.Combined." in Blender's multilayer renders) and its layout.
+struct Layer<'m> {
+    header: &'m Header,
+    prefix: String,
+    layout: Layout,
+}
+
+impl Layer<'_> {
+    fn channel(&self, name: &str) -> String {
+        format!("{}{name}", self.prefix)
+    }
+
+    /// The prefix without its final dot, as a layer is named.
+    fn name(&self) -> &str {
+        self.prefix.strip_suffix('.').unwrap_or(&self.prefix)
+    }
 }
 
 /// Width and height of the first flat part, from the headers alone.
@@ -22,42 +44,77 @@ pub(super) fn dimensions(head: &[u8]) -> Result<(usize, usize)> {
     Ok((header.layer_size.width(), header.layer_size.height()))
 }
 
-pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
-    let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(from_exr)?;
-    let has = |header: &exr::meta::header::Header, name: &str| header.channels.list.iter().any(|c| c.name.eq(name));
-    let (header, layout) = meta
-        .headers
-        .iter()
-        .filter(|h| !h.deep)
-        .find_map(|h| {
-            if has(h, "R") && has(h, "G") && has(h, "B") {
-                Some((h, Layout::Rgb))
-            } else if has(h, "Y") {
-                Some((h, Layout::Luminance))
-            } else {
-                None
+/// The layer a map's colour is read from: the file's own R, G, B (or Y) in the first part that
+/// has them; else, in a multilayer file (channels named "layer.R" and so on), the one layer
+/// named Combined (Blender's render) or the only layer with colour. Several other layers are
+/// refused by name rather than one of them guessed at.
+fn colour_layer(headers: &[Header]) -> Result<Layer<'_>> {
+    let mut layers = Vec::new();
+    for header in headers.iter().filter(|h| !h.deep) {
+        let names: Vec<String> = header.channels.list.iter().map(|c| c.name.to_string()).collect();
+        let has = |name: String| names.contains(&name);
+        let mut prefixes: Vec<&str> = Vec::new();
+        for prefix in names.iter().filter_map(|n| n.strip_suffix(['R', 'G', 'B', 'Y'])) {
+            if (prefix.is_empty() || prefix.ends_with('.')) && !prefixes.contains(&prefix) {
+                prefixes.push(prefix);
             }
-        })
-        .ok_or_else(|| {
-            let found: Vec<String> = meta.headers.iter().flat_map(|h| h.channels.list.iter().map(|c| c.name.to_string())).collect();
-            Error::unsupported(format!(
+        }
+        for prefix in prefixes {
+            let layout = if ["R", "G", "B"].iter().all(|c| has(format!("{prefix}{c}"))) {
+                Layout::Rgb
+            } else if has(format!("{prefix}Y")) {
+                Layout::Luminance
+            } else {
+                continue;
+            };
+            layers.push(Layer { header, prefix: prefix.to_string(), layout });
+        }
+    }
+    // The file's own channels first, R, G, B over Y.
+    if let Some(own) = layers.iter().position(|l| l.prefix.is_empty() && l.layout == Layout::Rgb) {
+        return Ok(layers.swap_remove(own));
+    }
+    if let Some(own) = layers.iter().position(|l| l.prefix.is_empty()) {
+        return Ok(layers.swap_remove(own));
+    }
+    let combined: Vec<usize> = (0..layers.len()).filter(|&i| layers[i].name().rsplit('.').next() == Some("Combined")).collect();
+    match (combined.as_slice(), layers.len()) {
+        ([one], _) => Ok(layers.swap_remove(*one)),
+        (_, 1) => Ok(layers.swap_remove(0)),
+        (_, 0) => {
+            let found: Vec<String> = headers.iter().flat_map(|h| h.channels.list.iter().map(|c| c.name.to_string())).collect();
+            Err(Error::unsupported(format!(
                 "OpenEXR file has no colour channels (R, G, B or Y); it has: {}",
                 if found.is_empty() { "none".to_string() } else { found.join(", ") }
-            ))
-        })?;
-    let (width, height) = (header.layer_size.width(), header.layer_size.height());
+            )))
+        }
+        _ => {
+            let names: Vec<&str> = layers.iter().map(Layer::name).collect();
+            Err(Error::unsupported(format!(
+                "OpenEXR file has several colour layers and none is the file's own or the one Combined: {}; \
+                 save the layer to light with on its own",
+                names.join(", ")
+            )))
+        }
+    }
+}
+
+pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
+    let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(from_exr)?;
+    let layer = colour_layer(&meta.headers)?;
+    let (width, height) = (layer.header.layer_size.width(), layer.header.layer_size.height());
     limits.check(width, height)?;
     check_dwa_chunks(bytes)?;
 
     let reader = read().no_deep_data().largest_resolution_level();
     let create = |size: exr::math::Vec2<usize>| vec![[0.0f32; 3]; size.area()];
-    let pixels = match layout {
+    let pixels = match layer.layout {
         Layout::Rgb => {
             let image = reader
                 .specific_channels()
-                .required("R")
-                .required("G")
-                .required("B")
+                .required(layer.channel("R").as_str())
+                .required(layer.channel("G").as_str())
+                .required(layer.channel("B").as_str())
                 .collect_pixels(
                     |size, _| (size.width(), create(size)),
                     |(w, buf): &mut (usize, Vec<[f32; 3]>), pos, (r, g, b): (f32, f32, f32)| {
@@ -73,7 +130,7 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
         Layout::Luminance => {
             let image = reader
                 .specific_channels()
-                .required("Y")
+                .required(layer.channel("Y").as_str())
                 .collect_pixels(
                     |size, _| (size.width(), create(size)),
                     |(w, buf): &mut (usize, Vec<[f32; 3]>), pos, (y,): (f32,)| {
