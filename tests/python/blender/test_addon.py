@@ -531,6 +531,32 @@ def test_an_image_world_baked_is_its_image_and_the_bake_leaves_nothing_behind(ad
     assert slots.active_index == 2 and [s.name for s in slots].count("lightrig bake") == 1
 
 
+def test_a_multilayer_render_of_blenders_is_read_from_its_combined_pass(addon, tmp_path):
+    """What an artist gets saving a panorama Blender rendered as a multilayer OpenEXR: lightrig
+    reads its Combined pass, the same pixels as a plain OpenEXR of the same render."""
+    bake = importlib.import_module(addon + ".bake")
+    scene = world_with_hdri()
+    made = []
+    try:
+        panorama = bake._bake_scene(scene.world, 256, made)
+        panorama.cycles.adaptive_min_samples = panorama.cycles.samples = 4
+        settings = panorama.render.image_settings
+        for media, format, name in (("IMAGE", "OPEN_EXR", "plain.exr"), ("MULTI_LAYER_IMAGE", "OPEN_EXR_MULTILAYER", "layers.exr")):
+            settings.media_type, settings.file_format, settings.color_depth = media, format, "32"
+            panorama.render.filepath = str(tmp_path / name)
+            bpy.ops.render.render(write_still=True, scene=panorama.name)
+    finally:
+        for collection, datablock in reversed(made):
+            collection.remove(datablock)
+    channels = __import__("OpenEXR").File(str(tmp_path / "layers.exr"), separate_channels=True).channels()
+    assert set(channels) == {"ViewLayer.Combined." + c for c in "RGBA"}, list(channels)
+    rigs = []
+    for name in ("plain.exr", "layers.exr"):
+        lightrig("-q", "extract", tmp_path / name, "-o", tmp_path / (name + ".json"), "--lights", 8)
+        rigs.append(json.loads((tmp_path / (name + ".json")).read_text()))
+    assert rigs[1]["lights"] == rigs[0]["lights"] and rigs[1]["energy"] == rigs[0]["energy"]
+
+
 def sky_world(elevation, rotation):
     """A new world, a Sky Texture (Blender's default model) on its Background: (scene, texture)."""
     empty_scene()
