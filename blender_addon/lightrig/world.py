@@ -109,7 +109,7 @@ def left_out(world, texture, background):
     `texture` and `background` are Fed."""
     notes = _eevee_apart(world)
     image = texture.socket.node.image
-    if image.file_format in READ_BY_LIGHTRIG:  # else Blender decodes it for lightrig (image_file)
+    if read_by_lightrig(image):  # else Blender decodes it for lightrig (image_file)
         if image.is_dirty:
             notes.append("the image's unsaved edits (lightrig reads its file)")
         # lightrig reads the file's values as they are; Blender converts them into the working
@@ -248,11 +248,18 @@ def texture_frame(texture):
 READ_BY_LIGHTRIG = {"OPEN_EXR", "HDR"}
 
 
+def read_by_lightrig(image):
+    """Whether lightrig reads `image`'s file itself: an OpenEXR or Radiance file, or a
+    multilayer OpenEXR (whose Combined pass lightrig reads; Blender gives such an image a
+    file_format of its own choosing, TARGA in 5.0)."""
+    return image.file_format in READ_BY_LIGHTRIG or image.type == "MULTILAYER"
+
+
 def image_file(image, folder):
     """A file path of `image`'s pixels: its own file, a packed image written out, or, for a
     format lightrig does not read, the pixels as Blender decodes them (its edits and colour
     space included) saved as a linear OpenEXR copy."""
-    if image.file_format not in READ_BY_LIGHTRIG:
+    if not read_by_lightrig(image):
         path = os.path.join(folder, "decoded.exr")
         kept = image.file_format
         image.file_format = "OPEN_EXR"  # what save writes; the image itself stays as it was

@@ -555,6 +555,11 @@ def test_a_multilayer_render_of_blenders_is_read_from_its_combined_pass(addon, t
         lightrig("-q", "extract", tmp_path / name, "-o", tmp_path / (name + ".json"), "--lights", 8)
         rigs.append(json.loads((tmp_path / (name + ".json")).read_text()))
     assert rigs[1]["lights"] == rigs[0]["lights"] and rigs[1]["energy"] == rigs[0]["energy"]
+    # And as a world's image, which Blender loads as a MULTILAYER image: its file is read.
+    world_with_hdri(image=tmp_path / "layers.exr")
+    assert bpy.ops.lightrig.extract_lights(lights=8, source="IMAGE") == {"FINISHED"}
+    total = sum(o.data.energy * o.data.color[1] for o in rig_suns())
+    assert total == pytest.approx(rigs[0]["energy"]["lights"][1], rel=1e-5)
 
 
 def sky_world(elevation, rotation):
