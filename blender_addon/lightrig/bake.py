@@ -27,13 +27,15 @@ SIZES = [
 ]
 
 
-def bake(world, path, width):
-    """Renders what `world` shows the rays that light a scene (`_lighting_copy`) as a `width` ×
-    `width`/2 float OpenEXR at `path`, in Blender's world frame, which is lightrig's. Everything
-    it makes for the render is removed again, and the artist's renders are kept (`_own_render_slot`)."""
+def bake(world, path, width, frame=1):
+    """Renders what `world` shows the rays that light a scene (`_lighting_copy`) at `frame` (the
+    artist's current one: a time-of-day animation) as a `width` × `width`/2 float OpenEXR at
+    `path`, in Blender's world frame, which is lightrig's. Everything it makes for the render is
+    removed again, and the artist's renders are kept (`_own_render_slot`)."""
     made = []  # (the bpy.data collection, the datablock), to remove in reverse
     try:
         scene = _bake_scene(_lighting_copy(world, made), width, made)
+        scene.frame_current = frame
         scene.render.filepath = path
         with _own_render_slot():
             try:

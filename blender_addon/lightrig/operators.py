@@ -56,7 +56,7 @@ class Extraction:
         else:
             self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
         self.timer, self.run = None, None
-        self.bake_width = int(bake_size)
+        self.bake_width, self.frame = int(bake_size), context.scene.frame_current
         self.folder = tempfile.TemporaryDirectory(prefix="lightrig-")
         try:
             if texture is None:
@@ -75,7 +75,7 @@ class Extraction:
     def begin(self):
         """Bakes the world if it is baked, then starts the binary on the map; the binary.Run."""
         if self.baked_because:
-            bake.bake(self.original, self.map_path, self.bake_width)
+            bake.bake(self.original, self.map_path, self.bake_width, self.frame)
         self.run = binary.Run(self.command[0], self.command[1:])
         return self.run
 

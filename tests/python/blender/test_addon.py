@@ -595,6 +595,22 @@ def test_a_sky_texture_world_is_baked_and_its_sun_becomes_a_light(addon):
     assert camera_sees(scene).name == "Background", "the camera still sees the sky"
 
 
+def test_an_animated_sky_is_baked_as_it_is_at_the_current_frame(addon, tmp_path):
+    import numpy as np
+
+    scene, sky = sky_world(elevation=math.radians(10.0), rotation=0.0)
+    sky.keyframe_insert("sun_elevation", frame=1)
+    sky.sun_elevation = math.radians(60.0)
+    sky.keyframe_insert("sun_elevation", frame=50)
+    scene.frame_set(30)  # a time-of-day animation, between its keys
+    expected = math.degrees(sky.sun_elevation)
+    assert 20.0 < expected < 50.0
+    importlib.import_module(addon + ".bake").bake(scene.world, str(tmp_path / "sky.exr"), 512, scene.frame_current)
+    luminance = read_exr(tmp_path / "sky.exr") @ np.array([0.2126, 0.7152, 0.0722])
+    row = np.unravel_index(luminance.argmax(), luminance.shape)[0]
+    assert abs(90.0 - (row + 0.5) / 256 * 180.0 - expected) < 0.5, "the sun where the frame puts it"
+
+
 def added_backgrounds(scene):
     """world_with_hdri's world with its Background added to a second one of the same image."""
     tree = scene.world.node_tree
