@@ -57,7 +57,7 @@ def plan(world, source="AUTO"):
         reading = read(world)
     except NotAnImage as e:
         if source == "IMAGE":
-            raise
+            raise NotAnImage("%s (Source Bake World would bake it)" % e) from e
         return baked(world, [str(e)])
     kept = [note for note in reading.left_out if note != EEVEE_OUTPUT]
     if source == "BAKE":

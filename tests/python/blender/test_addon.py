@@ -163,7 +163,7 @@ def test_the_panel_says_before_the_click_why_the_button_cannot_run(addon):
     row, _ = the_button(layout)
     assert row.enabled is False
     assert [(k["text"], k["icon"]) for k, _ in layout.drawn("label")] == [
-        ("No Environment Texture with an image feeds the world's Background", "ERROR")]
+        ("No Environment Texture with an image feeds the world's Background (Source Bake World would bake it)", "ERROR")]
     scene.lightrig.source = "AUTO"  # a bake would see the Background's colour, but not without an output
     scene.world.node_tree.nodes.remove(nodes_of(scene, "BACKGROUND")[0])
     row, _ = the_button(layout := draw_panel(addon))
@@ -849,7 +849,7 @@ def test_a_scene_without_world_or_texture_is_reported(addon):
     tree = world.node_tree
     background = tree.get_output_node("CYCLES").inputs["Surface"].links[0].from_node
     tree.links.new(tree.nodes.new("ShaderNodeTexSky").outputs["Color"], background.inputs["Color"])
-    with pytest.raises(RuntimeError, match="a Sky Texture is procedural"):
+    with pytest.raises(RuntimeError, match=r"a Sky Texture is procedural \(Source Bake World would bake it\)"):
         bpy.ops.lightrig.extract_lights(source="IMAGE")
     assert rig_suns() == []
 
