@@ -16,9 +16,10 @@ import time
 
 import bpy
 import numpy as np
-import OpenEXR
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "blender_addon"))
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path[:0] = [str(ROOT / "blender_addon"), str(ROOT / "tests" / "python")]
+import scene as canon  # noqa: E402  (tests/python/scene.py: the tests' EXR reader)
 from lightrig import bake  # noqa: E402
 
 ELEVATION, ROTATION = math.radians(30.0), math.radians(60.0)
@@ -38,8 +39,7 @@ def sky_world():
 
 def energies(path):
     """(the sun's energy, the sphere's) of a lat-long OpenEXR in lightrig's frame."""
-    with OpenEXR.File(str(path)) as f:
-        rgb = np.asarray(f.channels()["RGBA"].pixels[..., :3], dtype=np.float64)
+    rgb = canon.read_exr(path)
     h, w = rgb.shape[:2]
     latitude = math.pi / 2 - (np.arange(h) + 0.5) / h * math.pi
     longitude = (0.5 - (np.arange(w) + 0.5) / w) * 2 * math.pi  # src/sphere.rs
@@ -47,7 +47,7 @@ def energies(path):
     d = np.stack([np.cos(lat) * np.cos(lon), np.cos(lat) * np.sin(lon), np.sin(lat)], axis=-1)
     e, r = ELEVATION, ROTATION
     sun = np.array([math.cos(e) * math.sin(r), math.cos(e) * math.cos(r), math.sin(e)])
-    energy = (rgb @ [0.2126, 0.7152, 0.0722]) * (math.pi / h) * (2 * math.pi / w) * np.cos(lat)
+    energy = canon.luminance(rgb) * (math.pi / h) * (2 * math.pi / w) * np.cos(lat)
     return energy[d @ sun > math.cos(math.radians(1.0))].sum(), energy.sum()
 
 

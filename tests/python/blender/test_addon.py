@@ -14,6 +14,7 @@ import time
 
 import pytest
 
+import scene as canon  # tests/python/scene.py, beside conftest
 from conftest import LIGHTRIG, SAMPLE, angle_deg, lightrig
 
 try:
@@ -494,17 +495,6 @@ def test_a_backplate_world_is_lit_by_the_hdri_the_other_rays_see(addon, tmp_path
     assert root.matrix_world.to_euler("XYZ").z == pytest.approx(math.radians(-40.0), abs=1e-6)
 
 
-def read_exr(path):
-    """(H, W, 3) float64 RGB of an OpenEXR file, top row first."""
-    import numpy as np
-    import OpenEXR
-
-    with OpenEXR.File(str(path)) as f:
-        channels = f.channels()
-        pixels = channels["RGB"].pixels if "RGB" in channels else channels["RGBA"].pixels[..., :3]
-    return np.asarray(pixels, dtype=np.float64)
-
-
 def datablock_counts():
     return [len(c) for c in (bpy.data.scenes, bpy.data.objects, bpy.data.cameras, bpy.data.worlds, bpy.data.node_groups)]
 
@@ -518,7 +508,7 @@ def test_an_image_world_baked_is_its_image_and_the_bake_leaves_nothing_behind(ad
     nodes_of(scene, "TEX_ENVIRONMENT")[0].interpolation = "Closest"  # each pixel shows one texel
     before = datablock_counts()
     bake.bake(scene.world, str(tmp_path / "baked.exr"), 1024)
-    baked, image = read_exr(tmp_path / "baked.exr"), read_exr(SUNRISE)
+    baked, image = canon.read_exr(tmp_path / "baked.exr"), canon.read_exr(SUNRISE)
     assert baked.shape == image.shape == (512, 1024, 3)
     assert np.abs(baked - image).sum() / image.sum() < 1e-3, "same frame, same linear values"
     assert datablock_counts() == before, "its scene, camera, world and node group copies are removed"
@@ -606,7 +596,7 @@ def test_an_animated_sky_is_baked_as_it_is_at_the_current_frame(addon, tmp_path)
     expected = math.degrees(sky.sun_elevation)
     assert 20.0 < expected < 50.0
     importlib.import_module(addon + ".bake").bake(scene.world, str(tmp_path / "sky.exr"), 512, scene.frame_current)
-    luminance = read_exr(tmp_path / "sky.exr") @ np.array([0.2126, 0.7152, 0.0722])
+    luminance = canon.luminance(canon.read_exr(tmp_path / "sky.exr"))
     row = np.unravel_index(luminance.argmax(), luminance.shape)[0]
     assert abs(90.0 - (row + 0.5) / 256 * 180.0 - expected) < 0.5, "the sun where the frame puts it"
 
