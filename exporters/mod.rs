@@ -176,7 +176,14 @@ pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter
 /// Adds `rig` as written by `exporter` for `path` to `files`: side files first, then the main
 /// file, so a reader never sees a main file whose side files are missing.
 pub fn add_to(files: &mut FileSet, path: &Path, rig: &Rig, exporter: &dyn Exporter, options: &Options) -> Result<()> {
-    let written = exporter.write(rig, options).map_err(|e| e.in_file(path))?;
+    let written = exporter.write(rig, options).map_err(|e| e.in_file(crate::stdio::output_name(path)))?;
+    if crate::stdio::is_dash(path) && !written.sidecars.is_empty() {
+        return Err(Error::invalid(format!(
+            "standard output: {} output puts the residual in an image beside its file, and standard output has no \
+             folder; give -o a file name",
+            exporter.name()
+        )));
+    }
     let dir = path.parent().unwrap_or(Path::new(""));
     for (name, bytes) in written.sidecars {
         files.add(&dir.join(name), bytes);

@@ -51,7 +51,7 @@ pub enum Command {
 /// Options of `compare`.
 #[derive(Debug, Args)]
 pub struct CompareArgs {
-    /// The environment map.
+    /// The environment map; `-` reads it from standard input.
     #[arg(value_name = "MAP")]
     pub map: PathBuf,
     #[command(flatten)]
@@ -104,14 +104,16 @@ pub struct MapArgs {
 /// Options of `extract`.
 #[derive(Debug, Args)]
 pub struct ExtractArgs {
-    /// The environment maps: OpenEXR, Radiance .hdr or PFM. Several maps need --out-dir.
+    /// The environment maps: OpenEXR, Radiance .hdr or PFM. Several maps need --out-dir. `-`
+    /// reads one from standard input.
     #[arg(value_name = "MAP", required = true, num_args = 1..)]
     pub maps: Vec<PathBuf>,
     #[command(flatten)]
     #[allow(missing_docs)]
     pub map: MapArgs,
     /// Where to write: a rig file (.json) or any export format, chosen by extension (.gltf,
-    /// .glb, .usda, .inc, .py, .xml). May be given several times.
+    /// .glb, .usda, .inc, .py, .xml). May be given several times. `-` is standard output (the
+    /// rig file unless --format says otherwise).
     #[arg(short, long, value_name = "OUT", required_unless_present = "out_dir", conflicts_with = "out_dir")]
     pub output: Vec<PathBuf>,
     /// Batch mode: write each map's outputs into DIR, named after the map (DIR/NAME.json ...).
@@ -171,11 +173,12 @@ pub struct ExtractArgs {
 /// Options of `export`.
 #[derive(Debug, Args)]
 pub struct ExportArgs {
-    /// The rig file (schema lightrig/1) made by `lightrig extract`.
+    /// The rig file (schema lightrig/1) made by `lightrig extract`; `-` reads it from standard
+    /// input.
     #[arg(value_name = "RIG.json")]
     pub rig: PathBuf,
     /// Where to write; the format follows the extension unless --format says otherwise. May be
-    /// given several times.
+    /// given several times. `-` is standard output (the rig file unless --format says otherwise).
     #[arg(short, long, value_name = "OUT", required = true)]
     pub output: Vec<PathBuf>,
     #[command(flatten)]
@@ -222,7 +225,7 @@ pub struct WriterArgs {
 /// Options of `info`.
 #[derive(Debug, Args)]
 pub struct InfoArgs {
-    /// The environment map: OpenEXR, Radiance .hdr or PFM.
+    /// The environment map: OpenEXR, Radiance .hdr or PFM; `-` reads it from standard input.
     #[arg(value_name = "MAP")]
     pub map: PathBuf,
     #[command(flatten)]
@@ -252,7 +255,7 @@ impl WriterArgs {
             .map(|path| {
                 let is_rig = match self.format.as_deref() {
                     Some(f) => f == "rig",
-                    None => path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")),
+                    None => crate::stdio::is_dash(path) || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")),
                 };
                 let writer = if is_rig { None } else { Some(crate::exporters::choose(path, self.format.as_deref())?) };
                 Ok((path.clone(), writer))

@@ -31,6 +31,7 @@ pub mod report;
 pub mod rig;
 pub mod sh;
 pub mod sphere;
+pub mod stdio;
 pub mod text;
 pub mod threshold;
 pub mod units;

@@ -10,7 +10,7 @@ use lightrig::metrics::Cases;
 use lightrig::output::FileSet;
 use lightrig::pipeline::{self, Budget, Params};
 use lightrig::rig::Rig;
-use lightrig::{report, Error, Result};
+use lightrig::{report, stdio, Error, Result};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -156,7 +156,7 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
             eprintln!("{found}");
         }
         for path in targets.iter().map(|(path, _)| path).chain(&args.overlay) {
-            eprintln!("wrote {}", path.display());
+            eprintln!("wrote {}", stdio::output_name(path).display());
         }
     }
     Ok(())
@@ -176,6 +176,9 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     // Refuse name clashes and unknown formats before any work.
     let mut seen = std::collections::BTreeMap::new();
     for map in &args.maps {
+        if stdio::is_dash(map) {
+            return Err(Error::invalid("batch mode reads maps from files, not - (standard input): give the map's path"));
+        }
         args.export.targets(&outputs_of(map))?;
         if let Some(other) = seen.insert(outputs_of(map), map) {
             return Err(Error::invalid(format!(
@@ -213,13 +216,13 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
 }
 
 fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
-    let bytes = std::fs::read(&args.rig).map_err(|e| Error::from(e).in_file(&args.rig))?;
-    let rig = Rig::from_json(&bytes).map_err(|e| e.in_file(&args.rig))?;
+    let bytes = stdio::read(&args.rig)?;
+    let rig = Rig::from_json(&bytes).map_err(|e| e.in_file(stdio::input_name(&args.rig)))?;
     let targets = args.export.targets(&args.output)?;
     args.export.files(&rig, &targets)?.commit()?;
     if !cli.quiet {
         for (path, _) in &targets {
-            eprintln!("wrote {}", path.display());
+            eprintln!("wrote {}", stdio::output_name(path).display());
         }
     }
     Ok(())

@@ -3,9 +3,10 @@
 //! old file or the complete new one, never a half-written file. The files one command writes
 //! (a rig in several formats, their side files, an overlay) go together as a [`FileSet`]:
 //! nothing is renamed into place until every one of them is staged, so a failure on any of
-//! them writes none.
+//! them writes none. One of them may be standard output (`-`), written after the files land.
 
 use crate::error::{Error, Result};
+use crate::stdio;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -14,20 +15,27 @@ use std::path::{Path, PathBuf};
 #[derive(Default)]
 pub struct FileSet {
     files: Vec<(PathBuf, Vec<u8>)>,
+    stdout: Option<Vec<u8>>,
 }
 
 impl FileSet {
-    /// Adds a file; a path added again keeps its place and takes the new bytes.
+    /// Adds a file, or standard output for `-`; a path added again keeps its place and takes
+    /// the new bytes.
     pub fn add(&mut self, path: &Path, bytes: Vec<u8>) {
+        if stdio::is_dash(path) {
+            self.stdout = Some(bytes);
+            return;
+        }
         match self.files.iter_mut().find(|(p, _)| p == path) {
             Some(file) => file.1 = bytes,
             None => self.files.push((path.to_path_buf(), bytes)),
         }
     }
 
-    /// Stages every file, then renames each over its target. If any file cannot be staged,
-    /// every staged one is removed and no target is touched. A rename within one folder fails
-    /// only if the folder changes underfoot; the files renamed before it then stay.
+    /// Stages every file, then renames each over its target, then writes standard output. If
+    /// any file cannot be staged, every staged one is removed and no target is touched. A rename
+    /// within one folder fails only if the folder changes underfoot; the files renamed before it
+    /// then stay.
     pub fn commit(self) -> Result<()> {
         for (path, _) in &self.files {
             check_target(path)?;
@@ -53,13 +61,16 @@ impl FileSet {
                 return Err(Error::from(e).in_file(path));
             }
         }
-        Ok(())
+        self.stdout.map_or(Ok(()), |bytes| stdio::write_stdout(&bytes))
     }
 }
 
 /// Refuses a target whose folder is missing or that is itself a folder. [`FileSet::commit`]
 /// checks every target before it stages any; a command may check first, before its work.
 pub fn check_target(path: &Path) -> Result<()> {
+    if stdio::is_dash(path) {
+        return Ok(());
+    }
     if !folder_of(path).is_dir() {
         return Err(Error::invalid(format!("output folder {} does not exist", folder_of(path).display())).in_file(path));
     }

@@ -263,3 +263,73 @@ fn target_error_logs_each_count_it_tries_and_says_what_it_found() {
     let found = log.lines().find(|l| l.starts_with(&format!("{n} lights: occlusion error "))).unwrap_or_else(|| panic!("{log}"));
     assert!(found.ends_with(&format!("below the target 5.000% ({} lights miss it)", n - 1)), "{found}");
 }
+
+/// Runs the binary in `dir` with `input` on its standard input.
+fn lightrig_in(dir: &Path, args: &[&str], input: &[u8]) -> Output {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_lightrig"))
+        .args(args)
+        .current_dir(dir)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    // A writer thread, so that a child that fails before reading cannot block the test.
+    let mut stdin = child.stdin.take().unwrap();
+    let input = input.to_vec();
+    let writer = std::thread::spawn(move || {
+        let _ = stdin.write_all(&input);
+    });
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    out
+}
+
+#[test]
+fn a_dash_reads_standard_input_and_writes_standard_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let out = lightrig_in(dir.path(), &["extract", path(&map), "-o", "-", "-o", "a.json", "--lights", "6"], b"");
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(out.stdout, std::fs::read(dir.path().join("a.json")).unwrap(), "the rig file, on standard output");
+    assert!(stderr(&out).contains("6 lights") && stderr(&out).contains("wrote standard output\n"), "{}", stderr(&out));
+
+    // The map on standard input makes the same lights; the rig says where it came from.
+    let piped = lightrig_in(dir.path(), &["-q", "extract", "-", "-o", "-", "--lights", "6"], &std::fs::read(&map).unwrap());
+    assert!(piped.status.success() && piped.stderr.is_empty(), "{}", stderr(&piped));
+    let (a, b) = (lightrig::rig::Rig::from_json(&out.stdout).unwrap(), lightrig::rig::Rig::from_json(&piped.stdout).unwrap());
+    assert_eq!(serde_json::to_value(&a.lights).unwrap(), serde_json::to_value(&b.lights).unwrap());
+    assert_eq!((a.source.sha256, b.source.path.as_str()), (b.source.sha256, "-"));
+
+    // A rig on standard input, exported to standard output, is what export writes to a file.
+    let gltf = lightrig_in(dir.path(), &["export", "-", "-o", "-", "--format", "gltf"], &out.stdout);
+    assert!(gltf.status.success(), "{}", stderr(&gltf));
+    assert!(lightrig(&["-q", "export", path(&dir.path().join("a.json")), "-o", path(&dir.path().join("a.gltf"))]).status.success());
+    assert_eq!(gltf.stdout, std::fs::read(dir.path().join("a.gltf")).unwrap());
+
+    let mut names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    names.sort();
+    assert_eq!(names, ["a.gltf", "a.json"], "no file named -");
+}
+
+#[test]
+fn what_standard_streams_cannot_carry_is_refused_and_nothing_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let map = shared_hdri("blender-data_sunrise.exr");
+    // λ = 0 leaves a residual, which USD carries as an image beside its file.
+    let args = ["extract", path(&map), "--lambda", "0", "--lights", "4", "-o", "r.json", "-o", "-", "--format", "usda"];
+    let out = lightrig_in(dir.path(), &args, b"");
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(stderr(&out).contains("standard output: usda output puts the residual in an image beside its file"), "{}", stderr(&out));
+    assert!(out.stdout.is_empty());
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "not even the rig file");
+
+    let empty = lightrig_in(dir.path(), &["extract", "-", "-o", "r.json"], b"");
+    assert_eq!(empty.status.code(), Some(1));
+    assert_eq!(stderr(&empty), "lightrig: error: standard input: empty: no image to read\n");
+    let batch = lightrig_in(dir.path(), &["extract", "-", path(&map), "--out-dir", "."], b"");
+    assert_eq!(batch.status.code(), Some(1));
+    assert!(stderr(&batch).contains("batch mode reads maps from files, not - (standard input)"), "{}", stderr(&batch));
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}

@@ -38,6 +38,8 @@ impl Format {
             Ok(Format::Hdr)
         } else if bytes.starts_with(b"PF") || bytes.starts_with(b"Pf") {
             Ok(Format::Pfm)
+        } else if bytes.is_empty() {
+            Err(Error::invalid("empty: no image to read"))
         } else {
             Err(Error::invalid("not an OpenEXR, Radiance HDR or PFM file (unknown magic bytes)"))
         }
@@ -239,10 +241,11 @@ pub fn dimensions(path: &Path) -> Result<(usize, usize)> {
     }
 }
 
-/// Reads, decodes, sanitises and (for probes) resamples the map at `path`. Errors name the file.
+/// Reads, decodes, sanitises and (for probes) resamples the map at `path`, or on standard input
+/// for `-`. Errors name the file.
 pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded> {
-    let bytes = std::fs::read(path).map_err(|e| Error::from(e).in_file(path))?;
-    load_bytes(&bytes, &path.to_string_lossy(), options).map_err(|e| e.in_file(path))
+    let bytes = crate::stdio::read(path)?;
+    load_bytes(&bytes, &path.to_string_lossy(), options).map_err(|e| e.in_file(crate::stdio::input_name(path)))
 }
 
 /// [`load`] from bytes in memory; `path` is only recorded.

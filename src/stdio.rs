@@ -1,0 +1,54 @@
+//! `-` on the command line: standard input where a map or a rig is read, standard output where
+//! one output is written, as in most Unix tools, so that lightrig fits in a pipe
+//! (`lightrig extract - -o - < map.exr | jq .lights`).
+
+use crate::error::{Error, Result};
+use std::io::{Read, Write};
+use std::path::Path;
+
+/// The path that stands for standard input or output.
+pub const DASH: &str = "-";
+
+/// Whether `path` is [`DASH`].
+pub fn is_dash(path: &Path) -> bool {
+    path.as_os_str() == DASH
+}
+
+/// How `path` is named in messages: "standard input" for [`DASH`], else the path.
+pub fn input_name(path: &Path) -> &Path {
+    if is_dash(path) {
+        Path::new("standard input")
+    } else {
+        path
+    }
+}
+
+/// How an output `path` is named in messages: "standard output" for [`DASH`], else the path.
+pub fn output_name(path: &Path) -> &Path {
+    if is_dash(path) {
+        Path::new("standard output")
+    } else {
+        path
+    }
+}
+
+/// Every byte of the file at `path`, or of standard input for [`DASH`]. Errors name the file.
+pub fn read(path: &Path) -> Result<Vec<u8>> {
+    let bytes = if is_dash(path) {
+        let mut bytes = Vec::new();
+        std::io::stdin().lock().read_to_end(&mut bytes).map(|_| bytes)
+    } else {
+        std::fs::read(path)
+    };
+    bytes.map_err(|e| Error::from(e).in_file(input_name(path)))
+}
+
+/// Writes `bytes` to standard output and flushes it. A reader that closed the pipe early
+/// (`| head`) wanted no more: that is not an error.
+pub fn write_stdout(bytes: &[u8]) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(bytes).and_then(|()| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::from(e).in_file(output_name(Path::new(DASH)))),
+        _ => Ok(()),
+    }
+}
