@@ -19,12 +19,12 @@ pub const BYTES_PER_TEXEL: u64 = 64;
 /// an estimate of about 130 MiB).
 pub const WORKING_SET: u64 = 96 << 20;
 
-/// Estimated peak memory of converting the map at `path`: its texels times
+/// Estimated peak memory of converting the map at `path` read with `options`: its texels times
 /// [`BYTES_PER_TEXEL`], plus the clustering's [`WORKING_SET`] and the file's bytes (held while
 /// decoding).
-pub fn estimate(path: &Path) -> u64 {
+pub fn estimate(path: &Path, options: &crate::input::LoadOptions) -> u64 {
     let file = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
-    let texels = crate::input::dimensions(path).map(|(w, h)| w as u64 * h as u64).unwrap_or(0);
+    let texels = crate::input::dimensions(path, options).map(|(w, h)| w as u64 * h as u64).unwrap_or(0);
     file + texels * BYTES_PER_TEXEL + WORKING_SET
 }
 

@@ -99,6 +99,11 @@ pub struct MapArgs {
     /// Refuse images with more pixels than this (checked before decoding).
     #[arg(long, value_name = "N", default_value_t = crate::input::Limits::default().max_pixels)]
     pub max_pixels: u64,
+    /// The layer of a multilayer or multi-part OpenEXR file to read, by name ("ViewLayer.DiffCol",
+    /// or its last part when only one layer ends so: "DiffCol"). By default the file's own R, G,
+    /// B, else its one Combined or only colour layer.
+    #[arg(long, value_name = "NAME")]
+    pub layer: Option<String>,
 }
 
 /// Options of `extract`.

@@ -80,7 +80,7 @@ fn png(picture: &image::RgbImage, path: &Path) -> Result<Vec<u8>> {
 }
 
 fn load_options(args: &MapArgs) -> LoadOptions {
-    LoadOptions { projection: args.projection, limits: input::Limits { max_pixels: args.max_pixels } }
+    LoadOptions { projection: args.projection, limits: input::Limits { max_pixels: args.max_pixels }, layer: args.layer.clone() }
 }
 
 fn params(args: &ExtractArgs) -> Params {
@@ -199,7 +199,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         }
         Ok(rig)
     };
-    let outcomes = batch::run(&args.maps, workers, &budget, &batch::estimate, &work);
+    let outcomes = batch::run(&args.maps, workers, &budget, &|map| batch::estimate(map, &load_options(&args.map)), &work);
     let failed = outcomes.iter().filter(|o| o.result.is_err()).count();
     for outcome in &outcomes {
         if let Err(e) = &outcome.result {

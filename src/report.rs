@@ -56,11 +56,12 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     let t = &p.threshold;
     let _ = writeln!(
         s,
-        "{}: {}x{} {}, {}; τ = {:.4} (μ {:.4} + λ {} × σ {:.4}), {}",
+        "{}: {}x{} {}{}, {}; τ = {:.4} (μ {:.4} + λ {} × σ {:.4}), {}",
         src.path,
         src.width,
         src.height,
         src.format.name(),
+        src.layer.as_ref().map(|l| format!(" layer {l}")).unwrap_or_default(),
         src.projection.name(),
         t.tau,
         t.mean,
@@ -135,6 +136,9 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     let energy = map.energy();
     let _ = writeln!(s, "file        {}", src.path);
     let _ = writeln!(s, "format      {} ({}x{}, {})", src.format.name(), src.width, src.height, src.projection.name());
+    if let Some(layer) = &src.layer {
+        let _ = writeln!(s, "layer       {layer}");
+    }
     if src.projection != crate::input::Projection::Latlong {
         let _ = writeln!(s, "resampled   {}x{} lat-long, energy conserved", map.grid.width, map.grid.height);
     }

@@ -333,3 +333,27 @@ fn what_standard_streams_cannot_carry_is_refused_and_nothing_is_written() {
     assert!(stderr(&batch).contains("batch mode reads maps from files, not - (standard input)"), "{}", stderr(&batch));
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 }
+
+#[test]
+fn layer_chooses_a_layer_of_a_multilayer_exr_and_says_which_was_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let map = dir.path().join("passes.exr");
+    let channels = [common::layer("ViewLayer.Combined.", "RGB", &[1.0; 3]), common::layer("ViewLayer.DiffCol.", "RGB", &[4.0; 3])];
+    std::fs::write(&map, common::exr_of_channels(&channels.concat())).unwrap();
+    let info = lightrig(&["info", path(&map), "--layer", "DiffCol"]);
+    assert!(info.status.success(), "{}", stderr(&info));
+    let text = String::from_utf8_lossy(&info.stdout);
+    assert!(text.contains("\nlayer       ViewLayer.DiffCol\n") && text.contains("energy      R 50.2655"), "4 × 4π: {text}");
+    let rig = dir.path().join("r.json");
+    let out = lightrig(&["extract", path(&map), "--layer", "DiffCol", "-o", path(&rig), "--lights", "2"]);
+    assert!(stderr(&out).contains("passes.exr: 8x4 OpenEXR layer ViewLayer.DiffCol, lat-long;"), "{}", stderr(&out));
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&rig).unwrap()).unwrap();
+    assert_eq!(json["source"]["layer"], "ViewLayer.DiffCol");
+    let missing = lightrig(&["extract", path(&map), "--layer", "Depth", "-o", path(&rig)]);
+    assert_eq!(missing.status.code(), Some(1));
+    assert!(
+        stderr(&missing).contains(r#"no colour layer "Depth"; its layers: ViewLayer.Combined, ViewLayer.DiffCol"#),
+        "{}",
+        stderr(&missing)
+    );
+}

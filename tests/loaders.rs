@@ -73,21 +73,6 @@ fn an_exr_without_colour_channels_is_refused_by_name() {
     assert!(err.to_string().contains("no colour channels") && err.to_string().contains('Z'), "{err}");
 }
 
-/// An 8×4 OpenEXR file of one part whose channels are `channels`: (name, every pixel's value).
-fn exr_of_channels(channels: &[(String, f32)]) -> Vec<u8> {
-    use exr::prelude::*;
-    let list = channels.iter().map(|(name, value)| AnyChannel::new(name.as_str(), FlatSamples::F32(vec![*value; 32]))).collect();
-    let layer = Layer::new((8, 4), LayerAttributes::default(), Encoding::FAST_LOSSLESS, AnyChannels::sort(list));
-    let mut bytes = std::io::Cursor::new(Vec::new());
-    Image::from_layer(layer).write().to_buffered(&mut bytes).unwrap();
-    bytes.into_inner()
-}
-
-/// The channels of a multilayer file's layer `prefix`, one for each of `names`, with `values`.
-fn layer(prefix: &str, names: &str, values: &[f32]) -> Vec<(String, f32)> {
-    names.chars().zip(values).map(|(c, v)| (format!("{prefix}{c}"), *v)).collect()
-}
-
 #[test]
 fn a_multilayer_exr_is_read_from_its_combined_or_only_colour_layer() {
     let read = |channels: Vec<Vec<(String, f32)>>| load_bytes(&exr_of_channels(&channels.concat()), "m.exr", &LoadOptions::default());
@@ -109,6 +94,66 @@ fn a_multilayer_exr_is_read_from_its_combined_or_only_colour_layer() {
     let err = read(vec![layer("beauty.", "RGB", &[1.0; 3]), layer("diffuse.", "RGB", &[2.0; 3])]).unwrap_err();
     assert!(matches!(err, lightrig::Error::Unsupported(_)));
     assert!(err.to_string().contains("several colour layers") && err.to_string().contains("beauty, diffuse"), "{err}");
+}
+
+/// A multi-part OpenEXR file: each part named, sized and filled with one R, G, B value.
+fn exr_of_parts(parts: &[(&str, (usize, usize), [f32; 3])]) -> Vec<u8> {
+    use exr::prelude::*;
+    let layers: Vec<Layer<AnyChannels<FlatSamples>>> = parts
+        .iter()
+        .map(|&(name, (w, h), rgb)| {
+            let list = ["R", "G", "B"].into_iter().zip(rgb).map(|(c, v)| AnyChannel::new(c, FlatSamples::F32(vec![v; w * h]))).collect();
+            Layer::new((w, h), LayerAttributes::named(name), Encoding::FAST_LOSSLESS, AnyChannels::sort(list))
+        })
+        .collect();
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    Image::from_layers(ImageAttributes::with_size((16, 8)), layers).write().to_buffered(&mut bytes).unwrap();
+    bytes.into_inner()
+}
+
+#[test]
+fn layer_reads_the_layer_it_names_in_full_or_by_its_last_part() {
+    let blender = exr_of_channels(
+        &[layer("ViewLayer.Combined.", "RGBA", &[1.0, 2.0, 3.0, 1.0]), layer("ViewLayer.DiffCol.", "RGB", &[9.0, 8.0, 7.0])].concat(),
+    );
+    let read = |bytes: &[u8], layer: Option<&str>| {
+        load_bytes(bytes, "m.exr", &LoadOptions { layer: layer.map(str::to_owned), ..LoadOptions::default() })
+    };
+    for name in ["ViewLayer.DiffCol", "DiffCol"] {
+        let diffuse = read(&blender, Some(name)).unwrap();
+        assert_eq!((diffuse.map.pixels[0], diffuse.source.layer.as_deref()), ([9.0, 8.0, 7.0], Some("ViewLayer.DiffCol")), "{name}");
+    }
+    assert_eq!(read(&blender, None).unwrap().source.layer.as_deref(), Some("ViewLayer.Combined"), "the rig says which layer");
+    let err = read(&blender, Some("Diff")).unwrap_err().to_string();
+    assert!(err.contains(r#"no colour layer "Diff"; its layers: ViewLayer.Combined, ViewLayer.DiffCol"#), "{err}");
+    // Of two colour layers, neither Combined, the error says how to choose.
+    let two = exr_of_channels(&[layer("beauty.", "RGB", &[1.0; 3]), layer("diffuse.", "RGB", &[2.0; 3])].concat());
+    assert!(read(&two, None).unwrap_err().to_string().ends_with("beauty, diffuse; choose one with --layer NAME"));
+    assert_eq!(read(&two, Some("diffuse")).unwrap().map.pixels[0], [2.0; 3]);
+    // A plain file's own channels have no name; a layer asked of it is not there.
+    let plain = exr_of_channels(&layer("", "RGB", &[5.0; 3]));
+    assert_eq!(read(&plain, None).unwrap().source.layer, None);
+    assert!(read(&plain, Some("beauty")).unwrap_err().to_string().ends_with("its layers: (the file's own R, G, B)"));
+    let hdr = std::fs::read(shared_hdri("blender-data_sunrise.hdr")).unwrap();
+    assert!(read(&hdr, Some("beauty")).unwrap_err().to_string().contains("a Radiance HDR file has no layers"));
+}
+
+#[test]
+fn a_later_part_of_a_multi_part_exr_is_read_and_sized_as_itself() {
+    // Both parts have R, G, B of their own; the exr crate alone would read the first.
+    let bytes = exr_of_parts(&[("beauty", (8, 4), [1.0; 3]), ("sky", (16, 8), [3.0, 2.0, 1.0])]);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("parts.exr");
+    std::fs::write(&path, &bytes).unwrap();
+    let first = lightrig::input::load(&path, &LoadOptions::default()).unwrap();
+    assert_eq!((first.source.width, first.map.pixels[0], first.source.layer.as_deref()), (8, [1.0; 3], Some("beauty")));
+    let options = LoadOptions { layer: Some("sky".into()), ..LoadOptions::default() };
+    let sky = lightrig::input::load(&path, &options).unwrap();
+    assert_eq!((sky.source.width, sky.source.height, sky.source.layer.as_deref()), (16, 8, Some("sky")));
+    assert!(sky.map.pixels.iter().all(|&p| p == [3.0, 2.0, 1.0]));
+    // Batch mode budgets memory from the header of the part it will read.
+    assert_eq!(lightrig::input::dimensions(&path, &LoadOptions::default()).unwrap(), (8, 4));
+    assert_eq!(lightrig::input::dimensions(&path, &options).unwrap(), (16, 8));
 }
 
 #[test]

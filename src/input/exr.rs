@@ -1,14 +1,18 @@
 //! OpenEXR reader, on the `exr` crate: every compression it decodes (DWAA/DWAB included), half
 //! or float samples, and either R, G, B channels or a single luminance channel Y — the file's
-//! own, or one layer's of a multilayer file (`colour_layer`).
+//! own, or one layer's of a multilayer or multi-part file (`colour_layer`), by name with
+//! `--layer`.
 //!
 //! The header is read first so that the size limit is checked before any pixel is allocated, and
 //! the samples are collected straight into the interleaved buffer (no per-channel copies).
 
 use super::{Limits, RawImage};
 use crate::error::{Error, Result};
+use exr::block::{chunk::TileCoordinates, BlockIndex, UncompressedBlock};
+use exr::image::read::image::{LayersReader, ReadLayers};
+use exr::image::read::layers::{ChannelsReader, ReadChannels};
 use exr::meta::header::Header;
-use exr::prelude::{read, ReadChannels, ReadLayers, ReadSpecificChannel};
+use exr::prelude::{read, ReadSpecificChannel};
 use std::io::Cursor;
 
 /// Which colour channels a layer holds.
@@ -31,24 +35,33 @@ impl Layer<'_> {
         format!("{}{name}", self.prefix)
     }
 
-    /// The prefix without its final dot, as a layer is named.
-    fn name(&self) -> &str {
-        self.prefix.strip_suffix('.').unwrap_or(&self.prefix)
+    /// Its name as `--layer` takes it: the part's name (in a multi-part file) and the prefix
+    /// without its final dot, joined by a dot, as OpenEXR names a part's layers; "" for a
+    /// single-part file's own R, G, B.
+    fn name(&self) -> String {
+        let part = self.header.own_attributes.layer_name.as_ref().map(ToString::to_string).unwrap_or_default();
+        let prefix = self.prefix.strip_suffix('.').unwrap_or(&self.prefix);
+        [part.as_str(), prefix].into_iter().filter(|s| !s.is_empty()).collect::<Vec<_>>().join(".")
+    }
+
+    /// Its name in a message.
+    fn shown(&self) -> String {
+        match self.name() {
+            name if name.is_empty() => "(the file's own R, G, B)".to_string(),
+            name => name,
+        }
     }
 }
 
-/// Width and height of the first flat part, from the headers alone.
-pub(super) fn dimensions(head: &[u8]) -> Result<(usize, usize)> {
+/// Width and height of the layer [`decode`] would read, from the headers alone.
+pub(super) fn dimensions(head: &[u8], wanted: Option<&str>) -> Result<(usize, usize)> {
     let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(head), false).map_err(from_exr)?;
-    let header = meta.headers.iter().find(|h| !h.deep).ok_or_else(|| Error::unsupported("OpenEXR file has only deep parts"))?;
+    let header = colour_layer(&meta.headers, wanted)?.header;
     Ok((header.layer_size.width(), header.layer_size.height()))
 }
 
-/// The layer a map's colour is read from: the file's own R, G, B (or Y) in the first part that
-/// has them; else, in a multilayer file (channels named "layer.R" and so on), the one layer
-/// named Combined (Blender's render) or the only layer with colour. Several other layers are
-/// refused by name rather than one of them guessed at.
-fn colour_layer(headers: &[Header]) -> Result<Layer<'_>> {
+/// Every layer with colour: R, G, B or Y, unprefixed or after a prefix ending in a dot.
+fn colour_layers(headers: &[Header]) -> Vec<Layer<'_>> {
     let mut layers = Vec::new();
     for header in headers.iter().filter(|h| !h.deep) {
         let names: Vec<String> = header.channels.list.iter().map(|c| c.name.to_string()).collect();
@@ -70,6 +83,32 @@ fn colour_layer(headers: &[Header]) -> Result<Layer<'_>> {
             layers.push(Layer { header, prefix: prefix.to_string(), layout });
         }
     }
+    layers
+}
+
+/// The layer a map's colour is read from: the one `--layer` names (in full, or by its last
+/// part when only one layer ends so: `Combined` for "ViewLayer.Combined"); else the file's own
+/// R, G, B (or Y) in the first part that has them; else, in a multilayer file (channels named
+/// "layer.R" and so on), the one layer named Combined (Blender's render) or the only layer with
+/// colour. Several other layers are refused by name rather than one of them guessed at.
+fn colour_layer<'m>(headers: &'m [Header], wanted: Option<&str>) -> Result<Layer<'m>> {
+    let mut layers = colour_layers(headers);
+    let names = |layers: &[Layer]| layers.iter().map(Layer::shown).collect::<Vec<_>>().join(", ");
+    if layers.is_empty() {
+        let found: Vec<String> = headers.iter().flat_map(|h| h.channels.list.iter().map(|c| c.name.to_string())).collect();
+        return Err(Error::unsupported(format!(
+            "OpenEXR file has no colour channels (R, G, B or Y); it has: {}",
+            if found.is_empty() { "none".to_string() } else { found.join(", ") }
+        )));
+    }
+    if let Some(wanted) = wanted {
+        let exact: Vec<usize> = (0..layers.len()).filter(|&i| layers[i].name() == wanted).collect();
+        let ending: Vec<usize> = (0..layers.len()).filter(|&i| layers[i].name().ends_with(&format!(".{wanted}"))).collect();
+        return match (exact.as_slice(), ending.as_slice()) {
+            ([one, ..], _) | ([], [one]) => Ok(layers.swap_remove(*one)),
+            _ => Err(Error::invalid(format!("OpenEXR file has no colour layer {wanted:?}; its layers: {}", names(&layers)))),
+        };
+    }
     // The file's own channels first, R, G, B over Y.
     if let Some(own) = layers.iter().position(|l| l.prefix.is_empty() && l.layout == Layout::Rgb) {
         return Ok(layers.swap_remove(own));
@@ -81,36 +120,27 @@ fn colour_layer(headers: &[Header]) -> Result<Layer<'_>> {
     match (combined.as_slice(), layers.len()) {
         ([one], _) => Ok(layers.swap_remove(*one)),
         (_, 1) => Ok(layers.swap_remove(0)),
-        (_, 0) => {
-            let found: Vec<String> = headers.iter().flat_map(|h| h.channels.list.iter().map(|c| c.name.to_string())).collect();
-            Err(Error::unsupported(format!(
-                "OpenEXR file has no colour channels (R, G, B or Y); it has: {}",
-                if found.is_empty() { "none".to_string() } else { found.join(", ") }
-            )))
-        }
-        _ => {
-            let names: Vec<&str> = layers.iter().map(Layer::name).collect();
-            Err(Error::unsupported(format!(
-                "OpenEXR file has several colour layers and none is the file's own or the one Combined: {}; \
-                 save the layer to light with on its own",
-                names.join(", ")
-            )))
-        }
+        _ => Err(Error::unsupported(format!(
+            "OpenEXR file has several colour layers and none is the file's own or the one Combined: {}; \
+             choose one with --layer NAME",
+            names(&layers)
+        ))),
     }
 }
 
-pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
+pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Result<RawImage> {
     let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(from_exr)?;
-    let layer = colour_layer(&meta.headers)?;
+    let layer = colour_layer(&meta.headers, wanted)?;
     let (width, height) = (layer.header.layer_size.width(), layer.header.layer_size.height());
     limits.check(width, height)?;
     check_dwa_chunks(bytes)?;
 
+    let part = meta.headers.iter().position(|h| std::ptr::eq(h, layer.header)).expect("the layer's header is the file's");
     let reader = read().no_deep_data().largest_resolution_level();
     let create = |size: exr::math::Vec2<usize>| vec![[0.0f32; 3]; size.area()];
     let pixels = match layer.layout {
         Layout::Rgb => {
-            let image = reader
+            let channels = reader
                 .specific_channels()
                 .required(layer.channel("R").as_str())
                 .required(layer.channel("G").as_str())
@@ -120,31 +150,62 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
                     |(w, buf): &mut (usize, Vec<[f32; 3]>), pos, (r, g, b): (f32, f32, f32)| {
                         buf[pos.y() * *w + pos.x()] = [r, g, b];
                     },
-                )
-                .first_valid_layer()
-                .all_attributes()
-                .from_buffered(Cursor::new(bytes))
-                .map_err(from_exr)?;
-            image.layer_data.channel_data.pixels.1
+                );
+            let image = PartOf { part, channels }.all_attributes().from_buffered(Cursor::new(bytes)).map_err(from_exr)?;
+            image.layer_data.pixels.1
         }
         Layout::Luminance => {
-            let image = reader
-                .specific_channels()
-                .required(layer.channel("Y").as_str())
-                .collect_pixels(
-                    |size, _| (size.width(), create(size)),
-                    |(w, buf): &mut (usize, Vec<[f32; 3]>), pos, (y,): (f32,)| {
-                        buf[pos.y() * *w + pos.x()] = [y, y, y];
-                    },
-                )
-                .first_valid_layer()
-                .all_attributes()
-                .from_buffered(Cursor::new(bytes))
-                .map_err(from_exr)?;
-            image.layer_data.channel_data.pixels.1
+            let channels = reader.specific_channels().required(layer.channel("Y").as_str()).collect_pixels(
+                |size, _| (size.width(), create(size)),
+                |(w, buf): &mut (usize, Vec<[f32; 3]>), pos, (y,): (f32,)| {
+                    buf[pos.y() * *w + pos.x()] = [y, y, y];
+                },
+            );
+            let image = PartOf { part, channels }.all_attributes().from_buffered(Cursor::new(bytes)).map_err(from_exr)?;
+            image.layer_data.pixels.1
         }
     };
-    Ok(RawImage { width, height, pixels })
+    let name = layer.name();
+    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name) })
+}
+
+/// Reads `channels` of one part of a multi-part file: the exr crate reads the first part that
+/// has them, or all parts, but a layer chosen by name may be in a later part with the same
+/// channel names.
+struct PartOf<C> {
+    part: usize,
+    channels: C,
+}
+
+/// [`PartOf`]'s reader: every block of other parts is skipped before it is decompressed.
+struct PartReader<R> {
+    part: usize,
+    channels: R,
+}
+
+impl<'s, C: ReadChannels<'s>> ReadLayers<'s> for PartOf<C> {
+    type Layers = <C::Reader as ChannelsReader>::Channels;
+    type Reader = PartReader<C::Reader>;
+
+    fn create_layers_reader(&'s self, headers: &[Header]) -> exr::error::Result<Self::Reader> {
+        Ok(PartReader { part: self.part, channels: self.channels.create_channels_reader(&headers[self.part])? })
+    }
+}
+
+impl<R: ChannelsReader> LayersReader for PartReader<R> {
+    type Layers = R::Channels;
+
+    fn filter_block(&self, _: &exr::meta::MetaData, tile: TileCoordinates, block: BlockIndex) -> bool {
+        block.layer == self.part && self.channels.filter_block(tile)
+    }
+
+    fn read_block(&mut self, headers: &[Header], block: UncompressedBlock) -> exr::error::UnitResult {
+        self.channels.read_block(&headers[self.part], block)
+    }
+
+    fn into_layers(self) -> Self::Layers {
+        self.channels.into_channels()
+    }
 }
 
 /// exr 1.74's DWAA/DWAB decoder sizes its zlib buffers from counters in each chunk without

@@ -120,6 +120,8 @@ pub struct RawImage {
     pub height: usize,
     /// Linear RGB, row-major from the top.
     pub pixels: Vec<[f32; 3]>,
+    /// The OpenEXR layer read, when not the file's own R, G, B.
+    pub layer: Option<String>,
 }
 
 /// A lat-long environment map of radiance in the rig frame.
@@ -207,6 +209,9 @@ pub struct Source {
     pub height: usize,
     /// Projection of the file's image.
     pub projection: Projection,
+    /// The OpenEXR layer read, when not the file's own R, G, B ("ViewLayer.Combined").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub layer: Option<String>,
 }
 
 /// A loaded map with its provenance and what sanitising did.
@@ -221,21 +226,24 @@ pub struct Loaded {
 }
 
 /// Loading options.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct LoadOptions {
     /// The projection; `None` takes lat-long for 2:1 images and refuses anything else.
     pub projection: Option<Projection>,
     /// Size limits.
     pub limits: Limits,
+    /// The OpenEXR layer to read (`--layer`); `None` takes the file's own R, G, B or its one
+    /// obvious layer (`exr::colour_layer`).
+    pub layer: Option<String>,
 }
 
-/// The width and height of the map at `path`, from its header alone.
-pub fn dimensions(path: &Path) -> Result<(usize, usize)> {
+/// The width and height of the image at `path` that [`load`] would read, from its header alone.
+pub fn dimensions(path: &Path, options: &LoadOptions) -> Result<(usize, usize)> {
     use std::io::Read;
     let mut head = Vec::new();
     std::fs::File::open(path)?.take(1 << 20).read_to_end(&mut head)?;
     match Format::sniff(&head)? {
-        Format::Exr => exr::dimensions(&head),
+        Format::Exr => exr::dimensions(&head, options.layer.as_deref()),
         Format::Hdr => hdr::dimensions(&head),
         Format::Pfm => pfm::dimensions(&head),
     }
@@ -251,7 +259,7 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded> {
 /// [`load`] from bytes in memory; `path` is only recorded.
 pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loaded> {
     let format = Format::sniff(bytes)?;
-    let raw = decode(format, bytes, &options.limits)?;
+    let raw = decode(format, bytes, options)?;
     let projection = match options.projection {
         Some(p) => p,
         None if raw.width == 2 * raw.height || (raw.width, raw.height) == (1, 1) => Projection::Latlong,
@@ -263,13 +271,23 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
         }
         None => return Err(Error::invalid(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height))),
     };
-    let source =
-        Source { path: path.to_string(), sha256: hex(&Sha256::digest(bytes)), format, width: raw.width, height: raw.height, projection };
+    let source = Source {
+        path: path.to_string(),
+        sha256: hex(&Sha256::digest(bytes)),
+        format,
+        width: raw.width,
+        height: raw.height,
+        projection,
+        layer: raw.layer.clone(),
+    };
     let (map, clamped) = match projection {
         Projection::Latlong => {
             // A single pixel is a uniform environment: the 2×1 lat-long of that colour.
-            let raw =
-                if (raw.width, raw.height) == (1, 1) { RawImage { width: 2, height: 1, pixels: vec![raw.pixels[0]; 2] } } else { raw };
+            let raw = if (raw.width, raw.height) == (1, 1) {
+                RawImage { width: 2, height: 1, pixels: vec![raw.pixels[0]; 2], ..raw }
+            } else {
+                raw
+            };
             if raw.width != 2 * raw.height {
                 return Err(Error::invalid(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height)));
             }
@@ -298,11 +316,15 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
     Ok(Loaded { map, source, clamped })
 }
 
-fn decode(format: Format, bytes: &[u8], limits: &Limits) -> Result<RawImage> {
+fn decode(format: Format, bytes: &[u8], options: &LoadOptions) -> Result<RawImage> {
+    if let (Some(_), Format::Hdr | Format::Pfm) = (&options.layer, format) {
+        return Err(Error::invalid(format!("--layer: a {} file has no layers, only OpenEXR files do", format.name())));
+    }
+    let limits = &options.limits;
     // The decoders are written not to panic, but a library bug must not take a batch down:
     // a panic becomes an error for this one file.
     let run = || match format {
-        Format::Exr => exr::decode(bytes, limits),
+        Format::Exr => exr::decode(bytes, limits, options.layer.as_deref()),
         Format::Hdr => hdr::decode(bytes, limits),
         Format::Pfm => pfm::decode(bytes, limits),
     };

@@ -73,3 +73,18 @@ pub fn loaded(map: EnvMap) -> Loaded {
 pub fn degrees_between(a: DVec3, b: DVec3) -> f64 {
     lightrig::sphere::angle_between(a.normalize(), b.normalize()).to_degrees()
 }
+
+/// An 8×4 OpenEXR file of one part whose channels are `channels`: (name, every pixel's value).
+pub fn exr_of_channels(channels: &[(String, f32)]) -> Vec<u8> {
+    use exr::prelude::*;
+    let list = channels.iter().map(|(name, value)| AnyChannel::new(name.as_str(), FlatSamples::F32(vec![*value; 32]))).collect();
+    let layer = Layer::new((8, 4), LayerAttributes::default(), Encoding::FAST_LOSSLESS, AnyChannels::sort(list));
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    Image::from_layer(layer).write().to_buffered(&mut bytes).unwrap();
+    bytes.into_inner()
+}
+
+/// The channels of a multilayer file's layer `prefix`, one for each of `names`, with `values`.
+pub fn layer(prefix: &str, names: &str, values: &[f32]) -> Vec<(String, f32)> {
+    names.chars().zip(values).map(|(c, v)| (format!("{prefix}{c}"), *v)).collect()
+}
