@@ -136,7 +136,11 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     let energy = map.energy();
     let _ = writeln!(s, "file        {}", src.path);
     let _ = writeln!(s, "format      {} ({}x{}, {})", src.format.name(), src.width, src.height, src.projection.name());
-    if let Some(layer) = &src.layer {
+    if loaded.layers.len() > 1 {
+        let read = src.layer.as_deref().unwrap_or("(the file's own R, G, B)");
+        let marked: Vec<String> = loaded.layers.iter().map(|l| if l == read { format!("{l} (read)") } else { l.clone() }).collect();
+        let _ = writeln!(s, "layers      {}", marked.join(", "));
+    } else if let Some(layer) = &src.layer {
         let _ = writeln!(s, "layer       {layer}");
     }
     if src.projection != crate::input::Projection::Latlong {

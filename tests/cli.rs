@@ -343,7 +343,8 @@ fn layer_chooses_a_layer_of_a_multilayer_exr_and_says_which_was_read() {
     let info = lightrig(&["info", path(&map), "--layer", "DiffCol"]);
     assert!(info.status.success(), "{}", stderr(&info));
     let text = String::from_utf8_lossy(&info.stdout);
-    assert!(text.contains("\nlayer       ViewLayer.DiffCol\n") && text.contains("energy      R 50.2655"), "4 × 4π: {text}");
+    let listed = "\nlayers      ViewLayer.Combined, ViewLayer.DiffCol (read)\n";
+    assert!(text.contains(listed) && text.contains("energy      R 50.2655"), "4 × 4π: {text}");
     let rig = dir.path().join("r.json");
     let out = lightrig(&["extract", path(&map), "--layer", "DiffCol", "-o", path(&rig), "--lights", "2"]);
     assert!(stderr(&out).contains("passes.exr: 8x4 OpenEXR layer ViewLayer.DiffCol, lat-long;"), "{}", stderr(&out));

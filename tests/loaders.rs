@@ -132,7 +132,10 @@ fn layer_reads_the_layer_it_names_in_full_or_by_its_last_part() {
     assert_eq!(read(&two, Some("diffuse")).unwrap().map.pixels[0], [2.0; 3]);
     // A plain file's own channels have no name; a layer asked of it is not there.
     let plain = exr_of_channels(&layer("", "RGB", &[5.0; 3]));
-    assert_eq!(read(&plain, None).unwrap().source.layer, None);
+    assert_eq!(
+        (read(&plain, None).unwrap().source.layer, read(&plain, None).unwrap().layers),
+        (None, vec!["(the file's own R, G, B)".to_string()])
+    );
     assert!(read(&plain, Some("beauty")).unwrap_err().to_string().ends_with("its layers: (the file's own R, G, B)"));
     let hdr = std::fs::read(shared_hdri("blender-data_sunrise.hdr")).unwrap();
     assert!(read(&hdr, Some("beauty")).unwrap_err().to_string().contains("a Radiance HDR file has no layers"));
@@ -150,6 +153,7 @@ fn a_later_part_of_a_multi_part_exr_is_read_and_sized_as_itself() {
     let options = LoadOptions { layer: Some("sky".into()), ..LoadOptions::default() };
     let sky = lightrig::input::load(&path, &options).unwrap();
     assert_eq!((sky.source.width, sky.source.height, sky.source.layer.as_deref()), (16, 8, Some("sky")));
+    assert_eq!(sky.layers, ["beauty", "sky"]);
     assert!(sky.map.pixels.iter().all(|&p| p == [3.0, 2.0, 1.0]));
     // Batch mode budgets memory from the header of the part it will read.
     assert_eq!(lightrig::input::dimensions(&path, &LoadOptions::default()).unwrap(), (8, 4));

@@ -166,7 +166,8 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Res
         }
     };
     let name = layer.name();
-    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name) })
+    let layers = colour_layers(&meta.headers).iter().map(Layer::shown).collect();
+    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name), layers })
 }
 
 /// Reads `channels` of one part of a multi-part file: the exr crate reads the first part that

@@ -28,7 +28,7 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
             [f(0), f(4), f(8)]
         })
         .collect();
-    Ok(RawImage { width, height, pixels, layer: None })
+    Ok(RawImage { width, height, pixels, layer: None, layers: Vec::new() })
 }
 
 fn from_image(e: image::ImageError) -> Error {

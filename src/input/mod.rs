@@ -122,6 +122,9 @@ pub struct RawImage {
     pub pixels: Vec<[f32; 3]>,
     /// The OpenEXR layer read, when not the file's own R, G, B.
     pub layer: Option<String>,
+    /// Every colour layer of an OpenEXR file as messages name them ("(the file's own R, G, B)" has
+    /// no name for `--layer`); empty for other formats.
+    pub layers: Vec<String>,
 }
 
 /// A lat-long environment map of radiance in the rig frame.
@@ -223,6 +226,9 @@ pub struct Loaded {
     pub source: Source,
     /// What was set to zero.
     pub clamped: Clamped,
+    /// Every colour layer the file holds (OpenEXR; empty for other formats), the one read among
+    /// them.
+    pub layers: Vec<String>,
 }
 
 /// Loading options.
@@ -280,6 +286,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
         projection,
         layer: raw.layer.clone(),
     };
+    let layers = raw.layers.clone();
     let (map, clamped) = match projection {
         Projection::Latlong => {
             // A single pixel is a uniform environment: the 2×1 lat-long of that colour.
@@ -313,7 +320,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
             (probe.to_latlong(&pixels, &solid_angles), clamped)
         }
     };
-    Ok(Loaded { map, source, clamped })
+    Ok(Loaded { map, source, clamped, layers })
 }
 
 fn decode(format: Format, bytes: &[u8], options: &LoadOptions) -> Result<RawImage> {
