@@ -126,6 +126,10 @@ fn layer_reads_the_layer_it_names_in_full_or_by_its_last_part() {
     assert_eq!(read(&blender, None).unwrap().source.layer.as_deref(), Some("ViewLayer.Combined"), "the rig says which layer");
     let err = read(&blender, Some("Diff")).unwrap_err().to_string();
     assert!(err.contains(r#"no colour layer "Diff"; its layers: ViewLayer.Combined, ViewLayer.DiffCol"#), "{err}");
+    let views = exr_of_channels(&[layer("left.Combined.", "RGB", &[1.0; 3]), layer("right.Combined.", "RGB", &[2.0; 3])].concat());
+    let err = read(&views, Some("Combined")).unwrap_err().to_string();
+    assert!(err.ends_with(r#"--layer "Combined" ends several layers' names: left.Combined, right.Combined; give one in full"#), "{err}");
+    assert_eq!(read(&views, Some("right.Combined")).unwrap().map.pixels[0], [2.0; 3]);
     // Of two colour layers, neither Combined, the error says how to choose.
     let two = exr_of_channels(&[layer("beauty.", "RGB", &[1.0; 3]), layer("diffuse.", "RGB", &[2.0; 3])].concat());
     assert!(read(&two, None).unwrap_err().to_string().ends_with("beauty, diffuse; choose one with --layer NAME"));

@@ -106,7 +106,11 @@ fn colour_layer<'m>(headers: &'m [Header], wanted: Option<&str>) -> Result<Layer
         let ending: Vec<usize> = (0..layers.len()).filter(|&i| layers[i].name().ends_with(&format!(".{wanted}"))).collect();
         return match (exact.as_slice(), ending.as_slice()) {
             ([one, ..], _) | ([], [one]) => Ok(layers.swap_remove(*one)),
-            _ => Err(Error::invalid(format!("OpenEXR file has no colour layer {wanted:?}; its layers: {}", names(&layers)))),
+            ([], []) => Err(Error::invalid(format!("OpenEXR file has no colour layer {wanted:?}; its layers: {}", names(&layers)))),
+            ([], several) => {
+                let named: Vec<String> = several.iter().map(|&i| layers[i].name()).collect();
+                Err(Error::invalid(format!("--layer {wanted:?} ends several layers' names: {}; give one in full", named.join(", "))))
+            }
         };
     }
     // The file's own channels first, R, G, B over Y.
