@@ -46,6 +46,18 @@ pub enum Command {
     Compare(CompareArgs),
     /// Describe a map: size, format, energy and its brightest spots.
     Info(InfoArgs),
+    /// Print a shell's completion script for lightrig.
+    ///
+    /// Example: lightrig completions bash > ~/.local/share/bash-completion/completions/lightrig
+    Completions(CompletionsArgs),
+}
+
+/// Options of `completions`.
+#[derive(Debug, Args)]
+pub struct CompletionsArgs {
+    /// The shell.
+    #[arg(value_enum)]
+    pub shell: clap_complete::Shell,
 }
 
 /// Options of `compare`.

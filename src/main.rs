@@ -24,6 +24,10 @@ fn main() -> ExitCode {
         Command::Export(args) => export(&cli, args),
         Command::Compare(args) => compare(&cli, args),
         Command::Info(args) => info(args),
+        Command::Completions(args) => {
+            clap_complete::generate(args.shell, &mut <Cli as clap::CommandFactory>::command(), "lightrig", &mut std::io::stdout());
+            Ok(())
+        }
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,

@@ -358,3 +358,35 @@ fn layer_chooses_a_layer_of_a_multilayer_exr_and_says_which_was_read() {
         stderr(&missing)
     );
 }
+
+#[test]
+fn the_bash_completion_script_completes_subcommands_options_and_their_values() {
+    let script = lightrig(&["completions", "bash"]);
+    assert!(script.status.success(), "{}", stderr(&script));
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("lightrig.bash");
+    std::fs::write(&file, &script.stdout).unwrap();
+    // What bash offers after TAB: the completion function called as bash calls it.
+    let offered = |words: &[&str]| -> String {
+        let cword = words.len() - 1;
+        let quoted: Vec<String> = words.iter().map(|w| format!("'{w}'")).collect();
+        let line = format!(
+            "source {}; COMP_WORDS=({}); COMP_CWORD={cword}; _lightrig lightrig '{}' '{}'; echo \"${{COMPREPLY[*]}}\"",
+            file.display(),
+            quoted.join(" "),
+            words[cword],
+            words[cword - 1]
+        );
+        let out = Command::new("bash").args(["-c", &line]).output().expect("bash runs");
+        assert!(out.status.success(), "{}", stderr(&out));
+        String::from_utf8(out.stdout).unwrap().trim().to_owned()
+    };
+    assert_eq!(offered(&["lightrig", "ex"]), "extract export");
+    assert_eq!(offered(&["lightrig", "extract", "--la"]), "--layer --lambda");
+    assert_eq!(offered(&["lightrig", "extract", "--method", ""]), "sis median-cut variance-min kmeans importance");
+    assert_eq!(offered(&["lightrig", "export", "--usd-lights", ""]), "sphere distant");
+    for shell in ["zsh", "fish", "powershell", "elvish"] {
+        let out = lightrig(&["completions", shell]);
+        assert!(out.status.success() && String::from_utf8_lossy(&out.stdout).contains("--occlusion-seed"), "{shell}");
+    }
+}
