@@ -8,9 +8,14 @@ bake needs no turn. Each pixel is the mean over its own rectangle of the image (
 one pixel wide), sampled until the pixel is converged (adaptive sampling: the few pixels on a
 sun's rim take the most samples). An image world baked at its own size with Closest
 interpolation gives its file back to 2.6e-5 (tests/python/blender/test_addon.py).
+
+The button bakes in a Blender of its own (`command`, this file run as its script), so that the
+artist's Blender stays responsive and Esc stops the render; a world with a packed image edited
+since it was packed (`unsaved_images`) is baked in the artist's Blender, which waits for it.
 """
 
 import math
+import sys
 
 import bpy
 
@@ -45,6 +50,45 @@ def bake(world, path, width, frame=1):
     finally:
         for collection, datablock in reversed(made):
             collection.remove(datablock)
+
+
+def command(library, world_name, path, width, frame):
+    """The command that bakes the world `world_name` of the .blend file `library` (written by
+    `bpy.data.libraries.write`) as `bake` does: this file run as the script of a Blender in the
+    background, or, where bpy is a Python module and there is no Blender binary, by the Python
+    that imports it. It fails with the message of `_main`."""
+    args = [library, world_name, path, str(width), str(frame)]
+    if bpy.app.binary_path:
+        return [bpy.app.binary_path, "--background", "--factory-startup", "--python-exit-code", "1", "--python", __file__,
+                "--", *args]
+    return [sys.executable, __file__, *args]
+
+
+def unsaved_images(world):
+    """The names of the packed images `world`'s nodes use (in node groups too) whose pixels were
+    edited since they were packed: Cycles renders a packed image's pixels in memory, edits
+    included, but another Blender gets the packed file. (Of an image on disk, Cycles renders the
+    file, edited or not, and so would the other Blender.)"""
+    def of(tree):
+        for node in tree.nodes:
+            image = getattr(node, "image", None)
+            if image is not None and image.packed_file is not None and image.is_dirty:
+                yield image.name
+            elif node.type == "GROUP" and node.node_tree is not None:
+                yield from of(node.node_tree)
+    return sorted(set(of(world.node_tree))) if world.node_tree is not None else []
+
+
+def _main(library, world_name, path, width, frame):
+    """`command`'s script: loads the world from `library` and bakes it; an error is its
+    message on stderr and exit code 1."""
+    with bpy.data.libraries.load(library) as (_, loaded):
+        loaded.worlds = [world_name]
+    try:
+        bake(loaded.worlds[0], path, int(width), int(frame))
+    except ValueError as e:
+        print("lightrig: error: %s" % e, file=sys.stderr)
+        sys.exit(1)
 
 
 def _bake_scene(world, width, made):
@@ -126,3 +170,7 @@ class _own_render_slot:
     def __exit__(self, *exc):
         if self.result is not None:
             self.result.render_slots.active_index = self.active
+
+
+if __name__ == "__main__":
+    _main(*(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else sys.argv[1:]))

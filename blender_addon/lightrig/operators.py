@@ -42,8 +42,8 @@ def summary(rig):
 class Extraction:
     """One run of the binary on the world's HDRI (or on the world baked, world.plan), from its
     start to the rig built in the scene. What the rig needs of the world is read at the start,
-    so that the run can go on in the background while Blender stays responsive; a bake, which
-    Blender waits for, is made when `begin` is called (LIGHTRIG_OT_extract.invoke)."""
+    so that the run, and a bake before it, can go on in the background while Blender stays
+    responsive (`advance`, at each of LIGHTRIG_OT_extract.modal's timer events)."""
 
     def __init__(self, context, lights, lambda_, source="AUTO", bake_size="1024"):
         self.original = rig_builder.source_world(context.scene.world)
@@ -55,7 +55,10 @@ class Extraction:
             self.name = "LightRig " + self.original.name
         else:
             self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
-        self.timer, self.run = None, None
+        # The program running (a bake's Blender, then the binary), and whether a bake is to come
+        # or runs; a world whose images have unsaved edits is baked here, Blender waiting.
+        self.timer, self.run, self.baking = None, None, bool(self.baked_because)
+        self.bake_here = self.baking and bool(bake.unsaved_images(self.original))
         self.bake_width, self.frame = int(bake_size), context.scene.frame_current
         self.folder = tempfile.TemporaryDirectory(prefix="lightrig-")
         try:
@@ -69,27 +72,54 @@ class Extraction:
         self.rig_path = os.path.join(self.folder.name, "rig.json")
         script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
         self.picture_path = os.path.join(self.folder.name, "lights.png")
-        self.command = [exe, "extract", self.map_path, "-o", self.rig_path, "-o", script, "--overlay", self.picture_path,
+        self.command = [exe, "-v", "extract", self.map_path, "-o", self.rig_path, "-o", script, "--overlay", self.picture_path,
                         "--lights", str(lights), "--lambda", repr(lambda_)] + projection
 
-    def begin(self):
-        """Bakes the world if it is baked, then starts the binary on the map; the binary.Run."""
-        if self.baked_because:
-            bake.bake(self.original, self.map_path, self.bake_width, self.frame)
-        self.run = binary.Run(self.command[0], self.command[1:])
-        return self.run
+    def advance(self):
+        """Starts what comes next once what runs has ended: the bake, then the binary; whether
+        the binary has ended (its `check` tells how). Raises what a failed bake raises."""
+        if self.run is not None and not self.run.finished():
+            return False
+        if self.baking:
+            if self.run is None and not self.bake_here:
+                self.run = binary.Run(self._bake_command(), what="the Cycles bake")
+                return False
+            if self.run is None:
+                bake.bake(self.original, self.map_path, self.bake_width, self.frame)
+            else:
+                self.run.check()
+            self.run, self.baking = None, False
+        if self.run is None:
+            self.run = binary.Run(self.command)
+            return False
+        return True
+
+    def _bake_command(self):
+        """The world written to a .blend file of its own (its images and node groups with it)
+        and the command that bakes it in another Blender (bake.command)."""
+        name = self.original.name  # raises ReferenceError if the world was removed: writing it would crash
+        library = os.path.join(self.folder.name, "world.blend")
+        bpy.data.libraries.write(library, {self.original}, path_remap="ABSOLUTE")
+        return bake.command(library, name, self.map_path, self.bake_width, self.frame)
 
     def complete(self):
-        """The whole run at once: begin, and wait for the binary's end."""
-        self.begin()
+        """The whole run at once, in this Blender: the bake if any, then the binary to its end."""
+        if self.baked_because:
+            bake.bake(self.original, self.map_path, self.bake_width, self.frame)
+        self.run = binary.Run(self.command)
         self.run.wait()
 
     def status(self):
-        """What comes first, or the run's stage, for the status bar."""
+        """What runs or comes first, for the status bar."""
+        if self.baking:
+            size = "%d × %d" % (self.bake_width, self.bake_width // 2)
+            if self.bake_here:
+                return "lightrig: baking the world with Cycles, %s (Blender waits for it: packed %s has unsaved edits)" % (
+                    size, ", ".join(bake.unsaved_images(self.original)))
+            if self.run is None:
+                return "lightrig: baking the world with Cycles, %s" % size
+            return "lightrig: baking the world with Cycles, %s, %.0f s (Esc to cancel)" % (size, self.run.seconds())
         if self.run is None:
-            if self.baked_because:
-                return "lightrig: baking the world with Cycles, %d × %d (Blender waits for it)" % (
-                    self.bake_width, self.bake_width // 2)
             return "lightrig: starting"
         stage = self.run.stage() or "starting"
         return "lightrig: %s, %.0f s (Esc to cancel)" % (stage, self.run.seconds())
@@ -161,9 +191,9 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
         return self._end(context, self._extraction.complete)
 
     def invoke(self, context, event):
-        """The button: the run goes on in the background, its stage in the status bar. It
-        begins at the first timer event, once the status bar has said what comes first (a
-        bake, which Blender waits for)."""
+        """The button: the run (and a bake before it) goes on in the background, its stage in
+        the status bar. It begins at the first timer event, once the status bar has said what
+        comes first."""
         if context.window is None:
             return self.execute(context)
         if not self._start(context):
@@ -180,10 +210,10 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
             return {"CANCELLED"}
         if event.type != "TIMER":
             return {"PASS_THROUGH"}
-        if self._extraction.run is None:
-            if not self._guarded(context, self._extraction.begin):
-                return {"CANCELLED"}
-        elif self._extraction.run.finished():
+        ended = self._guarded(context, self._extraction.advance)
+        if ended is None:
+            return {"CANCELLED"}
+        if ended:
             return self._end(context, self._extraction.run.check)
         context.workspace.status_text_set(self._extraction.status())
         return {"PASS_THROUGH"}

@@ -38,16 +38,18 @@ def find(preferred=""):
 
 
 class Run:
-    """The binary running in the background, so that Blender can show what it does: its stage,
-    from the lines `lightrig -v` prints as each starts, and at the end its outcome."""
+    """A program running in the background, so that Blender can show what it does: the binary
+    (its stage from the lines `lightrig -v` prints as each starts) or a bake, and at the end its
+    outcome. `what` names it in a failure's message."""
 
-    def __init__(self, binary, args):
+    def __init__(self, command, what="lightrig"):
+        self.what = what
         try:
             self._process = subprocess.Popen(
-                [binary, "-v", *args], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, encoding="utf-8", errors="replace"
+                command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, encoding="utf-8", errors="replace"
             )
         except OSError as e:
-            raise BinaryError("could not run %s: %s" % (binary, e)) from e
+            raise BinaryError("could not run %s: %s" % (command[0], e)) from e
         self.started = time.monotonic()
         self._lines = []
         # A thread drains stderr, which would otherwise fill its pipe and stop the binary.
@@ -75,7 +77,7 @@ class Run:
         self._reader.join()
         if self._process.returncode != 0:
             message = [line for line in self._lines if line.strip()]
-            raise BinaryError("lightrig failed: " + (message[-1] if message else "exit code %d" % self._process.returncode))
+            raise BinaryError("%s failed: %s" % (self.what, message[-1] if message else "exit code %d" % self._process.returncode))
 
     def wait(self, timeout=600):
         """Blocks until it ends; raises BinaryError if it failed or took over `timeout` s."""
@@ -83,12 +85,12 @@ class Run:
             self._process.wait(timeout)
         except subprocess.TimeoutExpired as e:
             self.cancel()
-            raise BinaryError("lightrig took longer than %d s" % timeout) from e
+            raise BinaryError("%s took longer than %d s" % (self.what, timeout)) from e
         self.check()
 
     def cancel(self):
-        """Stops it if it still runs; the binary writes its files all at once at its end, so a
-        stopped run leaves none."""
+        """Stops it if it still runs; the binary and a bake write their files at their end, so a
+        stopped run leaves none (in the run's temporary folder, removed with it)."""
         if self._process.poll() is None:
             self._process.kill()
             self._process.wait()

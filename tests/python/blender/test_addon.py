@@ -2,7 +2,8 @@
 Extract Lights button, its world modes, a rotated or flipped Mapping, an object's and a Vector
 Rotate's turns, mirror-ball, backplate and node-group worlds, several world outputs, 8-bit
 images, what it cannot carry, re-runs, errors, the run in the background with its stage shown
-and Esc, the panel's picture of the rig, the importer, and the zip's one platform."""
+and Esc, bakes in a Blender of its own, the panel's picture of the rig, the importer, and the
+zip's one platform."""
 
 import contextlib
 import importlib
@@ -10,6 +11,8 @@ import json
 import math
 import os
 import pathlib
+import re
+import sys
 import time
 
 import pytest
@@ -572,7 +575,7 @@ def test_a_sky_texture_world_is_baked_and_its_sun_becomes_a_light(addon):
     ]
     op = driven(addon, 16)
     # The status bar says what Blender is waiting for before the bake begins, at the first timer.
-    assert op._extraction.status() == "lightrig: baking the world with Cycles, 1024 × 512 (Blender waits for it)"
+    assert op._extraction.status() == "lightrig: baking the world with Cycles, 1024 × 512"
     assert until_done(op) == {"FINISHED"}
     kind, message = op.reports[-1]
     assert kind == {"INFO"} and "16 lights" in message and "from the world baked by Cycles" in message
@@ -963,6 +966,65 @@ def test_esc_before_a_bake_makes_nothing(addon):
     op = driven(addon, 8)
     assert op.modal(bpy.context, event("ESC")) == {"CANCELLED"}
     assert op._extraction.run is None and not os.path.exists(op._extraction.folder.name)
+
+
+def test_the_button_bakes_in_a_blender_of_its_own_and_esc_stops_it(addon):
+    sky_world(elevation=0.5, rotation=0.0)
+    op = driven(addon, 8)
+    assert op.modal(bpy.context, event("TIMER")) == {"PASS_THROUGH"}
+    bake_run = op._extraction.run
+    assert bake_run.what == "the Cycles bake" and not bake_run.finished()
+    assert op.modal(bpy.context, event("MOUSEMOVE")) == {"PASS_THROUGH"}, "Blender stays usable"
+    assert re.fullmatch(r"lightrig: baking the world with Cycles, 1024 × 512, \d+ s \(Esc to cancel\)", op._extraction.status())
+    assert op.modal(bpy.context, event("ESC")) == {"CANCELLED"}
+    assert bake_run.finished(), "the bake's Blender is stopped"
+    assert rig_suns() == [] and not os.path.exists(op._extraction.folder.name)
+
+
+def test_a_bake_in_a_blender_of_its_own_is_the_bake_in_this_one(addon):
+    # The world's image and node group go to the other Blender in the .blend file it reads.
+    scene = with_grouped_backplate(world_with_hdri())
+    nodes_of(scene, "TEX_ENVIRONMENT")[0].interpolation = "Closest"
+    assert bpy.ops.lightrig.extract_lights(lights=8, source="BAKE") == {"FINISHED"}  # baked here
+    here = [x for o in rig_suns() for x in (*towards(o), o.data.energy)]
+    op = driven(addon, 8, source="BAKE")
+    assert until_done(op) == {"FINISHED"}, op.reports
+    assert not op._extraction.bake_here
+    there = [x for o in rig_suns() for x in (*towards(o), o.data.energy)]
+    assert len(there) == 8 * 4 and there == pytest.approx(here, rel=1e-6, abs=1e-6)
+    assert "from the world baked by Cycles" in op.reports[-1][1]
+
+
+def test_a_world_whose_packed_image_has_unsaved_edits_is_baked_in_this_blender(addon, tmp_path):
+    import numpy as np
+
+    scene = world_with_hdri()
+    image = nodes_of(scene, "TEX_ENVIRONMENT")[0].image
+    image.pack()
+    pixels = np.empty(len(image.pixels), dtype=np.float32)
+    image.pixels.foreach_get(pixels)
+    pixels[np.arange(len(pixels)) % 4 != 3] *= 2.0  # painted brighter, not saved
+    image.pixels.foreach_set(pixels)
+    assert image.is_dirty
+    op = driven(addon, 8, source="BAKE")
+    assert op._extraction.status() == (
+        "lightrig: baking the world with Cycles, 1024 × 512 (Blender waits for it: packed sunrise.exr has unsaved edits)")
+    assert until_done(op) == {"FINISHED"}, op.reports
+    total = sum(o.data.energy * o.data.color[1] for o in rig_suns())
+    # The edits are in the bake (another Blender would read the packed file: 1×); Cycles'
+    # bilinear lookup loses 0.2% of the energy at the bake's size.
+    assert total == pytest.approx(2.0 * rig_of(tmp_path, 8)["energy"]["map"][1], rel=5e-3)
+
+
+def test_a_failed_bake_shows_its_message(addon, monkeypatch):
+    sky_world(elevation=0.5, rotation=0.0)
+    bake = importlib.import_module(addon + ".bake")
+    failing = [sys.executable, "-c", "import sys; sys.exit('lightrig: error: Cycles could not bake the world: out of memory')"]
+    monkeypatch.setattr(bake, "command", lambda *args: failing)
+    op = driven(addon, 8)
+    assert until_done(op) == {"CANCELLED"}
+    assert op.reports == [({"ERROR"}, "the Cycles bake failed: lightrig: error: Cycles could not bake the world: out of memory")]
+    assert rig_suns() == [] and not os.path.exists(op._extraction.folder.name)
 
 
 @pytest.mark.parametrize("baked", [False, True], ids=["image", "baked"])

@@ -84,7 +84,6 @@ def test_envmap_is_oriented_like_the_rig(exported, tmp_path):
     """A residual brightest towards the rig's +X must be brightest towards Mitsuba's +X."""
     mi = variant()
     import json
-    import subprocess
 
     from conftest import lightrig
 

@@ -4,7 +4,6 @@ path traced, compared in 8×8 blocks of luminance. Results go to target/roundtri
 
 import os
 import pathlib
-import re
 import shutil
 import sys
 
