@@ -84,6 +84,9 @@ def _main(library, world_name, path, width, frame):
     message on stderr and exit code 1."""
     with bpy.data.libraries.load(library) as (_, loaded):
         loaded.worlds = [world_name]
+    # This Blender's scene at the artist's frame: without it the world's keys were rendered as at
+    # its frame 1 (a sun keyed from 10° to 60° baked at 10° at frame 30, not at 41.8°).
+    bpy.context.scene.frame_set(int(frame))
     try:
         bake(loaded.worlds[0], path, int(width), int(frame))
     except ValueError as e:

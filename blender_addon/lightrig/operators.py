@@ -56,7 +56,7 @@ class Extraction:
         else:
             self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
         # The program running (a bake's Blender, then the binary), and whether a bake is to come
-        # or runs; a world whose images have unsaved edits is baked here, Blender waiting.
+        # or runs; a world with a packed image edited since is baked here, Blender waiting.
         self.timer, self.run, self.baking = None, None, bool(self.baked_because)
         self.bake_here = self.baking and bool(bake.unsaved_images(self.original))
         self.bake_width, self.frame = int(bake_size), context.scene.frame_current

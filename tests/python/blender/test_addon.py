@@ -981,10 +981,31 @@ def test_the_button_bakes_in_a_blender_of_its_own_and_esc_stops_it(addon):
     assert rig_suns() == [] and not os.path.exists(op._extraction.folder.name)
 
 
-def test_a_bake_in_a_blender_of_its_own_is_the_bake_in_this_one(addon):
-    # The world's image and node group go to the other Blender in the .blend file it reads.
+def grouped_backplate_world():
+    """An image (Closest: each pixel one texel) behind a backplate in a node group: the image
+    and the group go to the other Blender in the .blend file it reads."""
     scene = with_grouped_backplate(world_with_hdri())
     nodes_of(scene, "TEX_ENVIRONMENT")[0].interpolation = "Closest"
+
+
+def object_turned_world():
+    """An image turned by an empty's rotation (a Texture Coordinate's Object output)."""
+    vector_chain(world_with_hdri(rotation=(math.radians(20.0), 0.0, 0.0)), "Z_AXIS", False)
+
+
+def animated_sky_world():
+    """A sky whose sun is keyed to rise, at a frame between its keys."""
+    scene, sky = sky_world(elevation=math.radians(10.0), rotation=0.0)
+    sky.keyframe_insert("sun_elevation", frame=1)
+    sky.sun_elevation = math.radians(60.0)
+    sky.keyframe_insert("sun_elevation", frame=50)
+    scene.frame_set(30)
+
+
+@pytest.mark.parametrize("make_world", [grouped_backplate_world, object_turned_world, animated_sky_world],
+                         ids=lambda f: f.__name__)
+def test_a_bake_in_a_blender_of_its_own_is_the_bake_in_this_one(addon, make_world):
+    make_world()
     assert bpy.ops.lightrig.extract_lights(lights=8, source="BAKE") == {"FINISHED"}  # baked here
     here = [x for o in rig_suns() for x in (*towards(o), o.data.energy)]
     op = driven(addon, 8, source="BAKE")
