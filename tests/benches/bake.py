@@ -4,12 +4,15 @@
 
 Blender's default Sky Texture, sun at 30° elevation and 60° rotation, is baked by
 blender_addon/lightrig/bake.py at 1024, 2048 and 4096 wide; for each, the seconds the bake took
-and the energy (Rec. 709 luminance × solid angle) of the sun, the texels within 1° of its
-direction, and of the whole sphere. The sun's energy should not depend on the size.
+in this Blender and in a Blender of its own, as the button bakes (the world written to a .blend
+file, bake.command run on it), and the energy (Rec. 709 luminance × solid angle) of the sun, the
+texels within 1° of its direction, and of the whole sphere. The sun's energy should not depend
+on the size, and the two bakes' pixels should be the same.
 """
 
 import math
 import pathlib
+import subprocess
 import sys
 import tempfile
 import time
@@ -52,17 +55,22 @@ def energies(path):
 
 
 def main():
-    print("| bake size | seconds | sun energy | sphere energy |")
-    print("|---|---|---|---|")
+    print("| bake size | seconds | in a Blender of its own | sun energy | sphere energy |")
+    print("|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as folder:
         for width in (1024, 2048, 4096):
             world = sky_world()
-            path = pathlib.Path(folder) / f"sky{width}.exr"
+            here, there = pathlib.Path(folder) / f"here{width}.exr", pathlib.Path(folder) / f"there{width}.exr"
             start = time.perf_counter()
-            bake.bake(world, str(path), width)
-            seconds = time.perf_counter() - start
-            sun, total = energies(path)
-            print(f"| {width} × {width // 2} | {seconds:.1f} | {sun:.2f} | {total:.2f} |")
+            bake.bake(world, str(here), width)
+            middle = time.perf_counter()
+            library = str(pathlib.Path(folder) / "world.blend")
+            bpy.data.libraries.write(library, {world}, path_remap="ABSOLUTE")
+            subprocess.run(bake.command(library, world.name, str(there), width, 1), check=True, capture_output=True)
+            end = time.perf_counter()
+            assert (canon.read_exr(here) == canon.read_exr(there)).all(), "the same pixels"
+            sun, total = energies(here)
+            print(f"| {width} × {width // 2} | {middle - start:.1f} | {end - middle:.1f} | {sun:.2f} | {total:.2f} |")
 
 
 main()

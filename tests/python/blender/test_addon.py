@@ -1004,16 +1004,18 @@ def animated_sky_world():
 
 @pytest.mark.parametrize("make_world", [grouped_backplate_world, object_turned_world, animated_sky_world],
                          ids=lambda f: f.__name__)
-def test_a_bake_in_a_blender_of_its_own_is_the_bake_in_this_one(addon, make_world):
+def test_a_bake_in_a_blender_of_its_own_is_the_bake_in_this_one(addon, make_world, tmp_path):
     make_world()
-    assert bpy.ops.lightrig.extract_lights(lights=8, source="BAKE") == {"FINISHED"}  # baked here
-    here = [x for o in rig_suns() for x in (*towards(o), o.data.energy)]
-    op = driven(addon, 8, source="BAKE")
-    assert until_done(op) == {"FINISHED"}, op.reports
-    assert not op._extraction.bake_here
-    there = [x for o in rig_suns() for x in (*towards(o), o.data.energy)]
-    assert len(there) == 8 * 4 and there == pytest.approx(here, rel=1e-6, abs=1e-6)
-    assert "from the world baked by Cycles" in op.reports[-1][1]
+    op = driven(addon, 8, source="BAKE", bake_size="256")
+    assert op.modal(bpy.context, event("TIMER")) == {"PASS_THROUGH"}
+    run = op._extraction.run
+    assert run.what == "the Cycles bake" and not op._extraction.bake_here
+    run.wait()
+    there = canon.read_exr(op._extraction.map_path)
+    scene = bpy.context.scene
+    importlib.import_module(addon + ".bake").bake(scene.world, str(tmp_path / "here.exr"), 256, scene.frame_current)
+    assert there.shape == (128, 256, 3) and (there == canon.read_exr(tmp_path / "here.exr")).all(), "the same pixels"
+    assert op.modal(bpy.context, event("ESC")) == {"CANCELLED"}
 
 
 def test_a_world_whose_packed_image_has_unsaved_edits_is_baked_in_this_blender(addon, tmp_path):
@@ -1027,14 +1029,13 @@ def test_a_world_whose_packed_image_has_unsaved_edits_is_baked_in_this_blender(a
     pixels[np.arange(len(pixels)) % 4 != 3] *= 2.0  # painted brighter, not saved
     image.pixels.foreach_set(pixels)
     assert image.is_dirty
-    op = driven(addon, 8, source="BAKE")
+    op = driven(addon, 8, source="BAKE", bake_size="256")
     assert op._extraction.status() == (
-        "lightrig: baking the world with Cycles, 1024 × 512 (Blender waits for it: packed sunrise.exr has unsaved edits)")
+        "lightrig: baking the world with Cycles, 256 × 128 (Blender waits for it: packed sunrise.exr has unsaved edits)")
     assert until_done(op) == {"FINISHED"}, op.reports
     total = sum(o.data.energy * o.data.color[1] for o in rig_suns())
-    # The edits are in the bake (another Blender would read the packed file: 1×); Cycles'
-    # bilinear lookup loses 0.2% of the energy at the bake's size.
-    assert total == pytest.approx(2.0 * rig_of(tmp_path, 8)["energy"]["map"][1], rel=5e-3)
+    # The edits are in the bake (another Blender would read the packed file: 1×).
+    assert total == pytest.approx(2.0 * rig_of(tmp_path, 8)["energy"]["map"][1], rel=5e-3)  # 1.9992× measured
 
 
 def test_a_failed_bake_shows_its_message(addon, monkeypatch):
