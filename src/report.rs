@@ -134,7 +134,7 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     let src = &loaded.source;
     let map = &loaded.map;
     let energy = map.energy();
-    let _ = writeln!(s, "file        {}", src.path);
+    let _ = writeln!(s, "file        {}", crate::stdio::input_name(std::path::Path::new(&src.path)).display());
     let _ = writeln!(s, "format      {} ({}x{}, {})", src.format.name(), src.width, src.height, src.projection.name());
     if loaded.layers.len() > 1 {
         let read = src.layer.as_deref().unwrap_or("(the file's own R, G, B)");

@@ -301,6 +301,8 @@ fn a_dash_reads_standard_input_and_writes_standard_output() {
     let (a, b) = (lightrig::rig::Rig::from_json(&out.stdout).unwrap(), lightrig::rig::Rig::from_json(&piped.stdout).unwrap());
     assert_eq!(serde_json::to_value(&a.lights).unwrap(), serde_json::to_value(&b.lights).unwrap());
     assert_eq!((a.source.sha256, b.source.path.as_str()), (b.source.sha256, "-"));
+    let info = lightrig_in(dir.path(), &["info", "-"], &std::fs::read(&map).unwrap());
+    assert!(String::from_utf8_lossy(&info.stdout).starts_with("file        standard input\n"), "{}", stderr(&info));
 
     // A rig on standard input, exported to standard output, is what export writes to a file.
     let gltf = lightrig_in(dir.path(), &["export", "-", "-o", "-", "--format", "gltf"], &out.stdout);

@@ -58,7 +58,8 @@ class Extraction:
         # The program running (a bake's Blender, then the binary), and whether a bake is to come
         # or runs; a world with a packed image edited since is baked here, Blender waiting.
         self.timer, self.run, self.baking = None, None, bool(self.baked_because)
-        self.bake_here = self.baking and bool(bake.unsaved_images(self.original))
+        self.unsaved = bake.unsaved_images(self.original) if self.baking else []
+        self.bake_here = bool(self.unsaved)
         self.bake_width, self.frame = int(bake_size), context.scene.frame_current
         self.folder = tempfile.TemporaryDirectory(prefix="lightrig-")
         try:
@@ -115,7 +116,7 @@ class Extraction:
             size = "%d × %d" % (self.bake_width, self.bake_width // 2)
             if self.bake_here:
                 return "lightrig: baking the world with Cycles, %s (Blender waits for it: packed %s has unsaved edits)" % (
-                    size, ", ".join(bake.unsaved_images(self.original)))
+                    size, ", ".join(self.unsaved))
             if self.run is None:
                 return "lightrig: baking the world with Cycles, %s" % size
             return "lightrig: baking the world with Cycles, %s, %.0f s (Esc to cancel)" % (size, self.run.seconds())
