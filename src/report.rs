@@ -137,7 +137,7 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     let _ = writeln!(s, "file        {}", crate::stdio::input_name(std::path::Path::new(&src.path)).display());
     let _ = writeln!(s, "format      {} ({}x{}, {})", src.format.name(), src.width, src.height, src.projection.name());
     if loaded.layers.len() > 1 {
-        let read = src.layer.as_deref().unwrap_or("(the file's own R, G, B)");
+        let read = src.layer.as_deref().unwrap_or(crate::input::OWN_LAYER);
         let marked: Vec<String> = loaded.layers.iter().map(|l| if l == read { format!("{l} (read)") } else { l.clone() }).collect();
         let _ = writeln!(s, "layers      {}", marked.join(", "));
     } else if let Some(layer) = &src.layer {

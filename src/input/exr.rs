@@ -47,7 +47,7 @@ impl Layer<'_> {
     /// Its name in a message.
     fn shown(&self) -> String {
         match self.name() {
-            name if name.is_empty() => "(the file's own R, G, B)".to_string(),
+            name if name.is_empty() => super::OWN_LAYER.to_string(),
             name => name,
         }
     }

@@ -122,10 +122,13 @@ pub struct RawImage {
     pub pixels: Vec<[f32; 3]>,
     /// The OpenEXR layer read, when not the file's own R, G, B.
     pub layer: Option<String>,
-    /// Every colour layer of an OpenEXR file as messages name them ("(the file's own R, G, B)" has
-    /// no name for `--layer`); empty for other formats.
+    /// Every colour layer of an OpenEXR file as messages name them ([`OWN_LAYER`] has no name
+    /// for `--layer`); empty for other formats.
     pub layers: Vec<String>,
 }
+
+/// How messages name an OpenEXR file's own R, G, B among its layers (they have no layer name).
+pub const OWN_LAYER: &str = "(the file's own R, G, B)";
 
 /// A lat-long environment map of radiance in the rig frame.
 #[derive(Clone, Debug)]
