@@ -3,7 +3,9 @@
 //! old file or the complete new one, never a half-written file. The files one command writes
 //! (a rig in several formats, their side files, an overlay) go together as a [`FileSet`]:
 //! nothing is renamed into place until every one of them is staged, so a failure on any of
-//! them writes none. One of them may be standard output (`-`), written after the files land.
+//! them writes none. One of them may be standard output (`-`), written once the files are
+//! staged and before they land, so that a failing stdout (a full disk behind `>`) writes none
+//! of them either.
 
 use crate::error::{Error, Result};
 use crate::stdio;
@@ -32,25 +34,32 @@ impl FileSet {
         }
     }
 
-    /// Stages every file, then renames each over its target, then writes standard output. If
-    /// any file cannot be staged, every staged one is removed and no target is touched. A rename
-    /// within one folder fails only if the folder changes underfoot; the files renamed before it
-    /// then stay.
+    /// Stages every file, then writes standard output, then renames each file over its target.
+    /// If any file cannot be staged, or standard output cannot be written, every staged file is
+    /// removed and no target is touched. A rename within one folder fails only if the folder
+    /// changes underfoot; the files renamed before it then stay.
     pub fn commit(self) -> Result<()> {
         for (path, _) in &self.files {
             check_target(path)?;
         }
         let mut staged: Vec<(PathBuf, &Path)> = Vec::with_capacity(self.files.len());
+        let unstage = |staged: &[(PathBuf, &Path)]| {
+            for (tmp, _) in staged {
+                let _ = std::fs::remove_file(tmp);
+            }
+        };
         for (path, bytes) in &self.files {
             match stage(path, bytes) {
                 Ok(tmp) => staged.push((tmp, path)),
                 Err(e) => {
-                    for (tmp, _) in &staged {
-                        let _ = std::fs::remove_file(tmp);
-                    }
+                    unstage(&staged);
                     return Err(e);
                 }
             }
+        }
+        if let Err(e) = self.stdout.as_deref().map_or(Ok(()), stdio::write_stdout) {
+            unstage(&staged);
+            return Err(e);
         }
         let mut staged = staged.into_iter();
         while let Some((tmp, path)) = staged.next() {
@@ -61,7 +70,7 @@ impl FileSet {
                 return Err(Error::from(e).in_file(path));
             }
         }
-        self.stdout.map_or(Ok(()), |bytes| stdio::write_stdout(&bytes))
+        Ok(())
     }
 }
 

@@ -334,6 +334,17 @@ fn what_standard_streams_cannot_carry_is_refused_and_nothing_is_written() {
     assert_eq!(batch.status.code(), Some(1));
     assert!(stderr(&batch).contains("batch mode reads maps from files, not - (standard input)"), "{}", stderr(&batch));
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+
+    // Standard output that cannot be written (a full disk behind `>`) writes no file either.
+    let full = Command::new(env!("CARGO_BIN_EXE_lightrig"))
+        .args(["extract", path(&map), "--lights", "4", "-o", "r.json", "-o", "-"])
+        .current_dir(dir.path())
+        .stdout(std::fs::File::create("/dev/full").unwrap())
+        .output()
+        .unwrap();
+    assert_eq!(full.status.code(), Some(1), "{}", stderr(&full));
+    assert!(stderr(&full).contains("standard output: No space left on device"), "{}", stderr(&full));
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "not the rig file, nor a temporary one");
 }
 
 #[test]
