@@ -11,9 +11,10 @@ interpolation gives its file back to 2.6e-5 (tests/python/blender/test_addon.py)
 
 The button bakes in a Blender of its own (`command`, this file run as its script), so that the
 artist's Blender stays responsive and Esc stops the render; a world with a packed image edited
-since it was packed (`unsaved_images`) is baked in the artist's Blender, which waits for it.
+since it was packed (`edited_images`) is baked in the artist's Blender, which waits for it.
 """
 
+import array
 import math
 import sys
 
@@ -42,7 +43,7 @@ def bake(world, path, width, frame=1):
         scene = _bake_scene(_lighting_copy(world, made), width, made)
         scene.frame_current = frame
         scene.render.filepath = path
-        with _own_render_slot():
+        with _own_render_slot(), _edits_kept():
             try:
                 bpy.ops.render.render(write_still=True, scene=scene.name)
             except RuntimeError as e:
@@ -64,19 +65,27 @@ def command(library, world_name, path, width, frame):
     return [sys.executable, __file__, *args]
 
 
-def unsaved_images(world):
-    """The names of the packed images `world`'s nodes use (in node groups too) whose pixels were
-    edited since they were packed: Cycles renders a packed image's pixels in memory, edits
-    included, but another Blender gets the packed file. (Of an image on disk, Cycles renders the
-    file, edited or not, and so would the other Blender.)"""
+def renders_from_file(image):
+    """Whether Cycles' final render reads `image` from its file, not from Blender's memory: an
+    image on disk that is not packed (Cycles' blender/shader.cpp, `is_builtin`), so that its
+    edits in Blender are not rendered until saved."""
+    return image.packed_file is None and image.source not in ("GENERATED", "MOVIE")
+
+
+def edited_images(world):
+    """The names of the images `world`'s nodes use (in node groups too) with edits not saved:
+    (those Cycles renders with their edits, those it renders from their files). Of the first,
+    packed images, another Blender gets what was packed, not the edits."""
     def of(tree):
         for node in tree.nodes:
             image = getattr(node, "image", None)
-            if image is not None and image.packed_file is not None and image.is_dirty:
-                yield image.name
+            if image is not None and image.is_dirty:
+                yield image
             elif node.type == "GROUP" and node.node_tree is not None:
                 yield from of(node.node_tree)
-    return sorted(set(of(world.node_tree))) if world.node_tree is not None else []
+    images = {image.name: image for image in of(world.node_tree)} if world.node_tree is not None else {}
+    in_memory = sorted(name for name, image in images.items() if not renders_from_file(image))
+    return in_memory, sorted(name for name, image in images.items() if renders_from_file(image))
 
 
 def _main(library, world_name, path, width, frame):
@@ -154,6 +163,25 @@ def light_path_outputs(tree):
         elif node.type == "GROUP" and node.node_tree is not None:
             names |= light_path_outputs(node.node_tree)
     return names
+
+
+class _edits_kept:
+    """Keeps the unsaved edits of the images Cycles renders from their files: a render without a
+    window frees those images' pixels in Blender (Cycles' BlenderSync::sync_images), edits and
+    all, so that the edits of every such image, used by the world or not, were lost (measured
+    in Blender 5.0.1; EEVEE keeps them). They are read before the render and put back after."""
+
+    def __enter__(self):
+        self.kept = []
+        for image in bpy.data.images:
+            if image.is_dirty and image.source == "FILE" and renders_from_file(image):
+                pixels = array.array("f", [0.0]) * len(image.pixels)
+                image.pixels.foreach_get(pixels)
+                self.kept.append((image, pixels))
+
+    def __exit__(self, *exc):
+        for image, pixels in self.kept:
+            image.pixels.foreach_set(pixels)
 
 
 SLOT = "lightrig bake"

@@ -56,9 +56,10 @@ class Extraction:
         else:
             self.name = "LightRig " + bpy.path.display_name_from_filepath(texture.image.filepath or texture.image.name)
         # The program running (a bake's Blender, then the binary), and whether a bake is to come
-        # or runs; a world with a packed image edited since is baked here, Blender waiting.
+        # or runs; a world with edits only this Blender renders (a packed image's) is baked here,
+        # Blender waiting.
         self.timer, self.run, self.baking = None, None, bool(self.baked_because)
-        self.unsaved = bake.unsaved_images(self.original) if self.baking else []
+        self.unsaved = bake.edited_images(self.original)[0] if self.baking else []
         self.bake_here = bool(self.unsaved)
         self.bake_width, self.frame = int(bake_size), context.scene.frame_current
         self.folder = tempfile.TemporaryDirectory(prefix="lightrig-")
@@ -115,7 +116,7 @@ class Extraction:
         if self.baking:
             size = "%d × %d" % (self.bake_width, self.bake_width // 2)
             if self.bake_here:
-                return "lightrig: baking the world with Cycles, %s (Blender waits for it: packed %s has unsaved edits)" % (
+                return "lightrig: baking the world with Cycles, %s (Blender waits for it: %s has unsaved edits)" % (
                     size, ", ".join(self.unsaved))
             if self.run is None:
                 return "lightrig: baking the world with Cycles, %s" % size

@@ -59,7 +59,7 @@ def plan(world, source="AUTO"):
         if source == "IMAGE":
             raise NotAnImage("%s (Source Bake World would bake it)" % e) from e
         return baked(world, [str(e)])
-    kept = [note for note in reading.left_out if note != EEVEE_OUTPUT]
+    kept = [note for note in reading.left_out if note not in _beyond_a_bake(world)]
     if source == "BAKE":
         return baked(world, ["Source is Bake World"])
     if source == "AUTO" and kept:
@@ -69,8 +69,9 @@ def plan(world, source="AUTO"):
 
 def baked(world, because):
     """The Reading of `world` baked (bake.py): in the world's own frame at strength 1, leaving
-    out only an EEVEE output and what the Light Path tells rays other than the camera's."""
-    notes = _eevee_apart(world)
+    out only what a bake cannot see (`_beyond_a_bake`) and what the Light Path tells rays other
+    than the camera's."""
+    notes = _beyond_a_bake(world)
     for name in sorted(bake.light_path_outputs(world.node_tree) - {"Is Camera Ray"}):
         notes.append("the Light Path's %s, baked as a camera ray sees it" % name)
     return Reading(None, 1.0, None, notes, because)
@@ -103,15 +104,18 @@ def find_environment(world):
 
 def left_out(world, texture, background):
     """What of the world's lighting the rig cannot carry, apart from the image's coordinates
-    (`coordinates_frame`), as messages for the user: edits of the image not saved to its file,
-    a colour space Blender converts it from, nodes that change the image's colours on its way to
-    the Background, and an output of EEVEE's own, which the rig's world does not replace.
+    (`coordinates_frame`), as messages for the user: edits of the image not saved (to its file,
+    which Cycles renders too, or to its packed copy, which lightrig reads), a colour space
+    Blender converts it from, nodes that change the image's colours on its way to the
+    Background, and an output of EEVEE's own, which the rig's world does not replace.
     `texture` and `background` are Fed."""
     notes = _eevee_apart(world)
     image = texture.socket.node.image
-    if read_by_lightrig(image):  # else Blender decodes it for lightrig (image_file)
-        if image.is_dirty:
-            notes.append("the image's unsaved edits (lightrig reads its file)")
+    if image.is_dirty and bake.renders_from_file(image):
+        notes.append(file_edits(image.name))
+    if read_by_lightrig(image):  # else Blender decodes it for lightrig as Cycles renders it (image_file)
+        if image.is_dirty and not bake.renders_from_file(image):
+            notes.append("the packed image's unsaved edits (lightrig reads what was packed)")
         # lightrig reads the file's values as they are; Blender converts them into the working
         # space (a choice of the blend file's from Blender 5.0) unless they are data (Non-Color).
         working = getattr(getattr(bpy.data, "colorspace", None), "working_space", "Linear Rec.709")
@@ -124,9 +128,20 @@ def left_out(world, texture, background):
     return notes
 
 
+def file_edits(name):
+    """The note for an image `name` whose edits in Blender are not saved to its file."""
+    return "the unsaved edits of %s (Cycles renders its file too: save it to light with them)" % name
+
+
+def _beyond_a_bake(world):
+    """What of `world` a bake leaves out as its image does: an output of EEVEE's own, which the
+    rig's world does not replace, and the unsaved edits of images that Cycles renders from their
+    files (bake.edited_images)."""
+    return _eevee_apart(world) + [file_edits(name) for name in bake.edited_images(world)[1]]
+
+
 def _eevee_apart(world):
-    """[EEVEE_OUTPUT] if `world` has an output of EEVEE's own, which the rig's world does not
-    replace, else []."""
+    """[EEVEE_OUTPUT] if `world` has an output of EEVEE's own, else []."""
     tree = world.node_tree
     return [EEVEE_OUTPUT] if tree.get_output_node("EEVEE") != rig_builder.world_output(tree) else []
 
@@ -256,19 +271,24 @@ def read_by_lightrig(image):
 
 
 def image_file(image, folder):
-    """A file path of `image`'s pixels: its own file, a packed image written out, or, for a
-    format lightrig does not read, the pixels as Blender decodes them (its edits and colour
-    space included) saved as a linear OpenEXR copy."""
+    """A file path of `image`'s pixels as Cycles renders them: its own file, a packed image
+    written out, or, for a format lightrig does not read, the pixels as Blender decodes them
+    (in its colour space; a packed image's edits included, as Cycles renders those) saved as a
+    linear OpenEXR copy."""
     if not read_by_lightrig(image):
         path = os.path.join(folder, "decoded.exr")
-        kept = image.file_format
-        image.file_format = "OPEN_EXR"  # what save writes; the image itself stays as it was
+        # Edits not saved to the file are not what Cycles renders: a copy of the file is decoded.
+        decoded = _from_file(image) if image.is_dirty and bake.renders_from_file(image) else image
+        kept = decoded.file_format
+        decoded.file_format = "OPEN_EXR"  # what save writes; the image itself stays as it was
         try:
-            image.save(filepath=path, save_copy=True)
+            decoded.save(filepath=path, save_copy=True)
         except RuntimeError as e:
             raise ValueError("Blender could not write the %s image for lightrig: %s" % (kept, e)) from e
         finally:
-            image.file_format = kept
+            decoded.file_format = kept
+            if decoded != image:
+                bpy.data.images.remove(decoded)
         return path
     if image.packed_file is not None:
         ext = os.path.splitext(image.filepath)[1] or ".exr"
@@ -276,10 +296,23 @@ def image_file(image, folder):
         with open(path, "wb") as f:
             f.write(image.packed_file.data)
         return path
+    return _on_disk(image)
+
+
+def _on_disk(image):
+    """The path of `image`'s file, or raises ValueError if there is none."""
     path = bpy.path.abspath(image.filepath, library=image.library)
     if not os.path.isfile(path):
         raise ValueError("The environment image %s is not on disk" % path)
     return path
+
+
+def _from_file(image):
+    """A new image of `image`'s file, read in `image`'s colour space, for the caller to remove."""
+    copy = bpy.data.images.load(_on_disk(image), check_existing=False)
+    copy.colorspace_settings.name = image.colorspace_settings.name
+    copy.alpha_mode = image.alpha_mode
+    return copy
 
 
 def lighting_background(world):

@@ -1031,11 +1031,69 @@ def test_a_world_whose_packed_image_has_unsaved_edits_is_baked_in_this_blender(a
     assert image.is_dirty
     op = driven(addon, 8, source="BAKE", bake_size="256")
     assert op._extraction.status() == (
-        "lightrig: baking the world with Cycles, 256 × 128 (Blender waits for it: packed sunrise.exr has unsaved edits)")
+        "lightrig: baking the world with Cycles, 256 × 128 (Blender waits for it: sunrise.exr has unsaved edits)")
     assert until_done(op) == {"FINISHED"}, op.reports
     total = sum(o.data.energy * o.data.color[1] for o in rig_suns())
     # The edits are in the bake (another Blender would read the packed file: 1×).
     assert total == pytest.approx(2.0 * rig_of(tmp_path, 8)["energy"]["map"][1], rel=5e-3)  # 1.9992× measured
+
+
+def brightened(image):
+    """`image`'s colours doubled in Blender, as a painter's edit not saved; its pixels after."""
+    import numpy as np
+
+    pixels = np.empty(len(image.pixels), dtype=np.float32)
+    image.pixels.foreach_get(pixels)
+    pixels[np.arange(len(pixels)) % 4 != 3] *= 2.0
+    image.pixels.foreach_set(pixels)
+    assert image.is_dirty
+    image.pixels.foreach_get(pixels)  # as stored: an 8-bit image's in bytes
+    return pixels
+
+
+def grey_png(path, value):
+    made = bpy.data.images.new("grey", 64, 32, alpha=False)
+    made.pixels = [value, value, value, 1.0] * (64 * 32)
+    made.filepath_raw, made.file_format = str(path), "PNG"
+    made.save()
+    bpy.data.images.remove(made)
+    return path
+
+
+@pytest.mark.parametrize("kind", ["exr", "png"])
+def test_edits_not_saved_to_the_image_file_are_left_out_as_cycles_leaves_them_out(addon, tmp_path, kind):
+    if kind == "exr":
+        scene, energy = world_with_hdri(), rig_of(tmp_path, 8)["energy"]["map"][1]
+    else:  # sRGB's decoding of 128/255 over the whole sphere, as in the 8-bit test
+        scene = world_with_hdri(image=grey_png(tmp_path / "grey.png", 0.5))
+        energy = 4 * math.pi * ((128 / 255 + 0.055) / 1.055) ** 2.4
+    image = nodes_of(scene, "TEX_ENVIRONMENT")[0].image
+    bake = importlib.import_module(addon + ".bake")
+    bake.bake(scene.world, str(tmp_path / "file.exr"), 64)
+    edited = brightened(image)
+    bake.bake(scene.world, str(tmp_path / "edited.exr"), 64)
+    assert (canon.read_exr(tmp_path / "edited.exr") == canon.read_exr(tmp_path / "file.exr")).all(), (
+        "Cycles renders the file, not the edits")
+    assert importlib.import_module(addon + ".world").plan(scene.world, "AUTO").baked_because == [], (
+        "a bake would give what the file gives: the file is read")
+    op = driven(addon, 8)
+    assert until_done(op) == {"FINISHED"}, op.reports
+    assert sum(o.data.energy * o.data.color[1] for o in rig_suns()) == pytest.approx(energy, rel=5e-3)
+    assert op.reports[-1] == ({"WARNING"}, "lightrig: the lights leave out the unsaved edits of %s "
+                              "(Cycles renders its file too: save it to light with them)" % image.name)
+    assert image.is_dirty and list(image.pixels) == pytest.approx(list(edited), abs=1e-6), "the edits are kept"
+
+
+def test_a_bake_in_this_blender_keeps_the_unsaved_edits_of_every_image_on_disk(addon, tmp_path):
+    sky_world(elevation=0.5, rotation=0.0)
+    other = bpy.data.images.load(str(grey_png(tmp_path / "other.png", 0.25)), check_existing=False)
+    edited = brightened(other)
+    # A script's run (execute) bakes here; without a window Cycles frees the pixels of the images
+    # it reads from files, and so did the bake, the edits of one the world does not use too.
+    run = importlib.import_module(addon + ".operators").Extraction(bpy.context, 8, -1.0, "BAKE", "256")
+    run.complete()
+    run.folder.cleanup()
+    assert other.is_dirty and list(other.pixels) == pytest.approx(list(edited), abs=1e-6)
 
 
 def test_a_failed_bake_shows_its_message(addon, monkeypatch):
