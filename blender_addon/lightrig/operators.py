@@ -67,7 +67,7 @@ class Extraction:
             if texture is None:
                 self.map_path = os.path.join(self.folder.name, "baked.exr")
             else:
-                self.map_path = world.image_file(texture.image, self.folder.name)
+                self.map_path = world.image_file(texture, self.folder.name, self.frame)
         except BaseException:
             self.folder.cleanup()
             raise

@@ -266,30 +266,26 @@ READ_BY_LIGHTRIG = {"OPEN_EXR", "HDR"}
 def read_by_lightrig(image):
     """Whether lightrig reads `image`'s file itself: an OpenEXR or Radiance file, or a
     multilayer OpenEXR (whose Combined pass lightrig reads; Blender gives such an image a
-    file_format of its own choosing, TARGA in 5.0)."""
+    file_format of its own choosing, TARGA in 5.0, as it does an image sequence's until a frame
+    is loaded: a sequence is judged by its files' extension)."""
+    if image.source == "SEQUENCE":
+        return os.path.splitext(image.filepath)[1].lower() in (".exr", ".hdr")
     return image.file_format in READ_BY_LIGHTRIG or image.type == "MULTILAYER"
 
 
-def image_file(image, folder):
-    """A file path of `image`'s pixels as Cycles renders them: its own file, a packed image
-    written out, or, for a format lightrig does not read, the pixels as Blender decodes them
-    (in its colour space; a packed image's edits included, as Cycles renders those) saved as a
-    linear OpenEXR copy."""
+def image_file(texture, folder, frame):
+    """A file path of the pixels of `texture`'s image as Cycles renders them at the scene's
+    `frame`: its own file (of an image sequence, the frame's), a packed image written out, or,
+    for a format lightrig does not read, the pixels as Blender decodes them (in its colour
+    space; a packed image's edits included, as Cycles renders those) saved as a linear OpenEXR
+    copy. Edits not saved to a file are not what Cycles renders: a copy of the file is decoded."""
+    image = texture.image
+    on_disk = sequence_frame(texture, frame) if image.source == "SEQUENCE" else None
     if not read_by_lightrig(image):
-        path = os.path.join(folder, "decoded.exr")
-        # Edits not saved to the file are not what Cycles renders: a copy of the file is decoded.
-        decoded = _from_file(image) if image.is_dirty and bake.renders_from_file(image) else image
-        kept = decoded.file_format
-        decoded.file_format = "OPEN_EXR"  # what save writes; the image itself stays as it was
-        try:
-            decoded.save(filepath=path, save_copy=True)
-        except RuntimeError as e:
-            raise ValueError("Blender could not write the %s image for lightrig: %s" % (kept, e)) from e
-        finally:
-            decoded.file_format = kept
-            if decoded != image:
-                bpy.data.images.remove(decoded)
-        return path
+        fresh = on_disk is not None or (image.is_dirty and bake.renders_from_file(image))
+        return _decoded(_from_file(image, on_disk) if fresh else image, folder, remove=fresh)
+    if on_disk is not None:
+        return on_disk
     if image.packed_file is not None:
         ext = os.path.splitext(image.filepath)[1] or ".exr"
         path = os.path.join(folder, "packed" + ext)
@@ -297,6 +293,46 @@ def image_file(image, folder):
             f.write(image.packed_file.data)
         return path
     return _on_disk(image)
+
+
+def sequence_frame(texture, frame):
+    """The file of the image sequence of `texture` that Cycles renders at the scene's `frame`:
+    the sequence's frame (Blender's BKE_image_user_frame_get) is the scene's counted from the
+    Image User's Start Frame, held at its first and last (or, Cyclic, wrapped round its
+    Frames), then moved by its Offset (0 for a sequence of no Frames). Raises ValueError if that file is not on disk."""
+    user = texture.image_user
+    count, number = user.frame_duration, 0
+    if count > 0:
+        number = frame - user.frame_start + 1
+        if user.use_cyclic:
+            number = number % count or count
+        number = min(max(number, 0), count) + user.frame_offset
+    kept = user.frame_current
+    user.frame_current = number  # what filepath_from_user names the file of; put back below
+    try:
+        path = bpy.path.abspath(texture.image.filepath_from_user(image_user=user), library=texture.image.library)
+    finally:
+        user.frame_current = kept
+    if not os.path.isfile(path):
+        raise ValueError("Frame %d's image of the sequence, %s, is not on disk" % (frame, path))
+    return path
+
+
+def _decoded(image, folder, remove):
+    """`image` as Blender decodes it, saved to `folder` as a linear OpenEXR copy (`image_file`);
+    `image` is removed after if `remove`."""
+    path = os.path.join(folder, "decoded.exr")
+    kept = image.file_format
+    image.file_format = "OPEN_EXR"  # what save writes; the image itself stays as it was
+    try:
+        image.save(filepath=path, save_copy=True)
+    except RuntimeError as e:
+        raise ValueError("Blender could not write the %s image for lightrig: %s" % (kept, e)) from e
+    finally:
+        image.file_format = kept
+        if remove:
+            bpy.data.images.remove(image)
+    return path
 
 
 def _on_disk(image):
@@ -307,9 +343,10 @@ def _on_disk(image):
     return path
 
 
-def _from_file(image):
-    """A new image of `image`'s file, read in `image`'s colour space, for the caller to remove."""
-    copy = bpy.data.images.load(_on_disk(image), check_existing=False)
+def _from_file(image, path=None):
+    """A new image of `image`'s file (or of `path`), read in `image`'s colour space, for the
+    caller to remove."""
+    copy = bpy.data.images.load(path or _on_disk(image), check_existing=False)
     copy.colorspace_settings.name = image.colorspace_settings.name
     copy.alpha_mode = image.alpha_mode
     return copy

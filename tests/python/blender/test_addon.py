@@ -1096,6 +1096,72 @@ def test_a_bake_in_this_blender_keeps_the_unsaved_edits_of_every_image_on_disk(a
     assert other.is_dirty and list(other.pixels) == pytest.approx(list(edited), abs=1e-6)
 
 
+def sunrise_sequence(folder, count):
+    """folder/sky.0001.exr … sky.<count>.exr: the sample map times 1, 2, … count (written with
+    OpenEXR: an OpenEXR file Blender 5.0 saves is read back by it as sRGB)."""
+    import OpenEXR
+
+    import numpy as np
+
+    sunrise = canon.read_exr(SUNRISE).astype(np.float32)
+    for k in range(1, count + 1):
+        header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
+        with OpenEXR.File(header, {"RGB": sunrise * k}) as f:
+            f.write(str(folder / ("sky.%04d.exr" % k)))
+    return folder / "sky.0001.exr"
+
+
+@pytest.mark.parametrize("frame, cyclic, offset, shown", [
+    (11, False, 0, 2), (30, False, 0, 4), (15, True, 0, 2), (11, False, 1, 3),
+], ids=["within", "held-at-the-last", "cyclic", "offset"])
+def test_an_image_sequence_world_is_read_at_the_frame_cycles_renders(addon, tmp_path, frame, cyclic, offset, shown):
+    scene = world_with_hdri(image=sunrise_sequence(tmp_path, 4))
+    texture = nodes_of(scene, "TEX_ENVIRONMENT")[0]
+    texture.image.source = "SEQUENCE"
+    user = texture.image_user
+    user.frame_duration, user.frame_start, user.frame_offset, user.use_cyclic = 4, 10, offset, cyclic
+    scene.frame_set(frame)
+    # What Cycles renders at this frame: the sequence's frame `shown`, the map times `shown`.
+    bake = importlib.import_module(addon + ".bake")
+    bake.bake(scene.world, str(tmp_path / "baked.exr"), 64, frame)
+    baked = canon.luminance(canon.read_exr(tmp_path / "baked.exr")).mean()
+    user.frame_start, user.frame_offset = frame, 0  # the sequence's first frame shown: the map itself
+    bake.bake(scene.world, str(tmp_path / "first.exr"), 64, frame)
+    user.frame_start, user.frame_offset = 10, offset
+    assert baked / canon.luminance(canon.read_exr(tmp_path / "first.exr")).mean() == pytest.approx(shown, rel=1e-2)
+    kept = user.frame_current
+    op = driven(addon, 8)
+    assert os.path.basename(op._extraction.map_path) == "sky.%04d.exr" % shown
+    assert until_done(op) == {"FINISHED"}, op.reports
+    total = sum(o.data.energy * o.data.color[1] for o in rig_suns())
+    assert total == pytest.approx(shown * rig_of(tmp_path, 8)["energy"]["map"][1], rel=5e-3)
+    assert user.frame_current == kept, "the Image User is left as it was"
+
+
+def test_an_8_bit_image_sequence_is_decoded_at_the_frame_cycles_renders(addon, tmp_path):
+    for number, value in ((1, 0.25), (2, 0.5)):
+        grey_png(tmp_path / ("grey.%04d.png" % number), value)
+    scene = world_with_hdri(image=tmp_path / "grey.0001.png")
+    texture = nodes_of(scene, "TEX_ENVIRONMENT")[0]
+    texture.image.source = "SEQUENCE"
+    texture.image_user.frame_duration = 2
+    scene.frame_set(2)
+    assert bpy.ops.lightrig.extract_lights(lights=8) == {"FINISHED"}
+    linear = ((128 / 255 + 0.055) / 1.055) ** 2.4  # frame 2's grey, as in the 8-bit test
+    assert sum(o.data.energy * o.data.color[1] for o in rig_suns()) == pytest.approx(4 * math.pi * linear, rel=2e-3)
+
+
+def test_a_frame_before_an_image_sequence_starts_is_reported(addon, tmp_path):
+    scene = world_with_hdri(image=sunrise_sequence(tmp_path, 2))
+    texture = nodes_of(scene, "TEX_ENVIRONMENT")[0]
+    texture.image.source = "SEQUENCE"
+    texture.image_user.frame_duration, texture.image_user.frame_start = 2, 10
+    scene.frame_set(5)
+    with pytest.raises(RuntimeError, match="Frame 5's image of the sequence, .*sky.0000.exr, is not on disk"):
+        bpy.ops.lightrig.extract_lights(lights=8)
+    assert rig_suns() == []
+
+
 def test_a_failed_bake_shows_its_message(addon, monkeypatch):
     sky_world(elevation=0.5, rotation=0.0)
     bake = importlib.import_module(addon + ".bake")
