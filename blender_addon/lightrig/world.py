@@ -99,6 +99,8 @@ def find_environment(world):
             "No Environment Texture with an image feeds the world's Background"
             + (": a Sky Texture is procedural" if sky else "")
         )
+    if texture.socket.node.image.source == "MOVIE":
+        raise NotAnImage("The world's Environment Texture shows a movie, which lightrig does not read")
     return texture, background
 
 

@@ -1151,6 +1151,48 @@ def test_an_8_bit_image_sequence_is_decoded_at_the_frame_cycles_renders(addon, t
     assert sum(o.data.energy * o.data.color[1] for o in rig_suns()) == pytest.approx(4 * math.pi * linear, rel=2e-3)
 
 
+def grey_movie(path, greys):
+    """A movie at `path` whose frame i is a uniform grey greys[i - 1] (an H.264 MPEG-4: what Blender
+    reads as a movie), rendered by Cycles from a world of that colour."""
+    empty_scene()
+    scene = bpy.context.scene
+    scene.render.engine, scene.cycles.samples = "CYCLES", 1
+    scene.render.resolution_x, scene.render.resolution_y, scene.render.resolution_percentage = 32, 16, 100
+    scene.frame_start, scene.frame_end = 1, len(greys)
+    scene.render.image_settings.media_type = "VIDEO"
+    scene.render.ffmpeg.format, scene.render.ffmpeg.codec = "MPEG4", "H264"
+    scene.render.filepath = str(path)
+    scene.world = bpy.data.worlds.new("Grey")
+    colour = scene.world.node_tree.nodes["Background"].inputs["Color"]
+    for frame, grey in enumerate(greys, start=1):
+        colour.default_value = (grey, grey, grey, 1.0)
+        colour.keyframe_insert("default_value", frame=frame)
+    camera = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
+    scene.collection.objects.link(camera)
+    scene.camera = camera
+    bpy.ops.render.render(animation=True)
+    return path
+
+
+def test_a_movie_world_is_baked_at_the_current_frame(addon, tmp_path):
+    movie = grey_movie(tmp_path / "sky.mp4", (0.1, 0.4))
+    scene = world_with_hdri(image=movie)
+    assert nodes_of(scene, "TEX_ENVIRONMENT")[0].image.source == "MOVIE"
+    nodes_of(scene, "TEX_ENVIRONMENT")[0].image_user.frame_duration = 2
+    world = importlib.import_module(addon + ".world")
+    reading = world.plan(scene.world, "AUTO")
+    assert reading.baked_because == ["The world's Environment Texture shows a movie, which lightrig does not read"]
+    with pytest.raises(ValueError, match="shows a movie, which lightrig does not read .Source Bake World would bake it"):
+        world.plan(scene.world, "IMAGE")
+    bake = importlib.import_module(addon + ".bake")
+    means = []
+    for frame in (1, 2):
+        scene.frame_set(frame)
+        bake.bake(scene.world, str(tmp_path / ("frame%d.exr" % frame)), 32, frame)
+        means.append(canon.luminance(canon.read_exr(tmp_path / ("frame%d.exr" % frame))).mean())
+    assert means[1] > 3 * means[0], "each frame's own picture: %s" % means
+
+
 def test_a_frame_before_an_image_sequence_starts_is_reported(addon, tmp_path):
     scene = world_with_hdri(image=sunrise_sequence(tmp_path, 2))
     texture = nodes_of(scene, "TEX_ENVIRONMENT")[0]
