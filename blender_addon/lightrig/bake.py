@@ -97,6 +97,8 @@ def _main(library, world_name, path, width, frame):
     # its frame 1 (a sun keyed from 10° to 60° baked at 10° at frame 30, not at 41.8°).
     bpy.context.scene.frame_set(int(frame))
     try:
+        if loaded.worlds[0] is None:  # libraries.load gives None for a name the file lacks
+            raise ValueError("%s holds no world %s" % (library, world_name))
         bake(loaded.worlds[0], path, int(width), int(frame))
     except ValueError as e:
         print("lightrig: error: %s" % e, file=sys.stderr)

@@ -97,11 +97,15 @@ class Extraction:
         return True
 
     def _bake_command(self):
-        """The world written to a .blend file of its own (its images and node groups with it)
-        and the command that bakes it in another Blender (bake.command)."""
+        """The command that bakes the world in another Blender (bake.command), from a .blend file
+        of its own that the world is written to (its images and node groups with it), or, for a
+        world linked from a library, which cannot be written so, from that library."""
         name = self.original.name  # raises ReferenceError if the world was removed: writing it would crash
-        library = os.path.join(self.folder.name, "world.blend")
-        bpy.data.libraries.write(library, {self.original}, path_remap="ABSOLUTE")
+        if self.original.library is not None:
+            library = bpy.path.abspath(self.original.library.filepath)
+        else:
+            library = os.path.join(self.folder.name, "world.blend")
+            bpy.data.libraries.write(library, {self.original}, path_remap="ABSOLUTE")
         return bake.command(library, name, self.map_path, self.bake_width, self.frame)
 
     def complete(self):

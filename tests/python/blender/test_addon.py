@@ -12,6 +12,7 @@ import math
 import os
 import pathlib
 import re
+import subprocess
 import sys
 import time
 
@@ -1202,6 +1203,49 @@ def test_a_frame_before_an_image_sequence_starts_is_reported(addon, tmp_path):
     with pytest.raises(RuntimeError, match="Frame 5's image of the sequence, .*sky.0000.exr, is not on disk"):
         bpy.ops.lightrig.extract_lights(lights=8)
     assert rig_suns() == []
+
+
+@pytest.mark.parametrize("kind", ["image", "sky", "overridden sky"])
+def test_a_world_linked_from_a_library_is_read_or_baked(addon, tmp_path, kind):
+    import shutil
+
+    # The library: its world's image beside it, by a path relative to the library file.
+    library = tmp_path / "assets"
+    library.mkdir()
+    shutil.copy(SUNRISE, library / "sunrise.exr")
+    if kind == "image":
+        scene = world_with_hdri(image=library / "sunrise.exr")
+        nodes_of(scene, "TEX_ENVIRONMENT")[0].image.filepath = "//sunrise.exr"
+    else:
+        scene = sky_world(elevation=0.5, rotation=0.0)[0]
+    bpy.data.libraries.write(str(library / "worlds.blend"), {scene.world}, path_remap="RELATIVE_ALL")
+    empty_scene()
+    with bpy.data.libraries.load(str(library / "worlds.blend"), link=True) as (_, linked):
+        linked.worlds = ["HDRI" if kind == "image" else "Sky"]
+    world = linked.worlds[0]
+    if kind == "overridden sky":  # a library override: a local world, written as such
+        world = world.override_create(remap_local_usages=True)
+    bpy.context.scene.world = world
+    assert (world.library is not None) != (kind == "overridden sky")
+    op = driven(addon, 8, bake_size="256")
+    assert until_done(op) == {"FINISHED"}, op.reports
+    assert len(rig_suns()) == 8
+    if kind == "image":
+        total = sum(o.data.energy * o.data.color[1] for o in rig_suns())
+        assert total == pytest.approx(rig_of(tmp_path, 8)["energy"]["map"][1], rel=5e-3)
+    else:
+        assert "from the world baked by Cycles" in op.reports[-1][1], op.reports
+        sun = max(rig_suns(), key=lambda o: o.data.energy)
+        assert math.degrees(math.asin(towards(sun)[2])) == pytest.approx(math.degrees(0.5), abs=1.0)
+
+
+def test_the_bake_script_names_a_world_its_file_does_not_hold(addon, tmp_path):
+    library = tmp_path / "worlds.blend"
+    bpy.data.libraries.write(str(library), {sky_world(elevation=0.5, rotation=0.0)[0].world})
+    command = importlib.import_module(addon + ".bake").command(str(library), "Nope", str(tmp_path / "x.exr"), 16, 1)
+    failed = subprocess.run(command, capture_output=True, text=True)
+    assert failed.returncode == 1 and failed.stderr.endswith(
+        "lightrig: error: %s holds no world Nope\n" % library), failed.stderr
 
 
 def test_a_failed_bake_shows_its_message(addon, monkeypatch):
