@@ -169,13 +169,14 @@ def light_path_outputs(tree):
 
 class _edits_kept:
     """Keeps the unsaved edits of the images Cycles renders from their files: a render without a
-    window frees those images' pixels in Blender (Cycles' BlenderSync::sync_images), edits and
-    all, so that the edits of every such image, used by the world or not, were lost (measured
-    in Blender 5.0.1; EEVEE keeps them). They are read before the render and put back after."""
+    window frees those images' pixels in Blender (Cycles' BlenderSync::sync_images; with a
+    window it does not, the bake scene's interface being unlocked), edits and all, so that the
+    edits of every such image, used by the world or not, were lost (measured in Blender 5.0.1;
+    EEVEE keeps them). They are read before the render and put back after."""
 
     def __enter__(self):
         self.kept = []
-        for image in bpy.data.images:
+        for image in bpy.data.images if bpy.app.background else ():
             if image.is_dirty and image.source == "FILE" and renders_from_file(image):
                 pixels = array.array("f", [0.0]) * len(image.pixels)
                 image.pixels.foreach_get(pixels)
