@@ -39,6 +39,15 @@ def summary(rig):
         len(rig["lights"]), 100 * energy["lights"] / total, 100 * energy["residual"] / total)
 
 
+def pack_residual(path, name):
+    """Packs the residual image the rig's world loaded from `path` (in a temporary folder, which
+    goes away) as the image "NAME residual"; nothing for None (an empty residual)."""
+    image = path and bpy.data.images.get(os.path.basename(path))
+    if image and image.packed_file is None:
+        image.pack()
+        image.name = name + " residual"
+
+
 class Extraction:
     """One run of the binary on the world's HDRI (or on the world baked, world.plan), from its
     start to the rig built in the scene. What the rig needs of the world is read at the start,
@@ -141,10 +150,7 @@ class Extraction:
             rig, residual_image=residual, world_mode=world_mode, name=self.name, rotation=self.rotation,
             scene=context.scene, original_world=self.original, world_strength=self.strength,
         )
-        residual_image = residual and bpy.data.images.get(os.path.basename(residual))
-        if residual_image and residual_image.packed_file is None:
-            residual_image.pack()  # the temporary folder goes away
-            residual_image.name = self.name + " residual"
+        pack_residual(residual, self.name)
         self._keep_picture(context.scene, rig)
         return root, rig
 
@@ -264,23 +270,38 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
 
 
 class LIGHTRIG_OT_import_rig(bpy.types.Operator, ImportHelper):
-    """Import a rig file made by `lightrig extract` as Sun lights"""
+    """Import a rig file made by `lightrig extract` as Sun lights, and its residual as the world"""
 
     bl_idname = "lightrig.import_rig"
     bl_label = "Import Light Rig"
     bl_options = {"REGISTER", "UNDO"}
     filename_ext = ".json"
     filter_glob: bpy.props.StringProperty(default="*.json", options={"HIDDEN"})
+    world_mode: bpy.props.EnumProperty(name="World", items=WORLD_MODES, default="keep")
 
     def execute(self, context):
         try:
             with open(self.filepath, encoding="utf-8") as f:
                 rig = json.load(f)
-            root = rig_builder.build_rig(rig, world_mode="keep", scene=context.scene)
-        except (OSError, ValueError, KeyError, TypeError) as e:
+            keeps_residual = self.world_mode != "keep" and not rig_builder.residual_is_empty(rig)
+            with tempfile.TemporaryDirectory(prefix="lightrig-") as folder:
+                residual = os.path.join(folder, "rig.residual.exr") if keeps_residual else None
+                if keeps_residual:  # the image the binary renders of the residual, beside a script
+                    exe = binary.find(binary_preference(context))
+                    export = [exe, "-q", "export", self.filepath, "-o", os.path.join(folder, "rig.py")]
+                    binary.Run(export, what="lightrig export").wait()
+                root = rig_builder.build_rig(
+                    rig, residual_image=residual, world_mode=self.world_mode, scene=context.scene,
+                    original_world=context.scene.world,
+                )
+                pack_residual(residual, root.name)
+        except (OSError, ValueError, KeyError, TypeError, binary.BinaryError) as e:
             self.report({"ERROR"}, "Could not import %s: %s" % (self.filepath, e))
             return {"CANCELLED"}
-        self.report({"INFO"}, "lightrig: imported %d lights" % len(rig["lights"]))
+        self.report({"INFO"}, "lightrig: imported %s" % summary(rig))
+        if self.world_mode == "keep" and not rig_builder.residual_is_empty(rig):
+            self.report({"WARNING"}, "lightrig: the residual is not in the scene (World: Keep world); "
+                        "import with World Residual or Camera to light the scene with it")
         context.view_layer.objects.active = root
         return {"FINISHED"}
 

@@ -859,6 +859,27 @@ def test_file_import_reads_a_rig_file(addon, tmp_path):
         bpy.ops.lightrig.import_rig(filepath=str(broken))
 
 
+def test_file_import_builds_the_rigs_residual_as_the_world_when_asked(addon, tmp_path, capfd):
+    import numpy as np
+
+    rig = rig_of(tmp_path, 12, "--lambda", "0")  # τ = μ leaves the dimmer part to the residual
+    assert rig["energy"]["residual"][1] > 0.1 * rig["energy"]["map"][1]
+    lightrig("-q", "export", tmp_path / "rig.json", "-o", tmp_path / "cli.py")  # and cli.residual.exr
+    scene = world_with_hdri()
+    capfd.readouterr()
+    assert bpy.ops.lightrig.import_rig(filepath=str(tmp_path / "rig.json")) == {"FINISHED"}
+    assert "the residual is not in the scene (World: Keep world)" in capfd.readouterr().out
+    assert scene.world.name == "HDRI", "Keep world leaves the world alone"
+    assert bpy.ops.lightrig.import_rig(filepath=str(tmp_path / "rig.json"), world_mode="residual") == {"FINISHED"}
+    assert len(rig_suns()) == 12
+    image = next(i for i in bpy.data.images if i.name.endswith(" residual"))
+    assert image.packed_file is not None and image in [n.image for n in nodes_of(scene, "TEX_ENVIRONMENT")]
+    pixels = np.empty(len(image.pixels), dtype=np.float32)
+    image.pixels.foreach_get(pixels)
+    written = canon.read_exr(tmp_path / "cli.residual.exr")  # what `lightrig export` writes beside a script
+    assert pixels.reshape(-1, 4)[:, :3].mean(axis=0) == pytest.approx(written.reshape(-1, 3).mean(axis=0), rel=1e-6)
+
+
 def test_a_packed_hdri_works_too(addon, tmp_path):
     scene = world_with_hdri()
     texture = next(n for n in scene.world.node_tree.nodes if n.type == "TEX_ENVIRONMENT")
