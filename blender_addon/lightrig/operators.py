@@ -110,8 +110,9 @@ class Extraction:
         of its own that the world is written to (its images and node groups with it), or, for a
         world linked from a library, which cannot be written so, from that library."""
         name = self.original.name  # raises ReferenceError if the world was removed: writing it would crash
-        if self.original.library is not None:
-            library = bpy.path.abspath(self.original.library.filepath)
+        linked = self.original.library
+        if linked is not None:  # a path relative to the file that links it: its parent library's, or ours
+            library = bpy.path.abspath(linked.filepath, library=linked.parent)
         else:
             library = os.path.join(self.folder.name, "world.blend")
             bpy.data.libraries.write(library, {self.original}, path_remap="ABSOLUTE")

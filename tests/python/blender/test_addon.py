@@ -1241,13 +1241,15 @@ def test_a_world_linked_from_a_library_is_read_or_baked(addon, tmp_path, kind):
         scene = sky_world(elevation=0.5, rotation=0.0)[0]
     bpy.data.libraries.write(str(library / "worlds.blend"), {scene.world}, path_remap="RELATIVE_ALL")
     empty_scene()
-    with bpy.data.libraries.load(str(library / "worlds.blend"), link=True) as (_, linked):
+    bpy.ops.wm.save_as_mainfile(filepath=str(tmp_path / "shot.blend"))  # the library's path relative to it
+    with bpy.data.libraries.load(str(library / "worlds.blend"), link=True, relative=True) as (_, linked):
         linked.worlds = ["HDRI" if kind == "image" else "Sky"]
     world = linked.worlds[0]
     if kind == "overridden sky":  # a library override: a local world, written as such
         world = world.override_create(remap_local_usages=True)
     bpy.context.scene.world = world
     assert (world.library is not None) != (kind == "overridden sky")
+    assert bpy.data.libraries[0].filepath == "//assets/worlds.blend"
     op = driven(addon, 8, bake_size="256")
     assert until_done(op) == {"FINISHED"}, op.reports
     assert len(rig_suns()) == 8
