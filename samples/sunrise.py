@@ -75,7 +75,7 @@ def _rig_world(name, residual_image, original=None, camera_sees_original=False, 
     world.name = name
     world[TAG] = True
     if original is not None:
-        world[ORIGINAL] = original.name  # so that a rebuild starts again from the original
+        world[ORIGINAL] = original  # so that a rebuild starts again from it: a reference, kept through a rename
     if bpy.app.version < (5, 0, 0):
         world.use_nodes = True  # always on, and deprecated, from Blender 5.0
     nodes, links = world.node_tree.nodes, world.node_tree.links
@@ -126,10 +126,18 @@ def _residual_lookup(nodes, links, rotation):
 
 def source_world(world):
     """The world a rig should be made from: `world`, or, for a world this builder made, the
-    world it was made from."""
-    if world is not None and world.get(TAG) and world.get(ORIGINAL) in bpy.data.worlds:
-        return bpy.data.worlds[world[ORIGINAL]]
-    return world
+    world it was made from (named, in files made before it was kept by reference). Raises
+    ValueError for a world this builder made from none, or from one no longer in the file: its
+    light is the rig's residual, not a map to find lights in."""
+    if world is None or not world.get(TAG):
+        return world
+    original = world.get(ORIGINAL)
+    if isinstance(original, str):
+        original = bpy.data.worlds.get(original)
+    if original is None:
+        raise ValueError("The world %s is a light rig's residual, made from no world now in the file: "
+                         "choose a world with an HDRI" % world.name)
+    return original
 
 
 def world_output(tree):

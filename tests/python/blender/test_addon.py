@@ -805,6 +805,27 @@ def test_what_the_lights_cannot_carry_is_reported(addon):
         assert what in message, message
 
 
+def test_a_run_on_a_rigs_world_reads_the_world_it_was_made_from_renamed_or_saved(addon, tmp_path):
+    world_with_hdri()
+    assert bpy.ops.lightrig.extract_lights(lights=8) == {"FINISHED"}
+    first = [(o.name, o.data.energy) for o in rig_suns()]
+    bpy.data.worlds["HDRI"].name = "Studio HDRI"
+    bpy.ops.wm.save_as_mainfile(filepath=str(tmp_path / "shot.blend"))
+    empty_scene()
+    bpy.ops.wm.open_mainfile(filepath=str(tmp_path / "shot.blend"))
+    assert bpy.context.scene.world.name.startswith("LightRig "), "the rig's world is the scene's"
+    assert bpy.ops.lightrig.extract_lights(lights=8) == {"FINISHED"}
+    assert [(o.name, o.data.energy) for o in rig_suns()] == first, "made again from Studio HDRI"
+    # Gone, the world it was made from cannot be found again: the rig's own world is no map.
+    bpy.data.worlds.remove(bpy.data.worlds["Studio HDRI"])
+    message = "The world %s is a light rig's residual, made from no world now in the file" % (
+        bpy.context.scene.world.name)
+    assert any(text.startswith(message) for text in labels(draw_panel(addon)))
+    with pytest.raises(RuntimeError, match=re.escape(message)):
+        bpy.ops.lightrig.extract_lights(lights=8)
+    assert [(o.name, o.data.energy) for o in rig_suns()] == first, "the rig is left as it was"
+
+
 def test_a_second_run_replaces_the_first(addon):
     world_with_hdri()
     bpy.ops.lightrig.extract_lights(lights=8)
