@@ -24,6 +24,7 @@ from mathutils import Matrix, Vector
 
 REC709 = (0.2126, 0.7152, 0.0722)
 TAG = "lightrig"  # custom property on every datablock the builder creates
+RIG = "lightrig_rig"  # on a rig's collection: the rig's name, which Blender numbers if another scene has it
 ORIGINAL = "lightrig_original"  # on a world the builder made: the world it was made from
 
 
@@ -46,30 +47,37 @@ def sun_strength_and_colour(irradiance):
     return y, tuple(c / y for c in irradiance)
 
 
-def _remove_previous(name):
-    """Deletes what an earlier build of the same name made, so a rebuild does not duplicate."""
-    old = bpy.data.collections.get(name)
-    if old is None or not old.get(TAG):
-        return
-    for obj in list(old.objects):
-        data = obj.data
-        bpy.data.objects.remove(obj, do_unlink=True)
-        if data is not None and data.users == 0:
-            bpy.data.lights.remove(data)
-    bpy.data.collections.remove(old)
+def _remove_previous(name, scene):
+    """Deletes what an earlier build of the same name made in `scene`, so a rebuild does not
+    duplicate; a rig that other scenes show too is only taken out of this one."""
+    for old in [c for c in scene.collection.children if c.get(TAG) and c.get(RIG, c.name) == name]:
+        if old.users > 1:
+            scene.collection.children.unlink(old)
+            continue
+        for obj in list(old.objects):
+            data = obj.data
+            bpy.data.objects.remove(obj, do_unlink=True)
+            if data is not None and data.users == 0:
+                bpy.data.lights.remove(data)
+        bpy.data.collections.remove(old)
 
 
-def _rig_world(name, residual_image, original=None, camera_sees_original=False, strength=1.0, rotation=None):
-    """A world lit by the residual image (black for `residual_image` None: an empty residual),
-    at `strength`, turned with the rig by `rotation`.
+def _shown_elsewhere(world, scene):
+    return any(other.world == world for other in bpy.data.scenes if other != scene)
+
+
+def _rig_world(scene, name, residual_image, original=None, camera_sees_original=False, strength=1.0, rotation=None):
+    """A world for `scene` lit by the residual image (black for `residual_image` None: an empty
+    residual), at `strength`, turned with the rig by `rotation`. It replaces an earlier build's
+    world that no other scene shows.
 
     With an `original` world, the world is a copy of it (its other nodes, its volume) whose
     output shows the residual; with `camera_sees_original`, camera rays still see what the
     original showed (Light Path "Is Camera Ray"). Without one, a new world shows the residual
     alone."""
-    old = bpy.data.worlds.get(name)
-    if old is not None and old.get(TAG) and old is not original:
-        bpy.data.worlds.remove(old)
+    for old in {scene.world, bpy.data.worlds.get(name)} - {None, original}:
+        if old.get(TAG) and not _shown_elsewhere(old, scene):
+            bpy.data.worlds.remove(old)
     shown = original is not None and original.node_tree is not None and world_output(original.node_tree) is not None
     world = original.copy() if shown else bpy.data.worlds.new(name)
     world.name = name
@@ -170,10 +178,10 @@ def build_rig(
     scene = scene or bpy.context.scene
     stem = rig["source"]["path"].replace("\\", "/").rsplit("/", 1)[-1]
     name = name or "LightRig " + stem
-    _remove_previous(name)
+    _remove_previous(name, scene)
 
     collection = bpy.data.collections.new(name)
-    collection[TAG] = True
+    collection[TAG], collection[RIG] = True, name
     scene.collection.children.link(collection)
 
     root = bpy.data.objects.new(name, None)
@@ -202,7 +210,7 @@ def build_rig(
         if residual_image is None and not residual_is_empty(rig):
             raise ValueError("world mode %r needs the residual image" % world_mode)
         scene.world = _rig_world(
-            name + " world", residual_image, original=original_world,
+            scene, name + " world", residual_image, original=original_world,
             camera_sees_original=(world_mode == "camera"), strength=world_strength, rotation=rotation,
         )
     elif world_mode != "keep":

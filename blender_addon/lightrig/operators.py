@@ -159,13 +159,12 @@ class Extraction:
         """Packs the binary's picture of the rig on its map (each light's texels outlined, a
         cross where it points) as the image "NAME lights", which the panel shows with `summary`
         (scene[PICTURE], scene[SUMMARY])."""
-        name = self.name + " lights"
-        previous = bpy.data.images.get(name)
-        if previous is not None and previous.get(rig_builder.TAG):
-            bpy.data.images.remove(previous)
+        previous = scene.get(PICTURE)
+        if previous is not None and not any(other.get(PICTURE) == previous for other in bpy.data.scenes if other != scene):
+            bpy.data.images.remove(previous)  # this scene's last picture, no other scene's
         picture = bpy.data.images.load(self.picture_path)
         picture.pack()
-        picture.name = name
+        picture.name = self.name + " lights"
         picture[rig_builder.TAG] = True
         scene[PICTURE], scene[SUMMARY] = picture, summary(rig)
 

@@ -826,6 +826,24 @@ def test_a_run_on_a_rigs_world_reads_the_world_it_was_made_from_renamed_or_saved
     assert [(o.name, o.data.energy) for o in rig_suns()] == first, "the rig is left as it was"
 
 
+def test_a_run_in_one_scene_leaves_another_scenes_rig_and_world_alone(addon):
+    a = world_with_hdri()
+    b = bpy.data.scenes.new("B")
+    b.world = a.world  # two shots lit by one HDRI world
+    assert bpy.ops.lightrig.extract_lights(lights=8) == {"FINISHED"}
+    a_world, (a_rig,), a_picture = a.world, a.collection.children, a["lightrig_picture"]
+    for _ in range(2):  # the second run in B replaces B's first only
+        with bpy.context.temp_override(scene=b):
+            assert bpy.ops.lightrig.extract_lights(lights=6) == {"FINISHED"}
+    assert a.world == a_world and list(a.collection.children) == [a_rig] and len(a_rig.objects) == 9
+    assert a["lightrig_picture"] == a_picture and a_picture.name in bpy.data.images, "A's picture of its rig too"
+    pictures = [i for i in bpy.data.images if i.name.startswith(a_picture.name)]
+    assert sorted(pictures, key=lambda i: i.name) == [a_picture, b["lightrig_picture"]], "B's first one replaced"
+    (b_rig,) = b.collection.children
+    assert b.world not in (a_world, None) and b_rig != a_rig and len(b_rig.objects) == 7
+    assert sorted(w.name for w in bpy.data.worlds) == ["HDRI", a_world.name, b.world.name]
+
+
 def test_a_second_run_replaces_the_first(addon):
     world_with_hdri()
     bpy.ops.lightrig.extract_lights(lights=8)
