@@ -159,9 +159,9 @@ class Extraction:
         """Packs the binary's picture of the rig on its map (each light's texels outlined, a
         cross where it points) as the image "NAME lights", which the panel shows with `summary`
         (scene[PICTURE], scene[SUMMARY])."""
-        previous = scene.get(PICTURE)
-        if previous is not None and not any(other.get(PICTURE) == previous for other in bpy.data.scenes if other != scene):
-            bpy.data.images.remove(previous)  # this scene's last picture, no other scene's
+        previous = scene.get(PICTURE)  # this scene's last picture, removed unless another scene shows it
+        if previous is not None and all(other.get(PICTURE) != previous for other in bpy.data.scenes if other != scene):
+            bpy.data.images.remove(previous)
         picture = bpy.data.images.load(self.picture_path)
         picture.pack()
         picture.name = self.name + " lights"
