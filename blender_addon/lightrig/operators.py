@@ -292,7 +292,7 @@ class LIGHTRIG_OT_import_rig(bpy.types.Operator, ImportHelper):
                     binary.Run(export, what="lightrig export").wait()
                 root = rig_builder.build_rig(
                     rig, residual_image=residual, world_mode=self.world_mode, scene=context.scene,
-                    original_world=context.scene.world,
+                    original_world=self._original_world(context.scene),
                 )
                 pack_residual(residual, root.name)
         except (OSError, ValueError, KeyError, TypeError, binary.BinaryError) as e:
@@ -304,6 +304,16 @@ class LIGHTRIG_OT_import_rig(bpy.types.Operator, ImportHelper):
                         "import with World Residual or Camera to light the scene with it")
         context.view_layer.objects.active = root
         return {"FINISHED"}
+
+    @staticmethod
+    def _original_world(scene):
+        """The world the rig's world is made from, as for the button (rig_builder.source_world):
+        not an earlier rig's world, which would be nested in the new one; none for a rig's
+        world made from none, which the new one replaces."""
+        try:
+            return rig_builder.source_world(scene.world)
+        except ValueError:
+            return None
 
 
 def menu_import(self, context):

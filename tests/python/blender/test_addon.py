@@ -917,6 +917,11 @@ def test_file_import_builds_the_rigs_residual_as_the_world_when_asked(addon, tmp
     image.pixels.foreach_get(pixels)
     written = canon.read_exr(tmp_path / "cli.residual.exr")  # what `lightrig export` writes beside a script
     assert pixels.reshape(-1, 4)[:, :3].mean(axis=0) == pytest.approx(written.reshape(-1, 3).mean(axis=0), rel=1e-6)
+    # Imported again, the rig's world is made from the HDRI's again, not from the first import's.
+    nodes = len(scene.world.node_tree.nodes)
+    assert bpy.ops.lightrig.import_rig(filepath=str(tmp_path / "rig.json"), world_mode="camera") == {"FINISHED"}
+    assert sorted(w.name for w in bpy.data.worlds) == ["HDRI", scene.world.name]
+    assert scene.world["lightrig_original"] == bpy.data.worlds["HDRI"] and len(scene.world.node_tree.nodes) == nodes + 2
 
 
 def test_a_packed_hdri_works_too(addon, tmp_path):
