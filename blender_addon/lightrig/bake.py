@@ -72,6 +72,12 @@ def renders_from_file(image):
     return image.packed_file is None and image.source not in ("GENERATED", "MOVIE")
 
 
+def unrendered_edits(image):
+    """Whether `image` has edits in Blender that Cycles does not render: unsaved, of an image it
+    renders from its file (`renders_from_file`)."""
+    return image.is_dirty and renders_from_file(image)
+
+
 def edited_images(world):
     """The names of the images `world`'s nodes use (in node groups too) with edits not saved:
     (those Cycles renders with their edits, those it renders from their files). Of the first,
@@ -85,7 +91,7 @@ def edited_images(world):
                 yield from of(node.node_tree)
     images = {image.name: image for image in of(world.node_tree)} if world.node_tree is not None else {}
     in_memory = sorted(name for name, image in images.items() if not renders_from_file(image))
-    return in_memory, sorted(name for name, image in images.items() if renders_from_file(image))
+    return in_memory, sorted(name for name, image in images.items() if unrendered_edits(image))
 
 
 def _main(library, world_name, path, width, frame):
@@ -177,7 +183,7 @@ class _edits_kept:
     def __enter__(self):
         self.kept = []
         for image in bpy.data.images if bpy.app.background else ():
-            if image.is_dirty and image.source == "FILE" and renders_from_file(image):
+            if image.source == "FILE" and unrendered_edits(image):
                 pixels = array.array("f", [0.0]) * len(image.pixels)
                 image.pixels.foreach_get(pixels)
                 self.kept.append((image, pixels))

@@ -59,7 +59,8 @@ def plan(world, source="AUTO"):
         if source == "IMAGE":
             raise NotAnImage("%s (Source Bake World would bake it)" % e) from e
         return baked(world, [str(e)])
-    kept = [note for note in reading.left_out if note not in _beyond_a_bake(world)]
+    beyond = _beyond_a_bake(world)
+    kept = [note for note in reading.left_out if note not in beyond]
     if source == "BAKE":
         return baked(world, ["Source is Bake World"])
     if source == "AUTO" and kept:
@@ -113,7 +114,7 @@ def left_out(world, texture, background):
     `texture` and `background` are Fed."""
     notes = _eevee_apart(world)
     image = texture.socket.node.image
-    if image.is_dirty and bake.renders_from_file(image):
+    if bake.unrendered_edits(image):
         notes.append(file_edits(image.name))
     if read_by_lightrig(image):  # else Blender decodes it for lightrig as Cycles renders it (image_file)
         if image.is_dirty and not bake.renders_from_file(image):
@@ -284,7 +285,7 @@ def image_file(texture, folder, frame):
     image = texture.image
     on_disk = sequence_frame(texture, frame) if image.source == "SEQUENCE" else None
     if not read_by_lightrig(image):
-        fresh = on_disk is not None or (image.is_dirty and bake.renders_from_file(image))
+        fresh = on_disk is not None or bake.unrendered_edits(image)
         return _decoded(_from_file(image, on_disk) if fresh else image, folder, remove=fresh)
     if on_disk is not None:
         return on_disk
@@ -301,7 +302,8 @@ def sequence_frame(texture, frame):
     """The file of the image sequence of `texture` that Cycles renders at the scene's `frame`:
     the sequence's frame (Blender's BKE_image_user_frame_get) is the scene's counted from the
     Image User's Start Frame, held at its first and last (or, Cyclic, wrapped round its
-    Frames), then moved by its Offset (0 for a sequence of no Frames). Raises ValueError if that file is not on disk."""
+    Frames), then moved by its Offset (0 for a sequence of no Frames). Raises ValueError if
+    that file is not on disk."""
     user = texture.image_user
     count, number = user.frame_duration, 0
     if count > 0:
