@@ -186,7 +186,15 @@ pub fn add_to(files: &mut FileSet, path: &Path, rig: &Rig, exporter: &dyn Export
     }
     let dir = path.parent().unwrap_or(Path::new(""));
     for (name, bytes) in written.sidecars {
-        files.add(&dir.join(name), bytes);
+        let side = dir.join(&name);
+        if files.is_input(&side) {
+            return Err(Error::invalid(format!(
+                "{} output puts the residual in {name} beside it, and that is the input: name the output otherwise",
+                exporter.name()
+            ))
+            .in_file(path));
+        }
+        files.add(&side, bytes);
     }
     files.add(path, written.main);
     Ok(())

@@ -295,9 +295,9 @@ impl WriterArgs {
         }
     }
 
-    /// `rig` in every target's format, as files to write together.
-    pub fn files(&self, rig: &crate::rig::Rig, targets: &[Target]) -> crate::Result<FileSet> {
-        let mut files = FileSet::default();
+    /// `rig` in every target's format, as files to write together and over none of `inputs`.
+    pub fn files(&self, rig: &crate::rig::Rig, targets: &[Target], inputs: &[&std::path::Path]) -> crate::Result<FileSet> {
+        let mut files = FileSet::reading(inputs);
         for (path, writer) in targets {
             match writer {
                 None => files.add(path, rig.to_json()),

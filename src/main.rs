@@ -134,7 +134,7 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     }
     // Where the outputs cannot go is known before the work.
     for path in targets.iter().map(|(path, _)| path).chain(&args.overlay) {
-        lightrig::output::check_target(path)?;
+        lightrig::output::check_target(path, &[map])?;
     }
     let progress = Progress::new(cli);
     let (loaded, rig, texels, found) = rig_of(map, args, &|name| progress.stage(name))?;
@@ -148,7 +148,7 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         None => None,
     };
     progress.stage("writing");
-    let mut files = args.export.files(&rig, &targets)?;
+    let mut files = args.export.files(&rig, &targets, &[map])?;
     if let Some((path, png)) = overlay {
         files.add(path, png);
     }
@@ -177,13 +177,16 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         let stem = map.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         args.formats.iter().map(|ext| dir.join(format!("{stem}.{ext}"))).collect()
     };
-    // Refuse name clashes and unknown formats before any work.
+    // Refuse name clashes, unknown formats and outputs over maps before any work.
+    let maps: Vec<&Path> = args.maps.iter().map(PathBuf::as_path).collect();
     let mut seen = std::collections::BTreeMap::new();
     for map in &args.maps {
         if stdio::is_dash(map) {
             return Err(Error::invalid("batch mode reads maps from files, not - (standard input): give the map's path"));
         }
-        args.export.targets(&outputs_of(map))?;
+        for (path, _) in args.export.targets(&outputs_of(map))? {
+            lightrig::output::check_target(&path, &maps)?;
+        }
         if let Some(other) = seen.insert(outputs_of(map), map) {
             return Err(Error::invalid(format!(
                 "{} and {} would write the same files in {}",
@@ -197,7 +200,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let work = |map: &Path| -> Result<Rig> {
         let (_, rig, _, found) = rig_of(map, args, &|_| {})?;
-        args.export.files(&rig, &args.export.targets(&outputs_of(map))?)?.commit()?;
+        args.export.files(&rig, &args.export.targets(&outputs_of(map))?, &maps)?.commit()?;
         if cli.verbose {
             eprintln!("lightrig: done {}{}", map.display(), found.map(|f| format!(" ({f})")).unwrap_or_default());
         }
@@ -223,7 +226,7 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     let bytes = stdio::read(&args.rig)?;
     let rig = Rig::from_json(&bytes).map_err(|e| e.in_file(stdio::input_name(&args.rig)))?;
     let targets = args.export.targets(&args.output)?;
-    args.export.files(&rig, &targets)?.commit()?;
+    args.export.files(&rig, &targets, &[&args.rig])?.commit()?;
     if !cli.quiet {
         for (path, _) in &targets {
             eprintln!("wrote {}", stdio::output_name(path).display());
@@ -242,7 +245,7 @@ fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
         .map_err(|e| e.in_file(&args.map))?;
     progress.finish();
     std::fs::create_dir_all(&args.output).map_err(|e| Error::from(e).in_file(&args.output))?;
-    let mut files = FileSet::default();
+    let mut files = FileSet::reading(&[&args.map]);
     files.add(&args.output.join("report.json"), serde_json::to_vec_pretty(&report).expect("reports serialise"));
     files.add(&args.output.join("report.md"), report.markdown().into_bytes());
     files.add(&args.output.join("error.svg"), report.svg()?);

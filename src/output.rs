@@ -5,7 +5,9 @@
 //! nothing is renamed into place until every one of them is staged, so a failure on any of
 //! them writes none. One of them may be standard output (`-`), written once the files are
 //! staged and before they land, so that a failing stdout (a full disk behind `>`) writes none
-//! of them either.
+//! of them either. A set also knows the files its command read, and writes over none of them:
+//! `-o sunrise.exr` for `-o sunrise.json`, or a residual image named like the map it came
+//! from, would otherwise replace the artist's HDRI with a rig.
 
 use crate::error::{Error, Result};
 use crate::stdio;
@@ -18,9 +20,15 @@ use std::path::{Path, PathBuf};
 pub struct FileSet {
     files: Vec<(PathBuf, Vec<u8>)>,
     stdout: Option<Vec<u8>>,
+    inputs: Vec<PathBuf>,
 }
 
 impl FileSet {
+    /// A set that writes over none of `inputs` (module notes).
+    pub fn reading(inputs: &[&Path]) -> Self {
+        FileSet { inputs: inputs.iter().map(|p| p.to_path_buf()).collect(), ..FileSet::default() }
+    }
+
     /// Adds a file, or standard output for `-`; a path added again keeps its place and takes
     /// the new bytes.
     pub fn add(&mut self, path: &Path, bytes: Vec<u8>) {
@@ -34,13 +42,19 @@ impl FileSet {
         }
     }
 
+    /// Whether `path` is one of the files this set's command read.
+    pub fn is_input(&self, path: &Path) -> bool {
+        self.inputs.iter().any(|input| replaces(path, input))
+    }
+
     /// Stages every file, then writes standard output, then renames each file over its target.
     /// If any file cannot be staged, or standard output cannot be written, every staged file is
     /// removed and no target is touched. A rename within one folder fails only if the folder
     /// changes underfoot; the files renamed before it then stay.
     pub fn commit(self) -> Result<()> {
+        let inputs: Vec<&Path> = self.inputs.iter().map(PathBuf::as_path).collect();
         for (path, _) in &self.files {
-            check_target(path)?;
+            check_target(path, &inputs)?;
         }
         let mut staged: Vec<(PathBuf, &Path)> = Vec::with_capacity(self.files.len());
         let unstage = |staged: &[(PathBuf, &Path)]| {
@@ -74,9 +88,10 @@ impl FileSet {
     }
 }
 
-/// Refuses a target whose folder is missing or that is itself a folder. [`FileSet::commit`]
-/// checks every target before it stages any; a command may check first, before its work.
-pub fn check_target(path: &Path) -> Result<()> {
+/// Refuses a target whose folder is missing, that is itself a folder or that is one of the
+/// command's `inputs`. [`FileSet::commit`] checks every target before it stages any; a command
+/// may check first, before its work.
+pub fn check_target(path: &Path, inputs: &[&Path]) -> Result<()> {
     if stdio::is_dash(path) {
         return Ok(());
     }
@@ -86,7 +101,15 @@ pub fn check_target(path: &Path) -> Result<()> {
     if path.is_dir() {
         return Err(Error::invalid("is a folder, not a file").in_file(path));
     }
+    if let Some(input) = inputs.iter().find(|input| replaces(path, input)) {
+        return Err(Error::invalid(format!("would write over the input {}: name the output otherwise", input.display())).in_file(path));
+    }
     Ok(())
+}
+
+/// Whether `target` is `input`, or leads to the same file (through symbolic links, `..`).
+fn replaces(target: &Path, input: &Path) -> bool {
+    !stdio::is_dash(input) && target.canonicalize().is_ok_and(|target| input.canonicalize().is_ok_and(|input| input == target))
 }
 
 fn folder_of(path: &Path) -> &Path {

@@ -173,6 +173,51 @@ fn an_unwritable_output_is_an_error_and_an_old_file_survives() {
 }
 
 #[test]
+fn no_output_writes_over_an_input() {
+    // A slip of -o (the map's name for the rig's), a link to the map, a residual image named
+    // like the map it came from, a rig exported over itself, a batch writing over another of
+    // its maps: each is refused before anything is written, and the input is left as it was.
+    let dir = tempfile::tempdir().unwrap();
+    let map = dir.path().join("grey.residual.exr");
+    let bytes = common::exr_of_channels(&common::layer("", "BGR", &[0.5; 3]));
+    std::fs::write(&map, &bytes).unwrap();
+    let link = dir.path().join("link.exr");
+    std::os::unix::fs::symlink(&map, &link).unwrap();
+    let dotted = dir.path().join(".").join("grey.residual.exr");
+    let rig = dir.path().join("grey.json");
+    let refused = |args: &[&str], named: &str| {
+        let out = lightrig(args);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {}", stderr(&out));
+        let message = stderr(&out);
+        assert!(message.contains(named) && message.contains("the input"), "{args:?}: {message}");
+        assert_eq!(std::fs::read(&map).unwrap(), bytes, "{args:?} left the map as it was");
+        assert!(!rig.exists(), "{args:?} wrote nothing");
+    };
+    refused(&["extract", path(&map), "-o", path(&rig), "-o", path(&dotted), "--format", "rig"], "would write over");
+    refused(&["extract", path(&link), "-o", path(&map), "--format", "gltf"], "would write over");
+    refused(&["extract", path(&map), "-o", path(&link), "--format", "rig"], "would write over");
+    let usda = dir.path().join("grey.usda");
+    refused(&["extract", path(&map), "--lambda", "0", "-o", path(&usda)], "puts the residual in grey.residual.exr");
+    assert!(!usda.exists());
+    let other = dir.path().join("grey.exr");
+    std::fs::write(&other, &bytes).unwrap();
+    let batch = ["extract", path(&other), path(&map), "--lambda", "0", "--out-dir", path(dir.path()), "--formats", "usda"];
+    let out = lightrig(&batch);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(stderr(&out).contains("grey.usda: usda output puts the residual in grey.residual.exr"), "{}", stderr(&out));
+    assert_eq!(std::fs::read(&map).unwrap(), bytes, "the other map of the batch");
+    assert!(!usda.exists() && dir.path().join("grey.residual.usda").is_file(), "the other map's rig is written");
+
+    // The rig file itself: written beside the map, refused over itself.
+    assert!(lightrig(&["extract", path(&map), "-q", "-o", path(&rig)]).status.success());
+    let written = std::fs::read(&rig).unwrap();
+    let out = lightrig(&["export", path(&rig), "-o", path(&rig)]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(stderr(&out).contains("would write over the input"), "{}", stderr(&out));
+    assert_eq!(std::fs::read(&rig).unwrap(), written);
+}
+
+#[test]
 fn outputs_are_written_all_or_none() {
     // Three outputs of one run, the last of which cannot be written (a folder is in its way):
     // neither of the others appears, nor any temporary file, and an old rig survives.
