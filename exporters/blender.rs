@@ -42,9 +42,9 @@ impl Exporter for BlenderScript {
         s.push_str(&format!("RESIDUAL_IMAGE = {image_literal}\n"));
         s.push_str(&format!("WORLD_MODE = {}\n", literal(world_mode)));
         s.push_str(
-            "\n\nif __name__ == \"__main__\":\n    import json\n    import os\n\n    \
-             _here = os.path.dirname(os.path.abspath(__file__)) if \"__file__\" in globals() else bpy.path.abspath(\"//\")\n    \
-             build_rig(json.loads(RIG_JSON), residual_image=RESIDUAL_IMAGE and os.path.join(_here, RESIDUAL_IMAGE), world_mode=WORLD_MODE)\n",
+            "\n\nif __name__ == \"__main__\":\n    import json\n\n    \
+             residual = RESIDUAL_IMAGE and beside_script(globals().get(\"__file__\", \"\"), RESIDUAL_IMAGE)\n    \
+             build_rig(json.loads(RIG_JSON), residual_image=residual, world_mode=WORLD_MODE)\n",
         );
         Ok(Written { main: s.into_bytes(), sidecars: image.into_iter().collect() })
     }

@@ -15,6 +15,7 @@ Conventions (lightrig's rig frame is Blender's world frame, so no axis change is
 """
 
 import math
+import os
 
 import bpy
 from mathutils import Matrix, Vector
@@ -213,3 +214,24 @@ def build_rig(
     elif world_mode != "keep":
         raise ValueError("unknown world mode %r" % world_mode)
     return root
+
+
+def beside_script(script_file, name):
+    """The path of `name`, a file lightrig wrote beside the script `script_file` (for the scripts
+    `lightrig export` writes: their residual image). Blender's Text editor runs a text with
+    __file__ set to "<blend file>/<text name>", a path where nothing is, so the script's folder
+    is then that of the file the text was opened from, or, for a text pasted in, the blend
+    file's."""
+    folders = [os.path.dirname(os.path.abspath(script_file))]
+    text = bpy.data.texts.get(os.path.basename(script_file))
+    if text is not None and text.filepath:
+        folders.append(os.path.dirname(bpy.path.abspath(text.filepath)))
+    if bpy.data.filepath:
+        folders.append(bpy.path.abspath("//"))
+    for folder in folders:
+        if os.path.isfile(os.path.join(folder, name)):
+            return os.path.join(folder, name)
+    raise FileNotFoundError(
+        "lightrig: the rig's residual image %s is not beside this script (looked in %s): keep the two "
+        "files together, and open the script from its file (Text > Open) to run it in Blender"
+        % (name, ", ".join(dict.fromkeys(folders))))

@@ -68,6 +68,40 @@ def test_script_makes_a_residual_the_world(with_residual):
     assert textures[0].image.size[0] == 64
 
 
+def run_in_text_editor(text):
+    """What the Text editor's Run Script does (__file__ is then "<blend file>/<text name>")."""
+    with bpy.context.temp_override(edit_text=text):
+        bpy.ops.text.run_script()
+
+
+def residual_shown():
+    textures = [n for n in bpy.context.scene.world.node_tree.nodes if n.type == "TEX_ENVIRONMENT"]
+    return textures[0].image.filepath if textures else None
+
+
+def test_script_finds_its_residual_when_run_in_the_text_editor(with_residual, tmp_path):
+    import shutil
+
+    for name in ("sunrise.py", "sunrise.residual.exr"):
+        shutil.copy(with_residual["py"].parent / name, tmp_path / name)
+    fresh_scene()
+    run_in_text_editor(bpy.data.texts.load(str(tmp_path / "sunrise.py")))
+    assert residual_shown() == str(tmp_path / "sunrise.residual.exr")
+    assert len(suns()) == len(with_residual["rig"]["lights"])
+
+    # Pasted into a new text of an unsaved file, nothing says where the image is: a message
+    # naming it and what to do; once the file is saved beside the image, it is found there.
+    fresh_scene()
+    pasted = bpy.data.texts.new("Text")
+    pasted.write((tmp_path / "sunrise.py").read_text())
+    with pytest.raises(RuntimeError, match=r"residual image sunrise\.residual\.exr is not beside this script.*Text > Open"):
+        run_in_text_editor(pasted)
+    assert not suns()
+    bpy.ops.wm.save_as_mainfile(filepath=str(tmp_path / "shot.blend"))
+    run_in_text_editor(pasted)
+    assert residual_shown() == str(tmp_path / "sunrise.residual.exr")
+
+
 def test_running_the_script_twice_does_not_duplicate(exported):
     fresh_scene()
     runpy.run_path(str(exported["py"]), run_name="__main__")
