@@ -61,10 +61,16 @@ impl Exporter for PovRay {
             }
             PovResidual::Sky => match &sky {
                 Some((image_name, _)) => {
-                    let _ = writeln!(s, "// The residual as an HDR sky for radiosity.");
+                    // POV-Ray looks for an image where it renders and on its Library_Path, not
+                    // beside the include that names it.
+                    let _ = writeln!(s, "// The residual as an HDR sky for radiosity, from the image {image_name} beside this file.");
+                    let _ = writeln!(s, "// Rendering in another folder, #declare LightRig_Folder = \"path/to/this/folder/\";");
+                    let _ = writeln!(s, "// before the #include (or add the folder to POV-Ray's Library_Path, +L).");
+                    let _ = writeln!(s, "#ifndef (LightRig_Folder) #declare LightRig_Folder = \"\"; #end");
                     let _ = writeln!(s, "sky_sphere {{");
                     let _ = writeln!(s, "  pigment {{");
-                    let _ = writeln!(s, "    image_map {{ exr {} map_type 1 interpolate 2 }}", pov_string(image_name));
+                    let _ =
+                        writeln!(s, "    image_map {{ exr concat(LightRig_Folder, {}) map_type 1 interpolate 2 }}", pov_string(image_name));
                     let _ = writeln!(s, "    scale <-1, 1, 1>");
                     let _ = writeln!(s, "  }}");
                     let _ = writeln!(s, "}}");
