@@ -35,6 +35,9 @@ impl Exporter for Mitsuba {
     }
 }
 
+/// The scene parameter that holds the folder of the residual's image.
+const FOLDER: &str = "lightrig_folder";
+
 /// The scene: a directional emitter per light, and the residual's envmap if it has one.
 fn scene(rig: &Rig, residual_image: Option<&str>) -> std::io::Result<Vec<u8>> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 4);
@@ -60,8 +63,16 @@ fn scene(rig: &Rig, residual_image: Option<&str>) -> std::io::Result<Vec<u8>> {
         w.write_event(Event::End(BytesEnd::new("emitter")))?;
     }
     if let Some(image_name) = residual_image {
+        // Mitsuba finds a file beside the scene it loads, not beside an included one.
+        w.write_event(Event::Comment(BytesText::from_escaped(format!(
+            " The residual, from the image {image_name} beside this file. A scene in another folder that includes this \
+             file says where it is first: <default name=\"{FOLDER}\" value=\"path/to/this/folder\"/> (or \
+             mi.load_file(..., {FOLDER}=\"path/to/this/folder\")). "
+        ))))?;
+        w.write_event(Event::Empty(BytesStart::new("default").with_attributes([("name", FOLDER), ("value", ".")])))?;
+        let path = format!("${FOLDER}/{image_name}");
         w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "envmap"), ("id", "residual")])))?;
-        w.write_event(Event::Empty(BytesStart::new("string").with_attributes([("name", "filename"), ("value", image_name)])))?;
+        w.write_event(Event::Empty(BytesStart::new("string").with_attributes([("name", "filename"), ("value", path.as_str())])))?;
         w.write_event(Event::Start(BytesStart::new("transform").with_attributes([("name", "to_world")])))?;
         w.write_event(Event::Empty(BytesStart::new("rotate").with_attributes([("y", "1"), ("angle", "90")])))?;
         w.write_event(Event::End(BytesEnd::new("transform")))?;

@@ -120,6 +120,32 @@ def test_envmap_is_oriented_like_the_rig(exported, tmp_path):
     assert radiance_towards((1, 0, 0)) / radiance_towards((-1, 0, 0)) > 10
 
 
+def test_a_residual_envmap_loads_from_a_scene_in_another_folder(with_residual, tmp_path):
+    # Mitsuba looks for files beside the scene it loads, not beside an included one: a scene
+    # elsewhere says where the rig is, as the XML's comment tells, and gets the same envmap.
+    mi = variant()
+    import numpy as np
+
+    from conftest import lightrig
+
+    rig, shot = tmp_path / "rig", tmp_path / "shot"
+    rig.mkdir(), shot.mkdir()
+    lightrig("-q", "export", with_residual["json"], "-o", rig / "sunrise.xml")
+    (shot / "scene.xml").write_text(
+        '<scene version="3.0.0"><default name="lightrig_folder" value="../rig"/>'
+        '<include filename="../rig/sunrise.xml"/></scene>')
+    (shot / "bare.xml").write_text('<scene version="3.0.0"><include filename="../rig/sunrise.xml"/></scene>')
+
+    def envmap_values(scene):
+        envmap = [e for e in scene.emitters() if e.id() == "residual"][0]
+        return np.array(mi.traverse(envmap)["data"])
+
+    own = envmap_values(mi.load_file(str(rig / "sunrise.xml")))
+    assert own.max() > 0
+    assert np.array_equal(envmap_values(mi.load_file(str(shot / "scene.xml"))), own)
+    assert np.array_equal(envmap_values(mi.load_file(str(shot / "bare.xml"), lightrig_folder=str(rig))), own)
+
+
 def test_hostile_xml_loads(hostile):
     mi = variant()
     import os
