@@ -152,16 +152,14 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     if let Some((path, png)) = overlay {
         files.add(path, png);
     }
-    files.commit()?;
+    let written = files.commit()?;
     progress.finish();
     if !cli.quiet {
         eprint!("{}", report::summary(&rig, cli.verbose));
         if let Some(found) = found {
             eprintln!("{found}");
         }
-        for path in targets.iter().map(|(path, _)| path).chain(&args.overlay) {
-            eprintln!("wrote {}", stdio::output_name(path).display());
-        }
+        report_written(&written);
     }
     Ok(())
 }
@@ -226,13 +224,19 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     let bytes = stdio::read(&args.rig)?;
     let rig = Rig::from_json(&bytes).map_err(|e| e.in_file(stdio::input_name(&args.rig)))?;
     let targets = args.export.targets(&args.output)?;
-    args.export.files(&rig, &targets, &[&args.rig])?.commit()?;
+    let written = args.export.files(&rig, &targets, &[&args.rig])?.commit()?;
     if !cli.quiet {
-        for (path, _) in &targets {
-            eprintln!("wrote {}", stdio::output_name(path).display());
-        }
+        report_written(&written);
     }
     Ok(())
+}
+
+/// A line for each file written, side files (the residual's image) included: they belong with
+/// the file that names them.
+fn report_written(written: &[PathBuf]) {
+    for path in written {
+        eprintln!("wrote {}", stdio::output_name(path).display());
+    }
 }
 
 fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {

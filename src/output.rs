@@ -47,11 +47,12 @@ impl FileSet {
         self.inputs.iter().any(|input| replaces(path, input))
     }
 
-    /// Stages every file, then writes standard output, then renames each file over its target.
-    /// If any file cannot be staged, or standard output cannot be written, every staged file is
-    /// removed and no target is touched. A rename within one folder fails only if the folder
-    /// changes underfoot; the files renamed before it then stay.
-    pub fn commit(self) -> Result<()> {
+    /// Stages every file, then writes standard output, then renames each file over its target,
+    /// and returns what it wrote: the files in order, then `-` for standard output. If any file
+    /// cannot be staged, or standard output cannot be written, every staged file is removed and
+    /// no target is touched. A rename within one folder fails only if the folder changes
+    /// underfoot; the files renamed before it then stay.
+    pub fn commit(self) -> Result<Vec<PathBuf>> {
         let inputs: Vec<&Path> = self.inputs.iter().map(PathBuf::as_path).collect();
         for (path, _) in &self.files {
             check_target(path, &inputs)?;
@@ -84,7 +85,8 @@ impl FileSet {
                 return Err(Error::from(e).in_file(path));
             }
         }
-        Ok(())
+        let written = self.files.into_iter().map(|(path, _)| path);
+        Ok(written.chain(self.stdout.map(|_| PathBuf::from(stdio::DASH))).collect())
     }
 }
 

@@ -50,6 +50,26 @@ fn an_output_given_twice_is_written_and_reported_once() {
 }
 
 #[test]
+fn every_file_written_is_reported_side_files_included() {
+    // The residual's image goes with the USD and Blender files that name it: whoever copies
+    // what the run says it wrote must get it too (once, though both name it).
+    let dir = tempfile::tempdir().unwrap();
+    let (usda, py, image) = (dir.path().join("a.usda"), dir.path().join("a.py"), dir.path().join("a.residual.exr"));
+    let (map, rig) = (shared_hdri("pmndrs-assets_sky.exr"), dir.path().join("a.json"));
+    let wrote = |args: &[&str]| -> Vec<String> {
+        let out = lightrig(args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        stderr(&out).lines().filter(|l| l.starts_with("wrote ")).map(str::to_owned).collect()
+    };
+    let lines = |paths: &[&Path]| -> Vec<String> { paths.iter().map(|p| format!("wrote {}", p.display())).collect() };
+    let extracted = wrote(&["extract", path(&map), "--lights", "4", "--lambda", "0", "-o", path(&usda), "-o", path(&py), "-o", path(&rig)]);
+    assert_eq!(extracted, lines(&[&image, &usda, &py, &rig]));
+    std::fs::remove_file(&image).unwrap();
+    assert_eq!(wrote(&["export", path(&rig), "-o", path(&py)]), lines(&[&image, &py]));
+    assert!(image.is_file());
+}
+
+#[test]
 fn quiet_prints_nothing_and_verbose_lists_lights() {
     let dir = tempfile::tempdir().unwrap();
     let rig_path = dir.path().join("r.json");
