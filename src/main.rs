@@ -240,6 +240,10 @@ fn report_written(written: &[PathBuf]) {
 }
 
 fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
+    // Where the report cannot go is known before the work.
+    if args.output.exists() && !args.output.is_dir() {
+        return Err(Error::invalid("is a file, not a folder for the report").in_file(&args.output));
+    }
     let progress = Progress::new(cli);
     progress.stage(&format!("reading {}", args.map.display()));
     let loaded = input::load(&args.map, &load_options(&args.map_options))?;

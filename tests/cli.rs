@@ -181,6 +181,13 @@ fn an_unwritable_output_is_an_error_and_an_old_file_survives() {
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains("does not exist"), "{}", stderr(&out));
     assert!(!stderr(&out).contains("reading"), "refused before the work: {}", stderr(&out));
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, b"mine").unwrap();
+    let out = lightrig(&["-v", "compare", path(&map), "--lights", "4", "-o", path(&file)]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("a-file: is a file, not a folder"), "{}", stderr(&out));
+    assert!(!stderr(&out).contains("reading"), "refused before the work: {}", stderr(&out));
+    assert_eq!(std::fs::read(&file).unwrap(), b"mine");
 
     // A failed run leaves the previous rig in place, untouched.
     let rig_path = dir.path().join("rig.json");
