@@ -239,6 +239,10 @@ fn shapes_that_are_not_a_lat_long_need_to_be_told() {
     let odd = pfm::encode(30, 16, &test_pixels(30, 16));
     let err = load_bytes(&odd, "odd.pfm", &LoadOptions::default()).unwrap_err();
     assert!(err.to_string().contains("2:1"), "{err}");
+    for (projection, named) in [(Projection::Angular, "an angular probe"), (Projection::Mirrorball, "a mirror-ball probe")] {
+        let err = load_bytes(&odd, "odd.pfm", &LoadOptions { projection: Some(projection), ..LoadOptions::default() }).unwrap_err();
+        assert!(err.to_string().contains(&format!("{named} must be square, this one is 30x16")), "{err}");
+    }
     let wrong = b"GIF89a....".to_vec();
     assert!(load_bytes(&wrong, "x.gif", &LoadOptions::default()).unwrap_err().to_string().contains("magic"));
 }

@@ -310,8 +310,8 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
         Projection::Angular | Projection::Mirrorball => {
             if raw.width != raw.height {
                 return Err(Error::invalid(format!(
-                    "a {} probe must be square, this one is {}x{}",
-                    if projection == Projection::Angular { "angular" } else { "mirror-ball" },
+                    "{} probe must be square, this one is {}x{}",
+                    if projection == Projection::Angular { "an angular" } else { "a mirror-ball" },
                     raw.width,
                     raw.height
                 )));
