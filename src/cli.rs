@@ -143,14 +143,14 @@ pub struct ExtractArgs {
     #[arg(long, value_name = "FILE.png", conflicts_with = "out_dir")]
     pub overlay: Option<PathBuf>,
     /// Batch mode: the formats to write for each map, by extension.
-    #[arg(long, value_name = "EXT,...", value_delimiter = ',', default_value = "json")]
+    #[arg(long, value_name = "EXT,...", value_delimiter = ',', default_value = "json", conflicts_with = "output")]
     pub formats: Vec<String>,
     /// Batch mode: how many maps at once (default: the number of cores).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", conflicts_with = "output")]
     pub jobs: Option<std::num::NonZeroUsize>,
     /// Batch mode: memory the maps in flight may use together, in MiB (estimated from each
     /// header before decoding; a map larger than this runs alone).
-    #[arg(long, value_name = "MIB", default_value_t = 4096)]
+    #[arg(long, value_name = "MIB", default_value_t = 4096, conflicts_with = "output")]
     pub max_memory: u64,
     #[command(flatten)]
     #[allow(missing_docs)]

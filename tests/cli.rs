@@ -146,6 +146,16 @@ fn bad_usage_exits_2() {
     }
     let out = lightrig(&["extract", "x.exr", "y.exr", "--out-dir", "d", "--jobs", "0"]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    // Batch mode's options without batch mode would be ignored: refused instead.
+    for (option, value) in [("--formats", "gltf"), ("--jobs", "2"), ("--max-memory", "100")] {
+        let out = extract(option, value);
+        assert_eq!(out.status.code(), Some(2), "{option}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains(&format!("'{option} ")) && stderr(&out).contains("cannot be used with '--output"),
+            "{}",
+            stderr(&out)
+        );
+    }
     for lights in ["0,4", "16,1000000", "16,,64"] {
         let out = lightrig(&["compare", "x.exr", "--lights", lights, "-o", "d"]);
         assert_eq!(out.status.code(), Some(2), "--lights {lights}: {}", stderr(&out));
