@@ -150,10 +150,10 @@ fn bad_usage_exits_2() {
     for (option, value) in [("--formats", "gltf"), ("--jobs", "2"), ("--max-memory", "100")] {
         let out = extract(option, value);
         assert_eq!(out.status.code(), Some(2), "{option}: {}", stderr(&out));
+        let message = stderr(&out);
         assert!(
-            stderr(&out).contains(&format!("'{option} ")) && stderr(&out).contains("cannot be used with '--output"),
-            "{}",
-            stderr(&out)
+            message.contains(&format!("'{option} ")) && message.contains("cannot be used with") && message.contains("'--output"),
+            "{message}"
         );
     }
     for lights in ["0,4", "16,1000000", "16,,64"] {
