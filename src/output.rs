@@ -29,14 +29,14 @@ impl FileSet {
         FileSet { inputs: inputs.iter().map(|p| p.to_path_buf()).collect(), ..FileSet::default() }
     }
 
-    /// Adds a file, or standard output for `-`; a path added again keeps its place and takes
-    /// the new bytes.
+    /// Adds a file, or standard output for `-`; a file added again, by this path or another
+    /// to the same place (`./a.json` for `a.json`), keeps its place and takes the new bytes.
     pub fn add(&mut self, path: &Path, bytes: Vec<u8>) {
         if stdio::is_dash(path) {
             self.stdout = Some(bytes);
             return;
         }
-        match self.files.iter_mut().find(|(p, _)| p == path) {
+        match self.files.iter_mut().find(|(p, _)| place(p) == place(path)) {
             Some(file) => file.1 = bytes,
             None => self.files.push((path.to_path_buf(), bytes)),
         }
@@ -114,6 +114,15 @@ fn replaces(target: &Path, input: &Path) -> bool {
     !stdio::is_dash(input) && target.canonicalize().is_ok_and(|target| input.canonicalize().is_ok_and(|input| input == target))
 }
 
+/// Where a file goes, whatever the path's spelling: its folder's canonical path and its name.
+/// Two paths to one place would otherwise stage one temporary file twice and rename it once.
+fn place(path: &Path) -> PathBuf {
+    match (folder_of(path).canonicalize(), path.file_name()) {
+        (Ok(folder), Some(name)) => folder.join(name),
+        _ => path.to_path_buf(),
+    }
+}
+
 fn folder_of(path: &Path) -> &Path {
     match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
@@ -165,7 +174,7 @@ mod tests {
     }
 
     #[test]
-    fn a_set_lands_whole_and_a_path_added_twice_keeps_the_last_bytes() {
+    fn a_set_lands_whole_and_a_file_added_twice_keeps_the_last_bytes() {
         let dir = tempfile::tempdir().unwrap();
         let (a, b) = (dir.path().join("a.txt"), dir.path().join("b.txt"));
         std::fs::write(&a, b"old").unwrap();
@@ -173,10 +182,12 @@ mod tests {
         files.add(&a, b"first".to_vec());
         files.add(&b, b"b".to_vec());
         files.add(&a, b"second".to_vec());
-        files.commit().unwrap();
-        assert_eq!(std::fs::read(&a).unwrap(), b"second");
+        std::os::unix::fs::symlink(dir.path(), dir.path().join("here")).unwrap();
+        files.add(&dir.path().join("here/a.txt"), b"third".to_vec()); // one place, spelt otherwise
+        assert_eq!(files.commit().unwrap(), [a.clone(), b.clone()]);
+        assert_eq!(std::fs::read(&a).unwrap(), b"third");
         assert_eq!(std::fs::read(&b).unwrap(), b"b");
-        assert_eq!(names(dir.path()), ["a.txt", "b.txt"], "no temporary file left");
+        assert_eq!(names(dir.path()), ["a.txt", "b.txt", "here"], "no temporary file left");
     }
 
     #[test]

@@ -47,6 +47,13 @@ fn an_output_given_twice_is_written_and_reported_once() {
     let out = lightrig(&["export", path(&json), "-o", path(&gltf), "-o", path(&gltf)]);
     assert!(out.status.success(), "{}", stderr(&out));
     assert_eq!(stderr(&out).lines().filter(|l| l.starts_with("wrote ")).count(), 1, "{}", stderr(&out));
+    // One file by two spellings, and a side file two outputs share by two spellings.
+    let args = ["extract", path(&map), "--lights", "4", "--lambda", "0", "-o", "b.usda", "-o", "./b.usda", "-o", "./b.py", "-o", "b.inc"];
+    let out = lightrig_in(dir.path(), &[&args[..], &["--pov-residual", "sky"]].concat(), b"");
+    let message = stderr(&out);
+    assert!(out.status.success(), "{message}");
+    let wrote: Vec<&str> = message.lines().filter_map(|l| l.strip_prefix("wrote ")).collect();
+    assert_eq!(wrote, ["b.residual.exr", "b.usda", "./b.py", "b.inc"], "{message}");
 }
 
 #[test]
