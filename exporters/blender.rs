@@ -26,6 +26,10 @@ impl Exporter for BlenderScript {
         }
     }
 
+    fn leaves_out_residual(&self, options: &Options) -> Option<&'static str> {
+        (!options.blender_world).then_some("--keep-world")
+    }
+
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
         let image = if options.blender_world { residual::image_file(rig, options)? } else { None };
         let rig_json = String::from_utf8(rig.to_json()).expect("rig JSON is UTF-8");

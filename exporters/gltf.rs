@@ -41,6 +41,10 @@ impl Exporter for Gltf {
         }
     }
 
+    fn leaves_out_residual(&self, options: &Options) -> Option<&'static str> {
+        (options.fill_lights == 0).then_some("--fill-lights 0")
+    }
+
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
         let root = document(rig, options);
         let json = gltf_json::serialize::to_vec_pretty(&root).map_err(|e| Error::invalid(format!("could not serialise glTF: {e}")))?;

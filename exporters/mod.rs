@@ -139,6 +139,11 @@ pub trait Exporter: Sync {
     fn name(&self) -> &'static str {
         self.info().name
     }
+    /// The option in `options` that makes this writer leave the residual out of its files, if
+    /// any: the run then says so, with the share of the map's light that is missing.
+    fn leaves_out_residual(&self, _options: &Options) -> Option<&'static str> {
+        None
+    }
 }
 
 /// Every writer, in `--help` order.

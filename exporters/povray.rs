@@ -28,6 +28,14 @@ impl Exporter for PovRay {
         }
     }
 
+    fn leaves_out_residual(&self, options: &Options) -> Option<&'static str> {
+        match options.pov_residual {
+            PovResidual::None => Some("--pov-residual none"),
+            PovResidual::Fill if options.fill_lights == 0 => Some("--fill-lights 0"),
+            _ => None,
+        }
+    }
+
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
         let sky = if options.pov_residual == PovResidual::Sky { residual::image_file(rig, options)? } else { None };
         let distance = options.light_distance()?;

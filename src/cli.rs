@@ -295,6 +295,17 @@ impl WriterArgs {
         }
     }
 
+    /// A line for each target that leaves `rig`'s residual out (`report::left_out`).
+    pub fn notes(&self, rig: &crate::rig::Rig, targets: &[Target]) -> Vec<String> {
+        targets
+            .iter()
+            .filter_map(|(path, writer)| {
+                let option = (*writer)?.leaves_out_residual(&self.options_for(path))?;
+                crate::report::left_out(rig, crate::stdio::output_name(path), option)
+            })
+            .collect()
+    }
+
     /// `rig` in every target's format, as files to write together and over none of `inputs`.
     pub fn files(&self, rig: &crate::rig::Rig, targets: &[Target], inputs: &[&std::path::Path]) -> crate::Result<FileSet> {
         let mut files = FileSet::reading(inputs);

@@ -160,6 +160,7 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
             eprintln!("{found}");
         }
         report_written(&written);
+        report_notes(&args.export.notes(&rig, &targets));
     }
     Ok(())
 }
@@ -227,8 +228,15 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     let written = args.export.files(&rig, &targets, &[&args.rig])?.commit()?;
     if !cli.quiet {
         report_written(&written);
+        report_notes(&args.export.notes(&rig, &targets));
     }
     Ok(())
+}
+
+fn report_notes(notes: &[String]) {
+    for note in notes {
+        eprintln!("lightrig: {note}");
+    }
 }
 
 /// A line for each file written, side files (the residual's image) included: they belong with

@@ -21,6 +21,14 @@ fn percent(part: f64, whole: f64) -> f64 {
     }
 }
 
+/// What a file that leaves the residual out (by `option`) lacks, for the terminal; `None` when
+/// the residual holds no light.
+pub fn left_out(rig: &Rig, file: &std::path::Path, option: &str) -> Option<String> {
+    let (residual, map) = (luminance(rig.energy.residual), luminance(rig.energy.map));
+    (!rig.residual.is_empty())
+        .then(|| format!("note: {} leaves out the residual, {:.2}% of the map's light ({option})", file.display(), percent(residual, map)))
+}
+
 /// "1 light", "2 lights": `n` and `noun`, plural but for one.
 pub fn count(n: usize, noun: &str) -> String {
     if n == 1 {

@@ -77,6 +77,35 @@ fn every_file_written_is_reported_side_files_included() {
 }
 
 #[test]
+fn an_output_that_leaves_the_residual_out_says_so() {
+    // Asked to (no fill lights, no POV-Ray residual, the Blender world kept), a file carries
+    // the lights alone: the run says which, and how much of the map's light that leaves out.
+    let dir = tempfile::tempdir().unwrap();
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let outputs = ["-o", "n.gltf", "-o", "n.inc", "-o", "n.py", "-o", "n.usda", "-o", "n.json"];
+    let options = ["--fill-lights", "0", "--pov-residual", "none", "--keep-world"];
+    let notes = |args: &[&str]| -> Vec<String> {
+        let out = lightrig_in(dir.path(), args, b"");
+        assert!(out.status.success(), "{}", stderr(&out));
+        stderr(&out).lines().filter(|l| l.contains("note:")).map(str::to_owned).collect()
+    };
+    let seed = notes(&[&["extract", path(&map), "--lights", "4", "--lambda", "0"][..], &outputs, &options].concat());
+    let rig: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("n.json")).unwrap()).unwrap();
+    let share = |key: &str| (0..3).map(|c| [0.2126, 0.7152, 0.0722][c] * rig["energy"][key][c].as_f64().unwrap()).sum::<f64>();
+    let percent = format!("{:.2}%", 100.0 * share("residual") / share("map"));
+    let expected = [("n.gltf", "--fill-lights 0"), ("n.inc", "--pov-residual none"), ("n.py", "--keep-world")]
+        .map(|(file, option)| format!("lightrig: note: {file} leaves out the residual, {percent} of the map's light ({option})"));
+    assert_eq!(seed, expected);
+    assert!(share("residual") > 0.1 * share("map"), "λ = 0 leaves a real residual: {percent}");
+    assert_eq!(notes(&["export", "n.json", "-o", "n.gltf", "--fill-lights", "0"]), expected[..1]);
+    assert!(notes(&["export", "n.json", "-o", "n.gltf", "-o", "n.inc", "-o", "n.py"]).is_empty(), "the residual is in each");
+    let quiet = lightrig_in(dir.path(), &["-q", "export", "n.json", "-o", "n.gltf", "--fill-lights", "0"], b"");
+    assert!(quiet.status.success() && quiet.stderr.is_empty());
+    // The default rig has no residual to leave out.
+    assert!(notes(&[&["extract", path(&map), "--lights", "4"][..], &outputs, &options].concat()).is_empty());
+}
+
+#[test]
 fn quiet_prints_nothing_and_verbose_lists_lights() {
     let dir = tempfile::tempdir().unwrap();
     let rig_path = dir.path().join("r.json");
