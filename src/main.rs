@@ -48,13 +48,35 @@ struct Progress {
 
 impl Progress {
     fn new(cli: &Cli) -> Self {
+        Self::drawn(cli, ProgressBar::new_spinner, "{spinner} {msg} {elapsed}")
+    }
+
+    /// A bar of `total` maps, for batch mode: how many are done.
+    fn of_maps(cli: &Cli, total: usize) -> Self {
+        Self::drawn(cli, || ProgressBar::new(total as u64), "{bar:30} {pos}/{len} maps {elapsed}")
+    }
+
+    fn drawn(cli: &Cli, bar: impl FnOnce() -> ProgressBar, template: &str) -> Self {
         let bar = (!cli.quiet && std::io::stderr().is_terminal()).then(|| {
-            let bar = ProgressBar::new_spinner();
-            bar.set_style(ProgressStyle::with_template("{spinner} {msg} {elapsed}").expect("valid template"));
+            let bar = bar();
+            bar.set_style(ProgressStyle::with_template(template).expect("valid template"));
             bar.enable_steady_tick(Duration::from_millis(100));
             bar
         });
         Progress { bar, verbose: cli.verbose, start: std::time::Instant::now() }
+    }
+
+    /// One more map done; with `--verbose`, a line saying so.
+    fn done(&self, line: impl FnOnce() -> String) {
+        if let Some(bar) = &self.bar {
+            bar.inc(1);
+        }
+        if self.verbose {
+            match &self.bar {
+                Some(bar) => bar.suspend(|| eprintln!("{}", line())),
+                None => eprintln!("{}", line()),
+            }
+        }
     }
 
     fn stage(&self, name: &str) {
@@ -197,15 +219,20 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     }
     let workers = args.jobs.or_else(|| std::thread::available_parallelism().ok()).map_or(1, std::num::NonZeroUsize::get);
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
+    let progress = Progress::of_maps(cli, args.maps.len());
     let work = |map: &Path| -> Result<Rig> {
-        let (_, rig, _, found) = rig_of(map, args, &|_| {})?;
-        args.export.files(&rig, &args.export.targets(&outputs_of(map))?, &maps)?.commit()?;
-        if cli.verbose {
-            eprintln!("lightrig: done {}{}", map.display(), found.map(|f| format!(" ({f})")).unwrap_or_default());
-        }
-        Ok(rig)
+        let converted = rig_of(map, args, &|_| {}).and_then(|(_, rig, _, found)| {
+            args.export.files(&rig, &args.export.targets(&outputs_of(map))?, &maps)?.commit()?;
+            Ok((rig, found))
+        });
+        progress.done(|| match &converted {
+            Ok((_, found)) => format!("lightrig: done {}{}", map.display(), found.as_ref().map(|f| format!(" ({f})")).unwrap_or_default()),
+            Err(_) => format!("lightrig: failed {}", map.display()),
+        });
+        converted.map(|(rig, _)| rig)
     };
     let outcomes = batch::run(&args.maps, workers, &budget, &|map| batch::estimate(map, &load_options(&args.map)), &work);
+    progress.finish();
     let failed = outcomes.iter().filter(|o| o.result.is_err()).count();
     for outcome in &outcomes {
         if let Err(e) = &outcome.result {

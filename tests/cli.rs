@@ -105,6 +105,28 @@ fn an_output_that_leaves_the_residual_out_says_so() {
     assert!(notes(&[&["extract", path(&map), "--lights", "4"][..], &outputs, &options].concat()).is_empty());
 }
 
+/// What `lightrig args` shows on a terminal: run in a pseudo-terminal by util-linux's `script`.
+fn on_a_terminal(args: &[&str]) -> String {
+    let command = std::iter::once(env!("CARGO_BIN_EXE_lightrig")).chain(args.iter().copied()).collect::<Vec<_>>().join(" ");
+    let out = Command::new("script").args(["-qec", &command, "/dev/null"]).output().expect("util-linux's script runs");
+    assert!(out.status.success(), "{command}: {}", String::from_utf8_lossy(&out.stdout));
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn progress_is_drawn_on_a_terminal_and_nowhere_else() {
+    let dir = tempfile::tempdir().unwrap();
+    let (sky, sunrise) = (shared_hdri("pmndrs-assets_sky.exr"), shared_hdri("blender-data_sunrise.exr"));
+    let single = on_a_terminal(&["extract", path(&sky), "--lights", "8", "-o", path(&dir.path().join("a.json"))]);
+    assert!(single.contains("reading ") && single.contains("wrote "), "the stage, then the summary: {single:?}");
+    let batch = on_a_terminal(&["extract", path(&sky), path(&sunrise), "--lights", "8", "--out-dir", path(dir.path())]);
+    assert!(batch.contains("/2 maps") && batch.contains("2 maps, 2 converted, 0 failed"), "a bar of maps done: {batch:?}");
+    let quiet = on_a_terminal(&["-q", "extract", path(&sky), path(&sunrise), "--lights", "8", "--out-dir", path(dir.path())]);
+    assert!(quiet.is_empty(), "{quiet:?}");
+    let piped = lightrig(&["extract", path(&sky), path(&sunrise), "--lights", "8", "--out-dir", path(dir.path())]);
+    assert!(piped.status.success() && !stderr(&piped).contains("maps 0s") && !stderr(&piped).contains('\r'), "{}", stderr(&piped));
+}
+
 #[test]
 fn quiet_prints_nothing_and_verbose_lists_lights() {
     let dir = tempfile::tempdir().unwrap();
