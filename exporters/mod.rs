@@ -182,10 +182,11 @@ pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter
 /// file, so a reader never sees a main file whose side files are missing.
 pub fn add_to(files: &mut FileSet, path: &Path, rig: &Rig, exporter: &dyn Exporter, options: &Options) -> Result<()> {
     let written = exporter.write(rig, options).map_err(|e| e.in_file(crate::stdio::output_name(path)))?;
-    if crate::stdio::is_dash(path) && !written.sidecars.is_empty() {
+    if crate::stdio::is_stream(path) && !written.sidecars.is_empty() {
+        let name = crate::stdio::output_name(path).display();
         return Err(Error::invalid(format!(
-            "standard output: {} output puts the residual in an image beside its file, and standard output has no \
-             folder; give -o a file name",
+            "{name}: {} output puts the residual in an image beside its file, and {name} is not a file in a folder; \
+             give -o a file name",
             exporter.name()
         )));
     }

@@ -3,9 +3,10 @@
 //! old file or the complete new one, never a half-written file. The files one command writes
 //! (a rig in several formats, their side files, an overlay) go together as a [`FileSet`]:
 //! nothing is renamed into place until every one of them is staged, so a failure on any of
-//! them writes none. One of them may be standard output (`-`), written once the files are
-//! staged and before they land, so that a failing stdout (a full disk behind `>`) writes none
-//! of them either. A set also knows the files its command read, and writes over none of them:
+//! them writes none. Some may be streams — standard output (`-`), or a device or pipe such as
+//! `/dev/null` or a FIFO, which a rename would replace rather than write to — written once the
+//! files are staged and before they land, so that a failing stream (a full disk behind `>`)
+//! writes none of them either. A set also knows the files its command read, and writes over none of them:
 //! `-o sunrise.exr` for `-o sunrise.json`, or a residual image named like the map it came
 //! from, would otherwise replace the artist's HDRI with a rig.
 
@@ -19,7 +20,7 @@ use std::path::{Path, PathBuf};
 #[derive(Default)]
 pub struct FileSet {
     files: Vec<(PathBuf, Vec<u8>)>,
-    stdout: Option<Vec<u8>>,
+    streams: Vec<(PathBuf, Vec<u8>)>,
     inputs: Vec<PathBuf>,
 }
 
@@ -29,16 +30,14 @@ impl FileSet {
         FileSet { inputs: inputs.iter().map(|p| p.to_path_buf()).collect(), ..FileSet::default() }
     }
 
-    /// Adds a file, or standard output for `-`; a file added again, by this path or another
-    /// to the same place (`./a.json` for `a.json`), keeps its place and takes the new bytes.
+    /// Adds a file, or a stream ([`stdio::is_stream`]); one added again, by this path or
+    /// another to the same place (`./a.json` for `a.json`), keeps its place and takes the new
+    /// bytes.
     pub fn add(&mut self, path: &Path, bytes: Vec<u8>) {
-        if stdio::is_dash(path) {
-            self.stdout = Some(bytes);
-            return;
-        }
-        match self.files.iter_mut().find(|(p, _)| place(p) == place(path)) {
+        let list = if stdio::is_stream(path) { &mut self.streams } else { &mut self.files };
+        match list.iter_mut().find(|(p, _)| place(p) == place(path)) {
             Some(file) => file.1 = bytes,
-            None => self.files.push((path.to_path_buf(), bytes)),
+            None => list.push((path.to_path_buf(), bytes)),
         }
     }
 
@@ -47,10 +46,10 @@ impl FileSet {
         self.inputs.iter().any(|input| replaces(path, input))
     }
 
-    /// Stages every file, then writes standard output, then renames each file over its target,
-    /// and returns what it wrote: the files in order, then `-` for standard output. If any file
-    /// cannot be staged, or standard output cannot be written, every staged file is removed and
-    /// no target is touched. A rename within one folder fails only if the folder changes
+    /// Stages every file, then writes each stream, then renames each file over its target, and
+    /// returns what it wrote: the files in order, then the streams. If any file cannot be
+    /// staged, or a stream cannot be written, every staged file is removed and no target is
+    /// touched. A rename within one folder fails only if the folder changes
     /// underfoot; the files renamed before it then stay.
     pub fn commit(self) -> Result<Vec<PathBuf>> {
         let inputs: Vec<&Path> = self.inputs.iter().map(PathBuf::as_path).collect();
@@ -72,7 +71,7 @@ impl FileSet {
                 }
             }
         }
-        if let Err(e) = self.stdout.as_deref().map_or(Ok(()), stdio::write_stdout) {
+        if let Err(e) = self.streams.iter().try_for_each(|(path, bytes)| stdio::write_stream(path, bytes)) {
             unstage(&staged);
             return Err(e);
         }
@@ -85,8 +84,7 @@ impl FileSet {
                 return Err(Error::from(e).in_file(path));
             }
         }
-        let written = self.files.into_iter().map(|(path, _)| path);
-        Ok(written.chain(self.stdout.map(|_| PathBuf::from(stdio::DASH))).collect())
+        Ok(self.files.into_iter().chain(self.streams).map(|(path, _)| path).collect())
     }
 }
 
@@ -94,7 +92,7 @@ impl FileSet {
 /// command's `inputs`. [`FileSet::commit`] checks every target before it stages any; a command
 /// may check first, before its work.
 pub fn check_target(path: &Path, inputs: &[&Path]) -> Result<()> {
-    if stdio::is_dash(path) {
+    if stdio::is_stream(path) {
         return Ok(());
     }
     if !folder_of(path).is_dir() {
@@ -117,6 +115,9 @@ fn replaces(target: &Path, input: &Path) -> bool {
 /// Where a file goes, whatever the path's spelling: its folder's canonical path and its name.
 /// Two paths to one place would otherwise stage one temporary file twice and rename it once.
 fn place(path: &Path) -> PathBuf {
+    if stdio::is_dash(path) {
+        return path.to_path_buf();
+    }
     match (folder_of(path).canonicalize(), path.file_name()) {
         (Ok(folder), Some(name)) => folder.join(name),
         _ => path.to_path_buf(),

@@ -43,12 +43,24 @@ pub fn read(path: &Path) -> Result<Vec<u8>> {
     bytes.map_err(|e| Error::from(e).in_file(input_name(path)))
 }
 
-/// Writes `bytes` to standard output and flushes it. A reader that closed the pipe early
-/// (`| head`) wanted no more: that is not an error.
-pub fn write_stdout(bytes: &[u8]) -> Result<()> {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(bytes).and_then(|()| out.flush()) {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::from(e).in_file(output_name(Path::new(DASH)))),
+/// Whether an output `path` is a stream, written as it is rather than replaced by a new file:
+/// [`DASH`], or anything already there that is neither a file nor a folder (a device such as
+/// `/dev/null` or `/dev/stdout`, a FIFO, a socket), through symbolic links.
+pub fn is_stream(path: &Path) -> bool {
+    is_dash(path) || std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir())
+}
+
+/// Writes `bytes` to the stream `path` ([`is_stream`]) and flushes it. A reader that closed
+/// the pipe early (`| head`) wanted no more: that is not an error.
+pub fn write_stream(path: &Path, bytes: &[u8]) -> Result<()> {
+    let written = if is_dash(path) {
+        let mut out = std::io::stdout().lock();
+        out.write_all(bytes).and_then(|()| out.flush())
+    } else {
+        std::fs::OpenOptions::new().write(true).open(path).and_then(|mut out| out.write_all(bytes).and_then(|()| out.flush()))
+    };
+    match written {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::from(e).in_file(output_name(path))),
         _ => Ok(()),
     }
 }

@@ -488,6 +488,46 @@ fn what_standard_streams_cannot_carry_is_refused_and_nothing_is_written() {
 }
 
 #[test]
+fn a_device_or_a_pipe_is_written_to_not_replaced() {
+    // `-o /dev/null` (through a link here, so that a regression replaces the link, not the
+    // device) and a named pipe are written as they are; renaming a new file over them, as
+    // over a rig file, would replace the device or pipe with a regular file.
+    let dir = tempfile::tempdir().unwrap();
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let fifo = dir.path().join("rig.json");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    // A reader that gives up after a while: were the pipe replaced, it would wait for ever.
+    let reader = Command::new("timeout").args(["30", "cat", path(&fifo)]).stdout(std::process::Stdio::piped()).spawn().unwrap();
+    let kept = dir.path().join("kept.gltf");
+    let out = lightrig(&["extract", path(&map), "--lights", "4", "-o", path(&fifo), "-o", path(&kept)]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let json: serde_json::Value =
+        serde_json::from_slice(&reader.wait_with_output().unwrap().stdout).expect("the rig came through the pipe");
+    assert_eq!(json["lights"].as_array().unwrap().len(), 4);
+    use std::os::unix::fs::FileTypeExt;
+    assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "still a pipe");
+    assert!(kept.is_file());
+
+    let null = dir.path().join("null.json");
+    std::os::unix::fs::symlink("/dev/null", &null).unwrap();
+    let out = lightrig(&["extract", path(&map), "--lights", "4", "-o", path(&null)]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(std::fs::symlink_metadata(&null).unwrap().file_type().is_symlink(), "the link to the device is left alone");
+    // A device has no folder for a side file, and a full one writes no file either.
+    std::os::unix::fs::symlink("/dev/null", dir.path().join("dev.usda")).unwrap();
+    let out = lightrig(&["extract", path(&map), "--lights", "4", "--lambda", "0", "-o", path(&dir.path().join("dev.usda"))]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("dev.usda is not a file in a folder; give -o a file name"), "{}", stderr(&out));
+    let full = dir.path().join("full.json");
+    std::os::unix::fs::symlink("/dev/full", &full).unwrap();
+    let other = dir.path().join("other.json");
+    let out = lightrig(&["extract", path(&map), "--lights", "4", "-o", path(&other), "-o", path(&full)]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("full.json: No space left on device"), "{}", stderr(&out));
+    assert!(!other.exists());
+}
+
+#[test]
 fn layer_chooses_a_layer_of_a_multilayer_exr_and_says_which_was_read() {
     let dir = tempfile::tempdir().unwrap();
     let map = dir.path().join("passes.exr");
