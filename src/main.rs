@@ -260,6 +260,7 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     Ok(())
 }
 
+/// The writers' notes (`WriterArgs::notes`), after what was written.
 fn report_notes(notes: &[String]) {
     for note in notes {
         eprintln!("lightrig: {note}");

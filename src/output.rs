@@ -6,9 +6,9 @@
 //! them writes none. Some may be streams — standard output (`-`), or a device or pipe such as
 //! `/dev/null` or a FIFO, which a rename would replace rather than write to — written once the
 //! files are staged and before they land, so that a failing stream (a full disk behind `>`)
-//! writes none of them either. A set also knows the files its command read, and writes over none of them:
-//! `-o sunrise.exr` for `-o sunrise.json`, or a residual image named like the map it came
-//! from, would otherwise replace the artist's HDRI with a rig.
+//! writes none of them either. A set also knows the files its command read, and writes over
+//! none of them: `-o sunrise.exr` for `-o sunrise.json`, or a residual image named like the map
+//! it came from, would otherwise replace the artist's HDRI with a rig.
 
 use crate::error::{Error, Result};
 use crate::stdio;
@@ -49,8 +49,8 @@ impl FileSet {
     /// Stages every file, then writes each stream, then renames each file over its target, and
     /// returns what it wrote: the files in order, then the streams. If any file cannot be
     /// staged, or a stream cannot be written, every staged file is removed and no target is
-    /// touched. A rename within one folder fails only if the folder changes
-    /// underfoot; the files renamed before it then stay.
+    /// touched. A rename within one folder fails only if the folder changes underfoot; the
+    /// files renamed before it then stay.
     pub fn commit(self) -> Result<Vec<PathBuf>> {
         let inputs: Vec<&Path> = self.inputs.iter().map(PathBuf::as_path).collect();
         for (path, _) in &self.files {
