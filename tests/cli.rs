@@ -19,6 +19,12 @@ fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
+/// The files a successful run says it wrote, in its order.
+fn wrote(out: &Output) -> Vec<String> {
+    assert!(out.status.success(), "{}", stderr(out));
+    stderr(out).lines().filter_map(|l| l.strip_prefix("wrote ")).map(str::to_owned).collect()
+}
+
 #[test]
 fn extract_writes_a_valid_rig_and_a_summary() {
     let dir = tempfile::tempdir().unwrap();
@@ -41,19 +47,13 @@ fn an_output_given_twice_is_written_and_reported_once() {
     let (json, gltf) = (dir.path().join("a.json"), dir.path().join("a.gltf"));
     let map = shared_hdri("pmndrs-assets_sky.exr");
     let out = lightrig(&["extract", path(&map), "-o", path(&json), "-o", path(&gltf), "-o", path(&json), "--lights", "4"]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let wrote: Vec<String> = stderr(&out).lines().filter(|l| l.starts_with("wrote ")).map(str::to_owned).collect();
-    assert_eq!(wrote, [format!("wrote {}", json.display()), format!("wrote {}", gltf.display())]);
+    assert_eq!(wrote(&out), [json.display().to_string(), gltf.display().to_string()]);
     let out = lightrig(&["export", path(&json), "-o", path(&gltf), "-o", path(&gltf)]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    assert_eq!(stderr(&out).lines().filter(|l| l.starts_with("wrote ")).count(), 1, "{}", stderr(&out));
+    assert_eq!(wrote(&out).len(), 1, "{}", stderr(&out));
     // One file by two spellings, and a side file two outputs share by two spellings.
     let args = ["extract", path(&map), "--lights", "4", "--lambda", "0", "-o", "b.usda", "-o", "./b.usda", "-o", "./b.py", "-o", "b.inc"];
     let out = lightrig_in(dir.path(), &[&args[..], &["--pov-residual", "sky"]].concat(), b"");
-    let message = stderr(&out);
-    assert!(out.status.success(), "{message}");
-    let wrote: Vec<&str> = message.lines().filter_map(|l| l.strip_prefix("wrote ")).collect();
-    assert_eq!(wrote, ["b.residual.exr", "b.usda", "./b.py", "b.inc"], "{message}");
+    assert_eq!(wrote(&out), ["b.residual.exr", "b.usda", "./b.py", "b.inc"], "{}", stderr(&out));
 }
 
 #[test]
@@ -63,16 +63,12 @@ fn every_file_written_is_reported_side_files_included() {
     let dir = tempfile::tempdir().unwrap();
     let (usda, py, image) = (dir.path().join("a.usda"), dir.path().join("a.py"), dir.path().join("a.residual.exr"));
     let (map, rig) = (shared_hdri("pmndrs-assets_sky.exr"), dir.path().join("a.json"));
-    let wrote = |args: &[&str]| -> Vec<String> {
-        let out = lightrig(args);
-        assert!(out.status.success(), "{}", stderr(&out));
-        stderr(&out).lines().filter(|l| l.starts_with("wrote ")).map(str::to_owned).collect()
-    };
-    let lines = |paths: &[&Path]| -> Vec<String> { paths.iter().map(|p| format!("wrote {}", p.display())).collect() };
-    let extracted = wrote(&["extract", path(&map), "--lights", "4", "--lambda", "0", "-o", path(&usda), "-o", path(&py), "-o", path(&rig)]);
-    assert_eq!(extracted, lines(&[&image, &usda, &py, &rig]));
+    let shown = |paths: &[&Path]| -> Vec<String> { paths.iter().map(|p| p.display().to_string()).collect() };
+    let extracted =
+        lightrig(&["extract", path(&map), "--lights", "4", "--lambda", "0", "-o", path(&usda), "-o", path(&py), "-o", path(&rig)]);
+    assert_eq!(wrote(&extracted), shown(&[&image, &usda, &py, &rig]));
     std::fs::remove_file(&image).unwrap();
-    assert_eq!(wrote(&["export", path(&rig), "-o", path(&py)]), lines(&[&image, &py]));
+    assert_eq!(wrote(&lightrig(&["export", path(&rig), "-o", path(&py)])), shown(&[&image, &py]));
     assert!(image.is_file());
 }
 
