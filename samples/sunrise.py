@@ -231,9 +231,9 @@ def beside_script(script_file, name):
         folders.append(os.path.dirname(bpy.path.abspath(text.filepath)))
     if bpy.data.filepath:
         folders.append(bpy.path.abspath("//"))
-    for folder in folders:
-        if os.path.isfile(os.path.join(folder, name)):
-            return os.path.join(folder, name)
+    for path in (os.path.join(folder, name) for folder in folders):
+        if os.path.isfile(path):
+            return path
     raise FileNotFoundError(
         "lightrig: the rig's residual image %s is not beside this script (looked in %s): keep the two "
         "files together, and open the script from its file (Text > Open) to run it in Blender"
