@@ -78,7 +78,11 @@ def _rig_world(scene, name, residual_image, original=None, camera_sees_original=
     alone."""
     for old in {scene.world, bpy.data.worlds.get(name)} - {None, original}:
         if old.get(TAG) and not _shown_elsewhere(old, scene):
+            images = [node.image for node in old.node_tree.nodes if node.type == "TEX_ENVIRONMENT"]
             bpy.data.worlds.remove(old)
+            for image in images:
+                if image is not None and image.get(TAG) and image.users == 0:
+                    bpy.data.images.remove(image)
     shown = original is not None and original.node_tree is not None and world_output(original.node_tree) is not None
     world = original.copy() if shown else bpy.data.worlds.new(name)
     world.name = name
@@ -103,7 +107,10 @@ def _rig_world(scene, name, residual_image, original=None, camera_sees_original=
         background.inputs["Color"].default_value = (0.0, 0.0, 0.0, 1.0)
     else:
         texture = nodes.new("ShaderNodeTexEnvironment")
-        texture.image = bpy.data.images.load(residual_image, check_existing=True)
+        # Not check_existing: that would give back the pixels an earlier build read from this
+        # path, where a re-export has since written another residual.
+        texture.image = bpy.data.images.load(residual_image)
+        texture.image[TAG] = True
         if rotation is not None:
             links.new(_residual_lookup(nodes, links, rotation), texture.inputs["Vector"])
         links.new(texture.outputs["Color"], background.inputs["Color"])

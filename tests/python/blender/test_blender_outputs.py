@@ -109,6 +109,34 @@ def test_running_the_script_twice_does_not_duplicate(exported):
     assert len(suns()) == len(exported["rig"]["lights"])
 
 
+def residual_pixels():
+    """The pixels the world's residual image holds in Blender (RGBA, flat)."""
+    image = next(n for n in bpy.context.scene.world.node_tree.nodes if n.type == "TEX_ENVIRONMENT").image
+    return list(image.pixels)
+
+
+def test_rerunning_a_reexported_script_shows_the_new_residual(tmp_path):
+    """An artist re-extracts over the same script and runs it again in the same session: the
+    world shows the image now in the file, not the one Blender loaded the first time."""
+    from conftest import SAMPLE, lightrig
+
+    script = tmp_path / "shot.py"
+    lightrig("-q", "extract", SAMPLE, "-o", script, "--lambda", "0")
+    fresh_scene()
+    runpy.run_path(str(script), run_name="__main__")
+    first = residual_pixels()
+    lightrig("-q", "extract", SAMPLE, "-o", script, "--lambda", "1")
+    runpy.run_path(str(script), run_name="__main__")
+    on_disk = bpy.data.images.load(str(tmp_path / "shot.residual.exr"))
+    assert residual_pixels() == list(on_disk.pixels) != first
+    bpy.data.images.remove(on_disk)
+
+    # Each build's residual goes with its world: one image, named as its file.
+    runpy.run_path(str(script), run_name="__main__")
+    runpy.run_path(str(script), run_name="__main__")
+    assert [image.name for image in bpy.data.images] == ["shot.residual.exr"]
+
+
 def test_keep_world_leaves_the_world_alone(exported, tmp_path):
     from conftest import lightrig
 
