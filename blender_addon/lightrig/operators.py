@@ -39,13 +39,15 @@ def summary(rig):
         len(rig["lights"]), 100 * energy["lights"] / total, 100 * energy["residual"] / total)
 
 
-def pack_residual(path, name):
-    """Packs the residual image the rig's world loaded from `path` (in a temporary folder, which
-    goes away) as the image "NAME residual"; nothing for None (an empty residual)."""
-    image = path and bpy.data.images.get(os.path.basename(path))
-    if image and image.packed_file is None:
-        image.pack()
-        image.name = name + " residual"
+def pack_residual(world, name):
+    """Packs the residual image the rig's `world` loaded (from a temporary folder, which goes
+    away) as the image "NAME residual"; nothing for a world without one (an empty residual).
+    Found through the world, not by the file's name, which another image may have."""
+    for node in world.node_tree.nodes if world is not None and world.get(rig_builder.TAG) else ():
+        image = node.image if node.type == "TEX_ENVIRONMENT" else None
+        if image is not None and image.get(rig_builder.TAG) and image.packed_file is None:
+            image.pack()
+            image.name = name + " residual"
 
 
 class Extraction:
@@ -151,7 +153,8 @@ class Extraction:
             rig, residual_image=residual, world_mode=world_mode, name=self.name, rotation=self.rotation,
             scene=context.scene, original_world=self.original, world_strength=self.strength,
         )
-        pack_residual(residual, self.name)
+        if world_mode != "keep":
+            pack_residual(context.scene.world, self.name)
         self._keep_picture(context.scene, rig)
         return root, rig
 
@@ -294,7 +297,8 @@ class LIGHTRIG_OT_import_rig(bpy.types.Operator, ImportHelper):
                     rig, residual_image=residual, world_mode=self.world_mode, scene=context.scene,
                     original_world=self._original_world(context.scene),
                 )
-                pack_residual(residual, root.name)
+                if keeps_residual:
+                    pack_residual(context.scene.world, root.name)
         except (OSError, ValueError, KeyError, TypeError, binary.BinaryError) as e:
             self.report({"ERROR"}, "Could not import %s: %s" % (self.filepath, e))
             return {"CANCELLED"}

@@ -924,6 +924,26 @@ def test_file_import_builds_the_rigs_residual_as_the_world_when_asked(addon, tmp
     assert scene.world["lightrig_original"] == bpy.data.worlds["HDRI"] and len(scene.world.node_tree.nodes) == nodes + 2
 
 
+def test_import_packs_its_own_residual_beside_a_scripts_of_the_same_name(addon, tmp_path):
+    """Another scene shows the residual of a script the artist exported as rig.py (the image
+    rig.residual.exr, which is also the name of the import's temporary file): the import packs
+    the image its own world shows, and leaves the script's alone."""
+    import runpy
+
+    rig_of(tmp_path, 12, "--lambda", "0")
+    lightrig("-q", "export", tmp_path / "rig.json", "-o", tmp_path / "rig.py")
+    empty_scene()
+    runpy.run_path(str(tmp_path / "rig.py"), run_name="__main__")
+    scripts = nodes_of(bpy.context.scene, "TEX_ENVIRONMENT")[0].image
+    imported = bpy.data.scenes.new("Imported")
+    bpy.context.window.scene = imported
+    assert bpy.ops.lightrig.import_rig(filepath=str(tmp_path / "rig.json"), world_mode="residual") == {"FINISHED"}
+    own = nodes_of(imported, "TEX_ENVIRONMENT")[0].image
+    assert own != scripts and own.packed_file is not None and own.name.endswith(" residual")
+    assert scripts.packed_file is None and scripts.name == "rig.residual.exr"
+    assert scripts.filepath == str(tmp_path / "rig.residual.exr")
+
+
 def test_a_packed_hdri_works_too(addon, tmp_path):
     scene = world_with_hdri()
     texture = next(n for n in scene.world.node_tree.nodes if n.type == "TEX_ENVIRONMENT")
