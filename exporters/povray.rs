@@ -1,10 +1,10 @@
 //! POV-Ray 3.7 include file (.inc), guarded by `#ifndef`, in POV-Ray's left-handed y-up axes
 //! (<x, y, z>_pov = <x, z, y>_rig).
 //!
-//! Each light is a `parallel` light_source placed at `distance` towards its direction with
-//! `point_at <0,0,0>`, colour = E/π: POV-Ray's diffuse has no 1/π, so with
-//! `finish { diffuse 1 ambient 0 }` a surface of pigment ρ renders ρE/π, as in every other
-//! target. Optional circular area lights span the light's angular diameter. The residual
+//! Each light is a `parallel` light_source placed at `LightRig_Distance` (`distance` unless the
+//! scene declares it first) towards its direction with `point_at <0,0,0>`, colour = E/π:
+//! POV-Ray's diffuse has no 1/π, so with `finish { diffuse 1 ambient 0 }` a surface of pigment
+//! ρ renders ρE/π, as in every other target. Optional circular area lights span the light's angular diameter. The residual
 //! becomes dim fill lights by default — circular area lights as wide as the 4π/N cell each
 //! stands for, so their shadows are soft — or an HDR sky_sphere for radiosity scenes,
 //! mirrored with `scale <-1, 1, 1>` to match the rig's lat-long (REFERENCE.md).
@@ -47,12 +47,17 @@ impl Exporter for PovRay {
         let _ = writeln!(s, "#version 3.7;");
         let _ = writeln!(s);
         let _ = writeln!(s, "#declare LightRig_Source = {};", pov_string(&rig.source.path));
-        let _ = writeln!(s, "#declare LightRig_Distance = {};", num(distance));
+        // POV-Ray shadows a parallel light only with what lies nearer the origin than the
+        // light does (measured: a blocker 3000 units out casts nothing at 1000), so a larger
+        // scene must be able to move the lights out; area lights are sized per unit of it.
+        let _ = writeln!(s, "// Lights stand LightRig_Distance units out and are shadowed only by what is nearer:");
+        let _ = writeln!(s, "// for a larger scene, #declare LightRig_Distance = (more than its size); before the #include.");
+        let _ = writeln!(s, "#ifndef (LightRig_Distance) #declare LightRig_Distance = {}; #end", num(distance));
         let _ = writeln!(s, "#declare LightRig_Lights = {};", rig.lights.len());
         let _ = writeln!(s);
         for light in &rig.lights {
             let _ = writeln!(s, "// {}", light.id);
-            let area = options.pov_area_lights.then(|| disk_diameter_subtending(distance, light.angular_diameter));
+            let area = options.pov_area_lights.then(|| disk_diameter_subtending(1.0, light.angular_diameter));
             light_source(&mut s, DVec3::from_array(light.direction), light.irradiance, area);
         }
         match options.pov_residual {
@@ -61,7 +66,7 @@ impl Exporter for PovRay {
                 // Each fill stands for a cell of 4π/N sr of soft light: a circular area light as
                 // wide as its cell, so that it casts the soft shadow of that light, not a hard one.
                 let cell = crate::sphere::angular_diameter(4.0 * std::f64::consts::PI / options.fill_lights.max(1) as f64);
-                let size = disk_diameter_subtending(distance, cell);
+                let size = disk_diameter_subtending(1.0, cell);
                 let _ = writeln!(s, "// The residual: {} fill lights.", fills.len());
                 for fill in &fills {
                     light_source(&mut s, fill.direction, fill.irradiance, Some(size));
@@ -96,6 +101,7 @@ impl Exporter for PovRay {
     }
 }
 
+/// One light; `area_diameter` is per unit of LightRig_Distance.
 fn light_source(s: &mut String, direction: DVec3, irradiance: [f64; 3], area_diameter: Option<f64>) {
     let p = pov_from_rig(direction);
     let c = pov_colour_from_irradiance(irradiance);
@@ -105,7 +111,11 @@ fn light_source(s: &mut String, direction: DVec3, irradiance: [f64; 3], area_dia
     let _ = writeln!(s, "  parallel");
     let _ = writeln!(s, "  point_at <0, 0, 0>");
     if let Some(size) = area_diameter {
-        let _ = writeln!(s, "  area_light <{0}, 0, 0>, <0, 0, {0}>, 5, 5 circular orient adaptive 1", num(size));
+        let _ = writeln!(
+            s,
+            "  area_light <{0}, 0, 0> * LightRig_Distance, <0, 0, {0}> * LightRig_Distance, 5, 5 circular orient adaptive 1",
+            num(size)
+        );
     }
     let _ = writeln!(s, "}}");
 }

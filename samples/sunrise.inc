@@ -5,7 +5,9 @@
 #version 3.7;
 
 #declare LightRig_Source = "samples/sunrise.exr";
-#declare LightRig_Distance = 1000;
+// Lights stand LightRig_Distance units out and are shadowed only by what is nearer:
+// for a larger scene, #declare LightRig_Distance = (more than its size); before the #include.
+#ifndef (LightRig_Distance) #declare LightRig_Distance = 1000; #end
 #declare LightRig_Lights = 64;
 
 // light-000

@@ -14,16 +14,16 @@ from conftest import ROOT, lightrig, need
 SCENE = ROOT / "samples" / "scene.pov"
 
 
-def render(folder, include, width=48, height=36, before=""):
-    """Renders the sample scene in `folder`, including `include` by its path from there after
-    the lines `before`."""
+def render(folder, include, width=48, height=36, before="", scene_text=None):
+    """Renders the sample scene (or `scene_text`, which includes sunrise.inc) in `folder`,
+    including `include` by its path from there after the lines `before`."""
     need(shutil.which("povray"), "povray (apt package povray)")
     home = folder / "home"
     (home / ".povray" / "3.7").mkdir(parents=True, exist_ok=True)
     (home / ".povray" / "3.7" / "povray.conf").write_text("")
     scene = folder / "scene.pov"
     line = '#include "sunrise.inc"'
-    scene.write_text(SCENE.read_text().replace(line, '%s#include "%s"' % (before, os.path.relpath(include, folder))))
+    scene.write_text((scene_text or SCENE.read_text()).replace(line, '%s#include "%s"' % (before, os.path.relpath(include, folder))))
     out = folder / "render.exr"
     done = subprocess.run(
         ["povray", "-D", "+FE", f"+W{width}", f"+H{height}", "-GS", "-GR", "+WT1", f"+I{scene.name}", f"+O{out.name}"],
@@ -54,6 +54,44 @@ def test_a_sky_include_renders_from_another_folder(with_residual, tmp_path):
     render(shot, include, before='#declare LightRig_Folder = "../rig/";\n')
     here, there = (canon.read_exr(folder / "render.exr") for folder in (rig, shot))
     assert here.max() > 0 and np.array_equal(here, there)
+
+
+def test_a_scene_larger_than_the_light_distance_declares_a_farther_one(exported, tmp_path):
+    """A parallel light is shadowed only by what is nearer the origin than the light: with the
+    rig at its default 1000 units, a blocker 3000 units out casts no shadow. Declared farther
+    before the #include, the lights move out, and the scene renders as the same scene 1000
+    times smaller does at the default; the sample scene, area lights and all, renders the same
+    at either distance."""
+    include = tmp_path / "one.inc"
+    lightrig("-q", "export", exported["json"], "-o", include, "--pov-area-lights", "--fill-lights", "0")
+    sun = max(exported["rig"]["lights"], key=lambda light: light["irradiance"][1])["direction"]
+    towards_sun = "<%r, %r, %r>" % (sun[0], sun[2], sun[1])  # POV-Ray's <x, z, y>
+
+    def blocked(scale):
+        """The ground 3000·scale units out, seen from above, and a ball in front of the sun."""
+        return "\n".join([
+            "#version 3.7;",
+            "global_settings { assumed_gamma 1.0 }",
+            '#include "sunrise.inc"',
+            "#declare K = %r;" % scale,
+            "#declare P = <3000, 0, 0> * K;",
+            "camera { orthographic location P + <0, 100, 0> * K look_at P sky z right x * 10 * K up z * 10 * K }",
+            "plane { y, 0 pigment { rgb 1 } finish { diffuse 1 ambient 0 } }",
+            "sphere { P + 300 * K * %s, 100 * K pigment { rgb 1 } }" % towards_sun,
+        ])
+
+    def rendered(before, scene_text=None, size=(48, 36)):
+        render(tmp_path, include, *size, before=before, scene_text=scene_text)
+        return canon.read_exr(tmp_path / "render.exr")
+
+    farther = "#declare LightRig_Distance = 100000;\n"
+    small = rendered("", blocked(0.001), (8, 8))
+    large, declared = (rendered(before, blocked(1.0), (8, 8)) for before in ("", farther))
+    assert large.mean() > 1.5 * small.mean() > 0, "at 1000 units the ball 3000 out casts no shadow"
+    assert np.allclose(declared, small, rtol=1e-2, atol=1e-4)
+    near, moved = rendered(""), rendered(farther)
+    # Equal but for a few pixels' last half-float step (0.5% of them, by 7e-4 at most, measured).
+    assert near.max() > 0 and np.abs(near - moved).max() < 2e-3 and moved.mean() == pytest.approx(near.mean(), rel=1e-5)
 
 
 def test_hostile_source_name_parses(hostile):
