@@ -1,7 +1,7 @@
 //! Command-line interface, with clap's derive API: `lightrig extract`, `export`, `compare` and
 //! `info`.
 
-use crate::input::Projection;
+use crate::input::{primaries::Primaries, Projection};
 use crate::metrics::Cases;
 use crate::output::FileSet;
 use crate::pipeline::{DEFAULT_LAMBDA, DEFAULT_LIGHTS};
@@ -116,6 +116,10 @@ pub struct MapArgs {
     /// B, else its one Combined or only colour layer.
     #[arg(long, value_name = "NAME")]
     pub layer: Option<String>,
+    /// The RGB primaries of the map's values, which are converted to linear Rec. 709 (what
+    /// every target takes). By default those the file names, Rec. 709 if it names none.
+    #[arg(long, value_enum, value_name = "P", default_value = "file")]
+    pub primaries: Primaries,
 }
 
 /// Options of `extract`.

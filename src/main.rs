@@ -106,7 +106,12 @@ fn png(picture: &image::RgbImage, path: &Path) -> Result<Vec<u8>> {
 }
 
 fn load_options(args: &MapArgs) -> LoadOptions {
-    LoadOptions { projection: args.projection, limits: input::Limits { max_pixels: args.max_pixels }, layer: args.layer.clone() }
+    LoadOptions {
+        projection: args.projection,
+        limits: input::Limits { max_pixels: args.max_pixels },
+        layer: args.layer.clone(),
+        primaries: args.primaries,
+    }
 }
 
 fn params(args: &ExtractArgs) -> Params {

@@ -77,6 +77,9 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
         t.sigma,
         count(p.components, "bright component")
     );
+    if let Some(primaries) = &src.primaries {
+        let _ = writeln!(s, "  converted from {primaries} primaries to linear Rec. 709");
+    }
     let asked = match (p.lights_requested, p.epsilon) {
         (Some(n), _) => format!("{n} requested"),
         (_, Some(e)) => format!("ε = {e} sr"),
@@ -150,6 +153,9 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
         let _ = writeln!(s, "layers      {}", marked.join(", "));
     } else if let Some(layer) = &src.layer {
         let _ = writeln!(s, "layer       {layer}");
+    }
+    if let Some(primaries) = &src.primaries {
+        let _ = writeln!(s, "primaries   {primaries}, converted to linear Rec. 709");
     }
     if src.projection != crate::input::Projection::Latlong {
         let _ = writeln!(s, "resampled   {}x{} lat-long, energy conserved", map.grid.width, map.grid.height);

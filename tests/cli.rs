@@ -150,6 +150,33 @@ fn the_same_input_gives_byte_identical_output() {
 }
 
 #[test]
+fn a_map_in_other_primaries_says_it_was_converted_and_the_rig_records_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let hdr = std::fs::read(shared_hdri("blender-data_sunrise.hdr")).unwrap();
+    let first = hdr.iter().position(|&b| b == b'\n').unwrap() + 1;
+    let line = b"PRIMARIES= 0.713 0.293 0.165 0.830 0.128 0.044 0.32168 0.33767\n";
+    let map = dir.path().join("aces.hdr");
+    std::fs::write(&map, [&hdr[..first], &line[..], &hdr[first..]].concat()).unwrap();
+    let rig_path = dir.path().join("aces.json");
+    let out = lightrig(&["extract", path(&map), "-o", path(&rig_path)]);
+    assert!(stderr(&out).contains("converted from ACEScg (AP1) primaries to linear Rec. 709"), "{}", stderr(&out));
+    let rig = lightrig::rig::Rig::from_json(&std::fs::read(&rig_path).unwrap()).unwrap();
+    assert_eq!(rig.source.primaries.as_deref(), Some("ACEScg (AP1)"));
+    let info = lightrig(&["info", path(&map)]);
+    assert!(
+        String::from_utf8_lossy(&info.stdout).contains("primaries   ACEScg (AP1), converted to linear Rec. 709\n"),
+        "{}",
+        stderr(&info)
+    );
+    // A Rec. 709 map says nothing of primaries; --primaries overrides what the file says.
+    let sunrise = shared_hdri("blender-data_sunrise.hdr");
+    let info = |args: &[&str]| String::from_utf8_lossy(&lightrig(&[&["info"][..], args].concat()).stdout).into_owned();
+    assert!(info(&[path(&sunrise)]).starts_with("file") && !info(&[path(&sunrise)]).contains("primaries"));
+    assert!(!info(&[path(&map), "--primaries", "rec709"]).contains("primaries"));
+    assert!(info(&[path(&sunrise), "--primaries", "rec2020"]).contains("primaries   Rec. 2020, converted"));
+}
+
+#[test]
 fn info_describes_the_map() {
     let out = lightrig(&["info", shared_hdri("blender-data_studio.exr").to_str().unwrap()]);
     assert!(out.status.success());

@@ -182,6 +182,90 @@ fn radiance_hdr_matches_the_exr_of_the_same_map() {
     assert!(degrees_between(da, db) < 0.1);
 }
 
+/// ACEScg → linear Rec. 709 (Bradford), as the ACES reference implementation publishes it: the
+/// tests write maps in AP1 with its inverse, independently of the reader's own matrix.
+const AP1_TO_REC709: [[f64; 3]; 3] = [[1.70505, -0.62179, -0.08326], [-0.13026, 1.14080, -0.01055], [-0.02400, -0.12897, 1.15297]];
+
+fn times(m: [[f64; 3]; 3], p: [f32; 3]) -> [f32; 3] {
+    m.map(|row| (0..3).map(|c| row[c] * f64::from(p[c])).sum::<f64>() as f32)
+}
+
+fn rec709_to_ap1() -> [[f64; 3]; 3] {
+    let m = glam::DMat3::from_cols_array_2d(&AP1_TO_REC709).transpose().inverse().transpose();
+    m.to_cols_array_2d()
+}
+
+/// An OpenEXR file of `pixels` (float RGB) with the `chromaticities` attribute `named`.
+fn exr_with_chromaticities(width: usize, height: usize, pixels: &[[f32; 3]], named: [(f32, f32); 4]) -> Vec<u8> {
+    use exr::prelude::*;
+    let channels = SpecificChannels::rgb(|p: Vec2<usize>| {
+        let [r, g, b] = pixels[p.y() * width + p.x()];
+        (r, g, b)
+    });
+    let layer = Layer::new((width, height), LayerAttributes::default(), Encoding::FAST_LOSSLESS, channels);
+    let mut image = Image::from_layer(layer);
+    let v = |(x, y): (f32, f32)| Vec2(x, y);
+    image.attributes.chromaticities =
+        Some(exr::meta::attribute::Chromaticities { red: v(named[0]), green: v(named[1]), blue: v(named[2]), white: v(named[3]) });
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    image.write().to_buffered(&mut bytes).unwrap();
+    bytes.into_inner()
+}
+
+const AP1: [(f32, f32); 4] = [(0.713, 0.293), (0.165, 0.830), (0.128, 0.044), (0.32168, 0.33767)];
+
+#[test]
+fn an_acescg_exr_is_converted_to_the_rec709_it_was_made_from() {
+    let original = lightrig::input::load(&shared_hdri("blender-data_sunrise.exr"), &LoadOptions::default()).unwrap();
+    let (w, h) = (original.map.grid.width, original.map.grid.height);
+    let ap1: Vec<[f32; 3]> = original.map.pixels.iter().map(|&p| times(rec709_to_ap1(), p)).collect();
+    let loaded = load_bytes(&exr_with_chromaticities(w, h, &ap1, AP1), "aces.exr", &LoadOptions::default()).unwrap();
+    assert_eq!(loaded.source.primaries.as_deref(), Some("ACEScg (AP1)"));
+    let (a, b) = (loaded.map.energy(), original.map.energy());
+    for c in 0..3 {
+        // The published matrix is rounded to 5 places.
+        assert!((a[c] / b[c] - 1.0).abs() < 2e-4, "channel {c}: {} vs {}", a[c], b[c]);
+    }
+    let params = Params { budget: Budget::Lights(16), ..Params::default() };
+    let (from_aces, from_rec709) = (extract(&loaded, &params, &|_| {}).unwrap(), extract(&original, &params, &|_| {}).unwrap());
+    // Values within the matrix's rounding place the same lights, give or take a cluster's edge.
+    assert_eq!(from_aces.lights.len(), from_rec709.lights.len());
+    for c in 0..3 {
+        let (x, y) = (from_aces.energy.lights[c], from_rec709.energy.lights[c]);
+        assert!((x / y - 1.0).abs() < 2e-4, "channel {c}: lights {x} vs {y}");
+    }
+    let brightest = |rig: &lightrig::rig::Rig| {
+        let light = rig.lights.iter().max_by(|a, b| a.irradiance[1].total_cmp(&b.irradiance[1])).unwrap();
+        DVec3::from_array(light.direction)
+    };
+    assert!(degrees_between(brightest(&from_aces), brightest(&from_rec709)) < 0.5);
+
+    // Rec. 709's own chromaticities, as a writer stores them, change nothing.
+    let rec709 = [(0.64, 0.33), (0.30, 0.60), (0.15, 0.06), (0.3127, 0.3290)];
+    let same = load_bytes(&exr_with_chromaticities(w, h, &original.map.pixels, rec709), "709.exr", &LoadOptions::default()).unwrap();
+    assert_eq!((same.source.primaries, same.map.pixels), (None, original.map.pixels));
+}
+
+#[test]
+fn a_radiance_primaries_line_is_converted_and_a_broken_one_refused() {
+    let hdr = std::fs::read(shared_hdri("blender-data_sunrise.hdr")).unwrap();
+    let with_line = |line: &str| {
+        let first = hdr.iter().position(|&b| b == b'\n').unwrap() + 1;
+        [&hdr[..first], line.as_bytes(), b"\n", &hdr[first..]].concat()
+    };
+    let plain = load_bytes(&hdr, "s.hdr", &LoadOptions::default()).unwrap();
+    let aces =
+        load_bytes(&with_line("PRIMARIES= 0.713 0.293 0.165 0.830 0.128 0.044 0.32168 0.33767"), "a.hdr", &LoadOptions::default()).unwrap();
+    assert_eq!(aces.source.primaries.as_deref(), Some("ACEScg (AP1)"));
+    for (got, p) in aces.map.pixels.iter().zip(&plain.map.pixels) {
+        let want = times(AP1_TO_REC709, *p).map(|c| c.max(0.0));
+        let scale = p.iter().fold(f32::MIN_POSITIVE, |m, &c| m.max(c));
+        assert!((0..3).all(|c| (got[c] - want[c]).abs() <= 1e-4 * scale), "{got:?} vs {want:?}");
+    }
+    let err = load_bytes(&with_line("PRIMARIES= 0.64 0.33 0.30"), "b.hdr", &LoadOptions::default()).unwrap_err();
+    assert!(err.to_string().contains("PRIMARIES") && err.to_string().contains("eight numbers"), "{err}");
+}
+
 #[test]
 fn pfm_reads_back_in_both_byte_orders_and_grey() {
     let (w, h) = (16, 8);

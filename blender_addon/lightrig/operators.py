@@ -85,8 +85,10 @@ class Extraction:
         self.rig_path = os.path.join(self.folder.name, "rig.json")
         script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
         self.picture_path = os.path.join(self.folder.name, "lights.png")
+        # The values as Blender has them, in its working space: it does not convert from the
+        # primaries a file names (OpenEXR chromaticities, Radiance PRIMARIES=), as lightrig would.
         self.command = [exe, "-v", "extract", self.map_path, "-o", self.rig_path, "-o", script, "--overlay", self.picture_path,
-                        "--lights", str(lights), "--lambda", repr(lambda_)] + projection
+                        "--lights", str(lights), "--lambda", repr(lambda_), "--primaries", "rec709"] + projection
 
     def advance(self):
         """Starts what comes next once what runs has ended: the bake, then the binary; whether

@@ -1,12 +1,12 @@
 //! OpenEXR reader, on the `exr` crate: every compression it decodes (DWAA/DWAB included), half
 //! or float samples, and either R, G, B channels or a single luminance channel Y — the file's
 //! own, or one layer's of a multilayer or multi-part file (`colour_layer`), by name with
-//! `--layer`.
+//! `--layer`. The `chromaticities` attribute says which RGB primaries the samples are in.
 //!
 //! The header is read first so that the size limit is checked before any pixel is allocated, and
 //! the samples are collected straight into the interleaved buffer (no per-channel copies).
 
-use super::{Limits, RawImage};
+use super::{primaries::Chromaticities, Limits, RawImage};
 use crate::error::{Error, Result};
 use exr::block::{chunk::TileCoordinates, BlockIndex, UncompressedBlock};
 use exr::image::read::image::{LayersReader, ReadLayers};
@@ -171,7 +171,17 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Res
     };
     let name = layer.name();
     let layers = colour_layers(&meta.headers).iter().map(Layer::shown).collect();
-    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name), layers })
+    // Luminance is luminance in any primaries; only R, G, B are converted.
+    let primaries = match layer.layout {
+        Layout::Rgb => layer.header.shared_attributes.chromaticities.map(|c| Chromaticities {
+            red: [c.red.x(), c.red.y()].map(f64::from),
+            green: [c.green.x(), c.green.y()].map(f64::from),
+            blue: [c.blue.x(), c.blue.y()].map(f64::from),
+            white: [c.white.x(), c.white.y()].map(f64::from),
+        }),
+        Layout::Luminance => None,
+    };
+    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name), layers, primaries })
 }
 
 /// Reads `channels` of one part of a multi-part file: the exr crate reads the first part that

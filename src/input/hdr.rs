@@ -1,10 +1,10 @@
 //! Radiance RGBE (.hdr) reader, on the `image` crate's decoder: flat and run-length-encoded
-//! scanlines, `-Y H +X W` orientation. RGBE decodes as (R, G, B)·2^(E − 136)
+//! scanlines, `-Y H +X W` orientation, the primaries of a `PRIMARIES=` line. RGBE decodes as (R, G, B)·2^(E − 136)
 //! (Greg Ward, "Real Pixels", Graphics Gems II).
 
-use super::{Limits, RawImage};
+use super::{primaries::Chromaticities, Limits, RawImage};
 use crate::error::{Error, Result};
-use image::codecs::hdr::HdrDecoder;
+use image::codecs::hdr::{HdrDecoder, HdrMetadata};
 use image::ImageDecoder;
 use std::io::Cursor;
 
@@ -16,6 +16,7 @@ pub(super) fn dimensions(head: &[u8]) -> Result<(usize, usize)> {
 
 pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
     let decoder = HdrDecoder::new(Cursor::new(bytes)).map_err(from_image)?;
+    let metadata = decoder.metadata();
     let (width, height) = decoder.dimensions();
     let (width, height) = (width as usize, height as usize);
     limits.check(width, height)?;
@@ -28,7 +29,22 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
             [f(0), f(4), f(8)]
         })
         .collect();
-    Ok(RawImage { width, height, pixels, layer: None, layers: Vec::new() })
+    let primaries = decoder_primaries(&metadata)?;
+    Ok(RawImage { width, height, pixels, layer: None, layers: Vec::new(), primaries })
+}
+
+/// The header's `PRIMARIES= rx ry gx gy bx by wx wy` line, if it has one (Radiance's
+/// ra_xyze and pcomb write it; without it the primaries are Radiance's own, which lightrig,
+/// like Blender, reads as Rec. 709).
+fn decoder_primaries(metadata: &HdrMetadata) -> Result<Option<Chromaticities>> {
+    let Some((_, line)) = metadata.custom_attributes.iter().rev().find(|(key, _)| key == "PRIMARIES") else {
+        return Ok(None);
+    };
+    let values: Vec<f64> = line.split_whitespace().map(str::parse).collect::<std::result::Result<_, _>>().unwrap_or_default();
+    match values[..] {
+        [rx, ry, gx, gy, bx, by, wx, wy] => Ok(Some(Chromaticities { red: [rx, ry], green: [gx, gy], blue: [bx, by], white: [wx, wy] })),
+        _ => Err(Error::invalid(format!("Radiance HDR: PRIMARIES={line:?} is not eight numbers"))),
+    }
 }
 
 fn from_image(e: image::ImageError) -> Error {

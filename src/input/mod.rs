@@ -1,5 +1,6 @@
-//! Stage 1, load: a file on disk becomes an [`EnvMap`], a lat-long map of linear RGB radiance in
-//! the rig frame, with negative and non-finite samples set to zero and accounted for.
+//! Stage 1, load: a file on disk becomes an [`EnvMap`], a lat-long map of linear Rec. 709 RGB
+//! radiance in the rig frame (converted from the primaries a file names, [`primaries`]), with
+//! negative and non-finite samples set to zero and accounted for.
 //!
 //! The format is found from the file's magic bytes, never its name. Sizes are checked against
 //! [`Limits`] from the header, before any pixel is allocated. Square light probes (angular or
@@ -9,10 +10,12 @@
 mod exr;
 mod hdr;
 pub mod pfm;
+pub mod primaries;
 pub mod probe;
 
 use crate::error::{Error, Result};
 use crate::sphere::{LatLong, TexelTable};
+use primaries::{Chromaticities, Primaries};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::path::Path;
@@ -125,6 +128,8 @@ pub struct RawImage {
     /// Every colour layer of an OpenEXR file as messages name them ([`OWN_LAYER`] has no name
     /// for `--layer`); empty for other formats.
     pub layers: Vec<String>,
+    /// The RGB primaries the file names, if it names any (`pixels` are in them).
+    pub primaries: Option<Chromaticities>,
 }
 
 /// How messages name an OpenEXR file's own R, G, B among its layers (they have no layer name).
@@ -218,6 +223,10 @@ pub struct Source {
     /// The OpenEXR layer read, when not the file's own R, G, B ("ViewLayer.Combined").
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub layer: Option<String>,
+    /// The RGB primaries the file's values were converted from to linear Rec. 709, when not
+    /// Rec. 709 ("ACEScg (AP1)", or their xy values).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub primaries: Option<String>,
 }
 
 /// A loaded map with its provenance and what sanitising did.
@@ -244,6 +253,8 @@ pub struct LoadOptions {
     /// The OpenEXR layer to read (`--layer`); `None` takes the file's own R, G, B or its one
     /// obvious layer (`exr::colour_layer`).
     pub layer: Option<String>,
+    /// The primaries of the map's values, converted from to linear Rec. 709.
+    pub primaries: Primaries,
 }
 
 /// The width and height of the image at `path` that [`load`] would read, from its header alone.
@@ -268,7 +279,14 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded> {
 /// [`load`] from bytes in memory; `path` is only recorded.
 pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loaded> {
     let format = Format::sniff(bytes)?;
-    let raw = decode(format, bytes, options)?;
+    let mut raw = decode(format, bytes, options)?;
+    let primaries = match options.primaries.of(raw.primaries) {
+        Some(named) => named.to_rec709()?.map(|to_rec709| {
+            primaries::convert(&mut raw.pixels, &to_rec709);
+            named.describe()
+        }),
+        None => None,
+    };
     let projection = match options.projection {
         Some(p) => p,
         None if raw.width == 2 * raw.height || (raw.width, raw.height) == (1, 1) => Projection::Latlong,
@@ -288,6 +306,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
         height: raw.height,
         projection,
         layer: raw.layer.clone(),
+        primaries,
     };
     let layers = raw.layers.clone();
     let (map, clamped) = match projection {

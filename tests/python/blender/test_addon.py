@@ -953,6 +953,24 @@ def test_a_packed_hdri_works_too(addon, tmp_path):
     assert len(rig_suns()) == 8
 
 
+def test_a_file_naming_other_primaries_is_lit_as_blender_reads_it(addon, tmp_path):
+    """Blender reads a Radiance file's values as they are, PRIMARIES= line or not (measured: the
+    same pixels, "Linear Rec.709"), so the rig is the one the file without the line gives;
+    lightrig on its own would convert them from ACEScg."""
+    from conftest import SHARED
+
+    plain = (SHARED / "blender-data_sunrise.hdr").read_bytes()
+    first = plain.index(b"\n") + 1
+    aces = tmp_path / "aces.hdr"
+    aces.write_bytes(plain[:first] + b"PRIMARIES= 0.713 0.293 0.165 0.830 0.128 0.044 0.32168 0.33767\n" + plain[first:])
+    totals = []
+    for image in (SHARED / "blender-data_sunrise.hdr", aces):
+        world_with_hdri(image=image)
+        assert bpy.ops.lightrig.extract_lights(lights=8, source="IMAGE") == {"FINISHED"}
+        totals.append([sum(o.data.energy * o.data.color[c] for o in rig_suns()) for c in range(3)])
+    assert totals[1] == pytest.approx(totals[0], rel=1e-6)
+
+
 def test_an_8_bit_world_image_is_read_as_blender_decodes_it(addon, tmp_path):
     made = bpy.data.images.new("grey", 64, 32, alpha=False)
     made.pixels = [0.5, 0.5, 0.5, 1.0] * (64 * 32)  # stored as the byte 128
