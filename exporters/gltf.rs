@@ -25,6 +25,10 @@ pub struct Gltf {
 }
 
 impl Exporter for Gltf {
+    fn is_binary(&self) -> bool {
+        self.binary
+    }
+
     fn info(&self) -> FormatInfo {
         if self.binary {
             FormatInfo {

@@ -144,6 +144,10 @@ pub trait Exporter: Sync {
     fn leaves_out_residual(&self, _options: &Options) -> Option<&'static str> {
         None
     }
+    /// Whether its files are binary, which a terminal would show as garbage.
+    fn is_binary(&self) -> bool {
+        false
+    }
 }
 
 /// Every writer, in `--help` order.

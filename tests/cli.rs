@@ -101,12 +101,31 @@ fn an_output_that_leaves_the_residual_out_says_so() {
     assert!(notes(&[&["extract", path(&map), "--lights", "4"][..], &outputs, &options].concat()).is_empty());
 }
 
-/// What `lightrig args` shows on a terminal: run in a pseudo-terminal by util-linux's `script`.
-fn on_a_terminal(args: &[&str]) -> String {
+/// `lightrig args` run in a pseudo-terminal by util-linux's `script`: its exit status and what
+/// the terminal shows (standard output and error both).
+fn run_on_a_terminal(args: &[&str]) -> (std::process::ExitStatus, String) {
     let command = std::iter::once(env!("CARGO_BIN_EXE_lightrig")).chain(args.iter().copied()).collect::<Vec<_>>().join(" ");
     let out = Command::new("script").args(["-qec", &command, "/dev/null"]).output().expect("util-linux's script runs");
-    assert!(out.status.success(), "{command}: {}", String::from_utf8_lossy(&out.stdout));
-    String::from_utf8_lossy(&out.stdout).into_owned()
+    (out.status, String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// What a successful `lightrig args` shows on a terminal.
+fn on_a_terminal(args: &[&str]) -> String {
+    let (status, shown) = run_on_a_terminal(args);
+    assert!(status.success(), "{args:?}: {shown}");
+    shown
+}
+
+#[test]
+fn binary_output_is_not_written_to_a_terminal() {
+    let sky = shared_hdri("pmndrs-assets_sky.exr");
+    let (status, shown) = run_on_a_terminal(&["extract", path(&sky), "--lights", "4", "-o", "-", "--format", "glb"]);
+    assert_eq!(status.code(), Some(1), "{shown}");
+    assert!(shown.contains("glb is binary and standard output is a terminal") && !shown.contains("glTF"), "{shown:?}");
+    // Text formats are shown; piped, a .glb goes through.
+    assert!(on_a_terminal(&["-q", "extract", path(&sky), "--lights", "4", "-o", "-", "--format", "gltf"]).contains("KHR_lights_punctual"));
+    let piped = lightrig(&["-q", "extract", path(&sky), "--lights", "4", "-o", "-", "--format", "glb"]);
+    assert!(piped.status.success() && piped.stdout.starts_with(b"glTF"), "{}", stderr(&piped));
 }
 
 #[test]
