@@ -19,6 +19,9 @@ def test_rigs_validate_against_the_schema(exported):
     need(jsonschema is not None, "jsonschema (pip)")
     jsonschema.validate(exported["rig"], SCHEMA)
     jsonschema.validate(json.loads((ROOT / "samples" / "sunrise.rig.json").read_text()), SCHEMA)
+    converted = copy.deepcopy(exported["rig"])
+    converted["source"]["primaries"] = "ACEScg (AP1)"  # a map converted from other primaries
+    jsonschema.validate(converted, SCHEMA)
 
 
 @pytest.mark.parametrize(
@@ -28,6 +31,7 @@ def test_rigs_validate_against_the_schema(exported):
         lambda r: r.pop("lights"),
         lambda r: r["lights"][0].update(irradiance=[-1, 0, 0]),
         lambda r: r["lights"][0].pop("solid_angle"),
+        lambda r: r["source"].update(primaries=["ACEScg"]),
     ],
 )
 def test_the_schema_refuses_broken_rigs(exported, break_it):
