@@ -8,9 +8,10 @@ blender` writes, which embed this file verbatim: a single source of truth for ho
 Blender lights. It needs only bpy and mathutils.
 
 Conventions (lightrig's rig frame is Blender's world frame, so no axis change is needed):
-- A rig light of irradiance E (RGB, at normal incidence) becomes a Sun light with strength
-  Y(E) = 0.2126 R + 0.7152 G + 0.0722 B in W/m^2 and colour E / Y(E), so strength x colour = E;
-  Cycles normalises the sun disk, so E holds for any angle (../shared/REFERENCE.md).
+- A rig light of irradiance E (linear Rec. 709 RGB, at normal incidence) becomes a Sun light
+  with strength Y(E) = 0.2126 R + 0.7152 G + 0.0722 B in W/m^2 and colour E / Y(E) in scene
+  linear, so strength x colour = E; Cycles normalises the sun disk, so E holds for any angle
+  (../shared/REFERENCE.md).
 - The sun's angle is the light's angular diameter; a sun shines along its local -Z, so its
   rotation turns +Z towards the light's direction.
 - A rig may be turned as a whole (`build_rig`'s rotation: how the add-on follows the world's
@@ -21,7 +22,7 @@ import math
 import os
 
 import bpy
-from mathutils import Matrix, Vector
+from mathutils import Color, Matrix, Vector
 
 REC709 = (0.2126, 0.7152, 0.0722)
 TAG = "lightrig"  # custom property on every datablock the builder creates
@@ -41,11 +42,13 @@ def residual_is_empty(rig):
 
 
 def sun_strength_and_colour(irradiance):
-    """(strength in W/m^2, colour) of a Sun light with irradiance E at normal incidence."""
+    """(strength in W/m^2, colour) of a Sun light with irradiance E at normal incidence: E is
+    linear Rec. 709, as every rig is, and the colour is in the file's scene linear space (its
+    working space, a choice from Blender 5.0), as Blender converts the residual's image."""
     y = luminance(irradiance)
     if y <= 0.0:
         return 0.0, (1.0, 1.0, 1.0)
-    return y, tuple(c / y for c in irradiance)
+    return y, tuple(Color([c / y for c in irradiance]).from_rec709_linear_to_scene_linear())
 
 
 def _remove_previous(name, scene):

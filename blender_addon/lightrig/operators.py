@@ -60,6 +60,9 @@ class Extraction:
         self.original = rig_builder.source_world(context.scene.world)
         reading = world.plan(self.original, source)
         exe = binary.find(binary_preference(context))
+        # The values are as Cycles renders them, in the working space (Blender does not convert
+        # from the primaries a file names, OpenEXR chromaticities or Radiance PRIMARIES=).
+        primaries = ["--primaries", world.working_primaries()]
         texture, self.strength, self.rotation, self.left_out, self.baked_because = reading
         projection = ["--projection", "mirrorball"] if texture and texture.projection == "MIRROR_BALL" else []
         if texture is None:
@@ -85,10 +88,8 @@ class Extraction:
         self.rig_path = os.path.join(self.folder.name, "rig.json")
         script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
         self.picture_path = os.path.join(self.folder.name, "lights.png")
-        # The values as Blender has them, in its working space: it does not convert from the
-        # primaries a file names (OpenEXR chromaticities, Radiance PRIMARIES=), as lightrig would.
         self.command = [exe, "-v", "extract", self.map_path, "-o", self.rig_path, "-o", script, "--overlay", self.picture_path,
-                        "--lights", str(lights), "--lambda", repr(lambda_), "--primaries", "rec709"] + projection
+                        "--lights", str(lights), "--lambda", repr(lambda_)] + primaries + projection
 
     def advance(self):
         """Starts what comes next once what runs has ended: the bake, then the binary; whether

@@ -120,8 +120,8 @@ def left_out(world, texture, background):
         if image.is_dirty and not bake.renders_from_file(image):
             notes.append("the packed image's unsaved edits (lightrig reads what was packed)")
         # lightrig reads the file's values as they are; Blender converts them into the working
-        # space (a choice of the blend file's from Blender 5.0) unless they are data (Non-Color).
-        working = getattr(getattr(bpy.data, "colorspace", None), "working_space", "Linear Rec.709")
+        # space unless they are data (Non-Color).
+        working = working_space()
         space = image.colorspace_settings
         if not space.is_data and space.name not in (working, "scene_linear"):
             notes.append("Blender's conversion of the image from %s to %s" % (space.name, working))
@@ -129,6 +129,27 @@ def left_out(world, texture, background):
     if colour.socket.node != texture.socket.node:
         notes.append("the %s node between the image and the Background" % colour.socket.node.name)
     return notes
+
+
+# lightrig's --primaries for the working spaces Blender 5.0 offers.
+WORKING_PRIMARIES = {"Linear Rec.709": "rec709", "Linear Rec.2020": "rec2020", "ACEScg": "acescg"}
+
+
+def working_space():
+    """The blend file's working space: what Cycles renders in and Blender decodes images into
+    (a choice of the file's from Blender 5.0, Linear Rec.709 before)."""
+    return getattr(getattr(bpy.data, "colorspace", None), "working_space", "Linear Rec.709")
+
+
+def working_primaries():
+    """lightrig's --primaries for values in the working space, which lightrig converts to the
+    rig's Rec. 709 and the builder back (rig_builder.sun_strength_and_colour). Raises
+    ValueError for a space lightrig does not know."""
+    space = working_space()
+    if space not in WORKING_PRIMARIES:
+        raise ValueError("lightrig: the file's working space %s is none lightrig converts from (%s)"
+                         % (space, ", ".join(WORKING_PRIMARIES)))
+    return WORKING_PRIMARIES[space]
 
 
 def file_edits(name):

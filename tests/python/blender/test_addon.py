@@ -23,7 +23,7 @@ from conftest import LIGHTRIG, SAMPLE, angle_deg, lightrig
 
 try:
     import bpy
-    from mathutils import Euler, Matrix, Vector
+    from mathutils import Color, Euler, Matrix, Vector
 except ImportError:
     bpy = None
 
@@ -969,6 +969,21 @@ def test_a_file_naming_other_primaries_is_lit_as_blender_reads_it(addon, tmp_pat
         assert bpy.ops.lightrig.extract_lights(lights=8, source="IMAGE") == {"FINISHED"}
         totals.append([sum(o.data.energy * o.data.color[c] for o in rig_suns()) for c in range(3)])
     assert totals[1] == pytest.approx(totals[0], rel=1e-6)
+
+
+def test_a_file_working_in_acescg_gets_the_light_the_map_holds(addon, tmp_path):
+    """In an ACEScg working space the world's image is converted by Blender, so the button
+    bakes it; the bake's values are ACEScg, which lightrig converts to the rig's Rec. 709 and
+    the builder back: the suns hold the map's light, in the file's working space."""
+    rig = rig_of(tmp_path, 8)
+    world_with_hdri()
+    assert bpy.ops.wm.set_working_color_space(working_space="ACEScg") == {"FINISHED"}
+    try:
+        assert bpy.ops.lightrig.extract_lights(lights=8) == {"FINISHED"}
+        lights = [Color([o.data.energy * c for c in o.data.color]).from_scene_linear_to_rec709_linear() for o in rig_suns()]
+        assert [sum(light[c] for light in lights) for c in range(3)] == pytest.approx(rig["energy"]["map"], rel=5e-3)
+    finally:
+        bpy.ops.wm.set_working_color_space(working_space="Linear Rec.709")
 
 
 def test_an_8_bit_world_image_is_read_as_blender_decodes_it(addon, tmp_path):

@@ -59,6 +59,28 @@ def test_script_builds_every_light_with_the_rig_values(exported):
     assert tuple(background.inputs["Color"].default_value)[:3] == (0.0, 0.0, 0.0)
 
 
+# Linear Rec. 709 → ACEScg (Bradford), the inverse of the matrix the ACES reference
+# implementation publishes (tests/loaders.rs), independent of Blender's OpenColorIO.
+REC709_TO_ACESCG = ((0.61310, 0.33952, 0.04738), (0.07019, 0.91636, 0.01345), (0.02062, 0.10958, 0.86980))
+
+
+def test_script_lights_a_file_whose_working_space_is_acescg_with_the_same_light(exported):
+    """Blender 5.0 lets a file work in ACEScg, and reads a light's colour in it: the rig's
+    Rec. 709 irradiance is converted, as Blender converts the residual's image."""
+    fresh_scene()
+    assert bpy.ops.wm.set_working_color_space(working_space="ACEScg") == {"FINISHED"}
+    try:
+        runpy.run_path(str(exported["py"]), run_name="__main__")
+        by_id = {light["id"]: light for light in exported["rig"]["lights"]}
+        for obj in suns():
+            rec709 = by_id[obj.name]["irradiance"]
+            acescg = [sum(m * e for m, e in zip(row, rec709)) for row in REC709_TO_ACESCG]
+            shown = [obj.data.energy * c for c in obj.data.color]
+            assert shown == pytest.approx(acescg, rel=2e-3, abs=1e-6 * max(rec709)), obj.name
+    finally:
+        bpy.ops.wm.set_working_color_space(working_space="Linear Rec.709")
+
+
 def test_script_makes_a_residual_the_world(with_residual):
     fresh_scene()
     runpy.run_path(str(with_residual["py"]), run_name="__main__")
