@@ -56,12 +56,12 @@ def test_a_sky_include_renders_from_another_folder(with_residual, tmp_path):
     assert here.max() > 0 and np.array_equal(here, there)
 
 
-def test_a_scene_larger_than_the_light_distance_declares_a_farther_one(exported, tmp_path):
+def test_a_scene_larger_than_the_light_distance_declares_a_farther_one(exported, with_residual, tmp_path):
     """A parallel light is shadowed only by what is nearer the origin than the light: with the
     rig at its default 1000 units, a blocker 3000 units out casts no shadow. Declared farther
     before the #include, the lights move out, and the scene renders as the same scene 1000
-    times smaller does at the default; the sample scene, area lights and all, renders the same
-    at either distance."""
+    times smaller does at the default; the sample scene, area lights and soft fill lights and
+    all, renders the same at either distance."""
     include = tmp_path / "one.inc"
     lightrig("-q", "export", exported["json"], "-o", include, "--pov-area-lights", "--fill-lights", "0")
     sun = max(exported["rig"]["lights"], key=lambda light: light["irradiance"][1])["direction"]
@@ -89,9 +89,12 @@ def test_a_scene_larger_than_the_light_distance_declares_a_farther_one(exported,
     large, declared = (rendered(before, blocked(1.0), (8, 8)) for before in ("", farther))
     assert large.mean() > 1.5 * small.mean() > 0, "at 1000 units the ball 3000 out casts no shadow"
     assert np.allclose(declared, small, rtol=1e-2, atol=1e-4)
+    lightrig("-q", "export", with_residual["json"], "-o", include, "--pov-area-lights")  # and 16 fill lights
     near, moved = rendered(""), rendered(farther)
-    # Equal but for a few pixels' last half-float step (0.5% of them, by 7e-4 at most, measured).
-    assert near.max() > 0 and np.abs(near - moved).max() < 2e-3 and moved.mean() == pytest.approx(near.mean(), rel=1e-5)
+    # The same light, but POV-Ray's adaptive area-light sampling splits a few shadow edges
+    # otherwise at another scale (measured: 15% of pixels differ, by 1.4% at most, the means by
+    # 3e-4; the lights alone, 0.5% of pixels by one half-float step).
+    assert near.max() > 0 and np.abs(near - moved).max() < 5e-3 and moved.mean() == pytest.approx(near.mean(), rel=1e-3)
 
 
 def test_hostile_source_name_parses(hostile):
