@@ -8,6 +8,7 @@
 //! angular diameter. The residual becomes dim fill lights by default — circular area lights as
 //! wide as the 4π/N cell each stands for, so their shadows are soft — or an HDR sky_sphere for
 //! radiosity scenes, mirrored with `scale <-1, 1, 1>` to match the rig's lat-long (REFERENCE.md).
+//! `LightRig_Transform`, if the scene declares it, turns lights and sky together.
 
 use super::{num, residual, Exporter, FormatInfo, Options, PovResidual, Written};
 use crate::error::Result;
@@ -53,6 +54,10 @@ impl Exporter for PovRay {
         let _ = writeln!(s, "// Lights stand LightRig_Distance units out and are shadowed only by what is nearer:");
         let _ = writeln!(s, "// for a larger scene, #declare LightRig_Distance = (more than its size); before the #include.");
         let _ = writeln!(s, "#ifndef (LightRig_Distance) #declare LightRig_Distance = {}; #end", num(distance));
+        // Turning an HDRI is everyday work; a union cannot hold the sky_sphere, a transform can.
+        let _ = writeln!(s, "// To turn the rig, lights and sky together: #declare LightRig_Transform = transform {{ rotate y * 30 }}");
+        let _ = writeln!(s, "// before the #include.");
+        let _ = writeln!(s, "#ifndef (LightRig_Transform) #declare LightRig_Transform = transform {{ }} #end");
         let _ = writeln!(s, "#declare LightRig_Lights = {};", rig.lights.len());
         let _ = writeln!(s);
         for light in &rig.lights {
@@ -86,6 +91,7 @@ impl Exporter for PovRay {
                         writeln!(s, "    image_map {{ exr concat(LightRig_Folder, {}) map_type 1 interpolate 2 }}", pov_string(image_name));
                     let _ = writeln!(s, "    scale <-1, 1, 1>");
                     let _ = writeln!(s, "  }}");
+                    let _ = writeln!(s, "  transform {{ LightRig_Transform }}");
                     let _ = writeln!(s, "}}");
                 }
                 None => {
@@ -117,6 +123,7 @@ fn light_source(s: &mut String, direction: DVec3, irradiance: [f64; 3], area_dia
             num(size)
         );
     }
+    let _ = writeln!(s, "  transform {{ LightRig_Transform }}");
     let _ = writeln!(s, "}}");
 }
 

@@ -8,6 +8,9 @@
 // Lights stand LightRig_Distance units out and are shadowed only by what is nearer:
 // for a larger scene, #declare LightRig_Distance = (more than its size); before the #include.
 #ifndef (LightRig_Distance) #declare LightRig_Distance = 1000; #end
+// To turn the rig, lights and sky together: #declare LightRig_Transform = transform { rotate y * 30 }
+// before the #include.
+#ifndef (LightRig_Transform) #declare LightRig_Transform = transform { } #end
 #declare LightRig_Lights = 64;
 
 // light-000
@@ -16,6 +19,7 @@ light_source {
   color rgb <0.38934182251944033, 0.39959765305950945, 0.2786168040898531>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-001
 light_source {
@@ -23,6 +27,7 @@ light_source {
   color rgb <0.37913518046187417, 0.37913518046187417, 0.3112020500287656>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-002
 light_source {
@@ -30,6 +35,7 @@ light_source {
   color rgb <0.3667410007647237, 0.36047354710069685, 0.3635123125135583>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-003
 light_source {
@@ -37,6 +43,7 @@ light_source {
   color rgb <0.3857766918473165, 0.3726834310658439, 0.1340635663563971>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-004
 light_source {
@@ -44,6 +51,7 @@ light_source {
   color rgb <0.1111934027504831, 0.08514667891745473, 0.03520833989736447>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-005
 light_source {
@@ -51,6 +59,7 @@ light_source {
   color rgb <0.11091835055821943, 0.07810904075579765, 0.027795006521332103>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-006
 light_source {
@@ -58,6 +67,7 @@ light_source {
   color rgb <0.08581020504185131, 0.055809165880042644, 0.016280089539169252>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-007
 light_source {
@@ -65,6 +75,7 @@ light_source {
   color rgb <0.04227865050491985, 0.03487819854164101, 0.018235652867385488>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-008
 light_source {
@@ -72,6 +83,7 @@ light_source {
   color rgb <0.04057251549605324, 0.03388036468498546, 0.017742473644250883>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-009
 light_source {
@@ -79,6 +91,7 @@ light_source {
   color rgb <0.029958142337284725, 0.03287509356608216, 0.02513402736839704>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-010
 light_source {
@@ -86,6 +99,7 @@ light_source {
   color rgb <0.028740563461138766, 0.03181507333236767, 0.025411426629847432>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-011
 light_source {
@@ -93,6 +107,7 @@ light_source {
   color rgb <0.034702056037324014, 0.030690191713309126, 0.01792623495760903>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-012
 light_source {
@@ -100,6 +115,7 @@ light_source {
   color rgb <0.04292982325653751, 0.028513237717682917, 0.010444196337118917>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-013
 light_source {
@@ -107,6 +123,7 @@ light_source {
   color rgb <0.02662526620343892, 0.027700177702368527, 0.02197791673574409>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-014
 light_source {
@@ -114,6 +131,7 @@ light_source {
   color rgb <0.026685030300592303, 0.02728853447417041, 0.019733564032828842>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-015
 light_source {
@@ -121,6 +139,7 @@ light_source {
   color rgb <0.02260591132460261, 0.027026920273684626, 0.02464272873442463>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-016
 light_source {
@@ -128,6 +147,7 @@ light_source {
   color rgb <0.020553514806896236, 0.024812664010053234, 0.024851206604228886>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-017
 light_source {
@@ -135,6 +155,7 @@ light_source {
   color rgb <0.020197715857157544, 0.024738241579029183, 0.025450732326333683>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-018
 light_source {
@@ -142,6 +163,7 @@ light_source {
   color rgb <0.02306561518780745, 0.02423816486525328, 0.020648289922763626>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-019
 light_source {
@@ -149,6 +171,7 @@ light_source {
   color rgb <0.02209522240680569, 0.022790199937007143, 0.01841006283552303>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-020
 light_source {
@@ -156,6 +179,7 @@ light_source {
   color rgb <0.01729960595888577, 0.022373520323224396, 0.025325402153041136>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-021
 light_source {
@@ -163,6 +187,7 @@ light_source {
   color rgb <0.01668913650847139, 0.02211307770206727, 0.027151444823126508>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-022
 light_source {
@@ -170,6 +195,7 @@ light_source {
   color rgb <0.01918779878126559, 0.022051902028156718, 0.019152035761070663>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-023
 light_source {
@@ -177,6 +203,7 @@ light_source {
   color rgb <0.016349823615631125, 0.021496021598423298, 0.025832626297446627>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-024
 light_source {
@@ -184,6 +211,7 @@ light_source {
   color rgb <0.01750705379810381, 0.021408967177330554, 0.02205987749027789>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-025
 light_source {
@@ -191,6 +219,7 @@ light_source {
   color rgb <0.015207229004799842, 0.020257796828570346, 0.024160717135127678>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-026
 light_source {
@@ -198,6 +227,7 @@ light_source {
   color rgb <0.014556792222239781, 0.019832863263791214, 0.026562382070937487>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-027
 light_source {
@@ -205,6 +235,7 @@ light_source {
   color rgb <0.014706081067461413, 0.019669741803341797, 0.023904259833548172>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-028
 light_source {
@@ -212,6 +243,7 @@ light_source {
   color rgb <0.01433558013524553, 0.019155664775405548, 0.024764142146147788>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-029
 light_source {
@@ -219,6 +251,7 @@ light_source {
   color rgb <0.02639356459785571, 0.017525317938482842, 0.005236697631382907>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-030
 light_source {
@@ -226,6 +259,7 @@ light_source {
   color rgb <0.014207821094625586, 0.018916954675621336, 0.025722360722632724>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-031
 light_source {
@@ -233,6 +267,7 @@ light_source {
   color rgb <0.015303862367976278, 0.018789617436538605, 0.023355208305147347>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-032
 light_source {
@@ -240,6 +275,7 @@ light_source {
   color rgb <0.012027498602749355, 0.018476701062266752, 0.029511395429113105>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-033
 light_source {
@@ -247,6 +283,7 @@ light_source {
   color rgb <0.010693057141016971, 0.018349612896976897, 0.031392742369734876>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-034
 light_source {
@@ -254,6 +291,7 @@ light_source {
   color rgb <0.023787950345158942, 0.01698206239249048, 0.0045430494070196085>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-035
 light_source {
@@ -261,6 +299,7 @@ light_source {
   color rgb <0.013679071956551448, 0.01806509432825584, 0.02298957194542611>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-036
 light_source {
@@ -268,6 +307,7 @@ light_source {
   color rgb <0.009958104448802666, 0.01822111063356804, 0.03162561802498826>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-037
 light_source {
@@ -275,6 +315,7 @@ light_source {
   color rgb <0.013477158266739718, 0.01803279572846646, 0.02259177731665025>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-038
 light_source {
@@ -282,6 +323,7 @@ light_source {
   color rgb <0.01304146594070204, 0.01762054714909031, 0.024458269326486676>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-039
 light_source {
@@ -289,6 +331,7 @@ light_source {
   color rgb <0.010772082464775552, 0.01757124894679085, 0.03119469721591754>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-040
 light_source {
@@ -296,6 +339,7 @@ light_source {
   color rgb <0.010021371993902926, 0.017797754126167124, 0.03041303397579787>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-041
 light_source {
@@ -303,6 +347,7 @@ light_source {
   color rgb <0.010130354951537253, 0.017508268476831984, 0.028998699812976127>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-042
 light_source {
@@ -310,6 +355,7 @@ light_source {
   color rgb <0.010994003953544095, 0.01694562793414328, 0.027414129930141244>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-043
 light_source {
@@ -317,6 +363,7 @@ light_source {
   color rgb <0.011632253145065894, 0.016787894791056312, 0.025648474549369922>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-044
 light_source {
@@ -324,6 +371,7 @@ light_source {
   color rgb <0.015551066940400801, 0.015945895606917223, 0.016375736851446446>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-045
 light_source {
@@ -331,6 +379,7 @@ light_source {
   color rgb <0.019639090021055062, 0.015472424147049125, 0.006882803805006785>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-046
 light_source {
@@ -338,6 +387,7 @@ light_source {
   color rgb <0.008070247912671516, 0.01617988906185395, 0.03256183463176404>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-047
 light_source {
@@ -345,6 +395,7 @@ light_source {
   color rgb <0.00796148672173362, 0.016081292677970895, 0.03314660013016958>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-048
 light_source {
@@ -352,6 +403,7 @@ light_source {
   color rgb <0.007686485299141429, 0.01614752003844214, 0.03197710182724579>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-049
 light_source {
@@ -359,6 +411,7 @@ light_source {
   color rgb <0.006764487011370402, 0.015950072709631714, 0.03578913753704933>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-050
 light_source {
@@ -366,6 +419,7 @@ light_source {
   color rgb <0.020890347857650694, 0.01482349440375527, 0.005151826210339892>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-051
 light_source {
@@ -373,6 +427,7 @@ light_source {
   color rgb <0.0063727531371255836, 0.015479117989237635, 0.036023538878499135>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-052
 light_source {
@@ -380,6 +435,7 @@ light_source {
   color rgb <0.006203865103519339, 0.015416788922309266, 0.03666838257358369>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-053
 light_source {
@@ -387,6 +443,7 @@ light_source {
   color rgb <0.008193275865599838, 0.015341825761265509, 0.031038653115829533>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-054
 light_source {
@@ -394,6 +451,7 @@ light_source {
   color rgb <0.006829993932838818, 0.014442306186495644, 0.03219718563729466>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-055
 light_source {
@@ -401,6 +459,7 @@ light_source {
   color rgb <0.01632573233512541, 0.012662409232652088, 0.004762925591241235>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-056
 light_source {
@@ -408,6 +467,7 @@ light_source {
   color rgb <0.014986612911065626, 0.012563144013274912, 0.007042320323252992>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-057
 light_source {
@@ -415,6 +475,7 @@ light_source {
   color rgb <0.015290564818040154, 0.01189432350085877, 0.0028658185197017664>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-058
 light_source {
@@ -422,6 +483,7 @@ light_source {
   color rgb <0.013649485566114271, 0.012516251110598089, 0.0015092210500752888>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-059
 light_source {
@@ -429,6 +491,7 @@ light_source {
   color rgb <0.013434781083185666, 0.011098352010192656, 0.003713436953370208>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-060
 light_source {
@@ -436,6 +499,7 @@ light_source {
   color rgb <0.013300586876650889, 0.010979758863589482, 0.0020341925331950187>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-061
 light_source {
@@ -443,6 +507,7 @@ light_source {
   color rgb <0.013295668718187376, 0.01085676826095148, 0.002731800314927732>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-062
 light_source {
@@ -450,6 +515,7 @@ light_source {
   color rgb <0.013820594687411184, 0.01062161661030198, 0.002861902717304523>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // light-063
 light_source {
@@ -457,6 +523,7 @@ light_source {
   color rgb <0.011098563543616359, 0.011370959723082146, 0.0018946274299431723>
   parallel
   point_at <0, 0, 0>
+  transform { LightRig_Transform }
 }
 // The residual: 0 fill lights.
 

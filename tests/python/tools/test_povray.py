@@ -97,6 +97,29 @@ def test_a_scene_larger_than_the_light_distance_declares_a_farther_one(exported,
     assert near.max() > 0 and np.abs(near - moved).max() < 5e-3 and moved.mean() == pytest.approx(near.mean(), rel=1e-3)
 
 
+@pytest.mark.parametrize("residual", ["fill", "sky"])
+def test_a_declared_transform_turns_lights_and_sky_together(with_residual, tmp_path, residual):
+    """The rig turned 90° about y lights the sample scene (a sphere on a plane, both round the
+    y axis) as the rig unturned does a camera turned -90°: lights, fill lights and sky alike."""
+    include = tmp_path / "sunrise.inc"
+    lightrig("-q", "export", with_residual["json"], "-o", include, "--pov-residual", residual)
+    camera = "  angle 40\n}"
+    assert camera in SCENE.read_text()
+    turned_camera = SCENE.read_text().replace(camera, "  angle 40\n  rotate y * -90\n}", 1)
+
+    def rendered(before="", scene_text=None):
+        render(tmp_path, include, before=before, scene_text=scene_text)
+        return canon.read_exr(tmp_path / "render.exr")
+
+    turned = rendered("#declare LightRig_Transform = transform { rotate y * 90 }\n")
+    seen_turned = rendered(scene_text=turned_camera)
+    still = rendered()
+    assert np.abs(still - turned).mean() > 0.1, "the turn changes the picture (measured: by 0.32 on average)"
+    # The sky's pictures are equal; turned fill lights sample their disks along other axes
+    # (measured: pixels by 0.0085 at most, the means 8e-4 apart).
+    assert np.abs(turned - seen_turned).max() < 0.015 and turned.mean() == pytest.approx(seen_turned.mean(), rel=2e-3)
+
+
 def test_hostile_source_name_parses(hostile):
     render(hostile["folder"], hostile["inc"])
 
