@@ -1,6 +1,6 @@
 //! Radiance RGBE (.hdr) reader, on the `image` crate's decoder: flat and run-length-encoded
-//! scanlines, `-Y H +X W` orientation, the primaries of a `PRIMARIES=` line. RGBE decodes as (R, G, B)·2^(E − 136)
-//! (Greg Ward, "Real Pixels", Graphics Gems II).
+//! scanlines, `-Y H +X W` orientation, the primaries of a `PRIMARIES=` line. RGBE decodes as
+//! (R, G, B)·2^(E − 136) (Greg Ward, "Real Pixels", Graphics Gems II).
 
 use super::{primaries::Chromaticities, Limits, RawImage};
 use crate::error::{Error, Result};

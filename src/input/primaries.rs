@@ -26,14 +26,18 @@ pub const REC709: Chromaticities = Chromaticities { red: [0.64, 0.33], green: [0
 /// The ACES white point (≈ D60), SMPTE ST 2065-1.
 const ACES_WHITE: [f64; 2] = [0.32168, 0.33767];
 
-/// Primaries a message names rather than lists (SMPTE ST 2065-1, S-2014-004, ITU-R BT.2020,
-/// SMPTE EG 432-1).
-const NAMED: [(&str, Chromaticities); 4] = [
-    ("ACEScg (AP1)", Chromaticities { red: [0.713, 0.293], green: [0.165, 0.830], blue: [0.128, 0.044], white: ACES_WHITE }),
-    ("ACES2065-1 (AP0)", Chromaticities { red: [0.7347, 0.2653], green: [0.0, 1.0], blue: [0.0001, -0.0770], white: ACES_WHITE }),
-    ("Rec. 2020", Chromaticities { red: [0.708, 0.292], green: [0.170, 0.797], blue: [0.131, 0.046], white: REC709.white }),
-    ("Display P3", Chromaticities { red: [0.680, 0.320], green: [0.265, 0.690], blue: [0.150, 0.060], white: REC709.white }),
-];
+/// ACEScg's AP1 primaries (Academy S-2014-004).
+const ACESCG: Chromaticities = Chromaticities { red: [0.713, 0.293], green: [0.165, 0.830], blue: [0.128, 0.044], white: ACES_WHITE };
+/// ACES2065-1's AP0 primaries (SMPTE ST 2065-1).
+const ACES2065_1: Chromaticities = Chromaticities { red: [0.7347, 0.2653], green: [0.0, 1.0], blue: [0.0001, -0.0770], white: ACES_WHITE };
+/// ITU-R BT.2020, D65.
+const REC2020: Chromaticities = Chromaticities { red: [0.708, 0.292], green: [0.170, 0.797], blue: [0.131, 0.046], white: REC709.white };
+/// Display P3: SMPTE EG 432-1's primaries with the D65 white.
+const DISPLAY_P3: Chromaticities = Chromaticities { red: [0.680, 0.320], green: [0.265, 0.690], blue: [0.150, 0.060], white: REC709.white };
+
+/// Primaries a message names rather than lists.
+const NAMED: [(&str, Chromaticities); 4] =
+    [("ACEScg (AP1)", ACESCG), ("ACES2065-1 (AP0)", ACES2065_1), ("Rec. 2020", REC2020), ("Display P3", DISPLAY_P3)];
 
 /// Which primaries a map's values are in (`--primaries`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
@@ -59,14 +63,13 @@ impl Primaries {
     /// The chromaticities the values are in, given those the file names (`file`).
     #[must_use]
     pub fn of(self, file: Option<Chromaticities>) -> Option<Chromaticities> {
-        let named = |i: usize| Some(NAMED[i].1);
         match self {
             Primaries::File => file,
             Primaries::Rec709 => Some(REC709),
-            Primaries::Acescg => named(0),
-            Primaries::Aces2065_1 => named(1),
-            Primaries::Rec2020 => named(2),
-            Primaries::DisplayP3 => named(3),
+            Primaries::Acescg => Some(ACESCG),
+            Primaries::Aces2065_1 => Some(ACES2065_1),
+            Primaries::Rec2020 => Some(REC2020),
+            Primaries::DisplayP3 => Some(DISPLAY_P3),
         }
     }
 }
@@ -150,16 +153,12 @@ pub fn convert(pixels: &mut [[f32; 3]], m: &DMat3) {
 mod tests {
     use super::*;
 
-    fn named(name: &str) -> Chromaticities {
-        NAMED.iter().find(|(n, _)| *n == name).unwrap().1
-    }
-
     #[test]
     fn acescg_to_rec709_is_the_published_matrix() {
         // ACEScg → linear Rec. 709 with Bradford adaptation, as the ACES reference
         // implementation and colour-science publish it (rounded to 5 places).
         let published = [[1.70505, -0.62179, -0.08326], [-0.13026, 1.14080, -0.01055], [-0.02400, -0.12897, 1.15297]];
-        let m = named("ACEScg (AP1)").to_rec709().unwrap().unwrap();
+        let m = ACESCG.to_rec709().unwrap().unwrap();
         for (row, expected) in published.iter().enumerate() {
             for (col, value) in expected.iter().enumerate() {
                 assert!((m.row(row)[col] - value).abs() < 6e-5, "row {row} col {col}: {} vs {value}", m.row(row)[col]);
@@ -189,7 +188,7 @@ mod tests {
             white: [0.3457084000110626, 0.35854125022888184],
         };
         assert_eq!(icc.to_rec709().unwrap(), None);
-        assert_eq!(named("Rec. 2020").describe(), "Rec. 2020");
+        assert_eq!(REC2020.describe(), "Rec. 2020");
     }
 
     #[test]
