@@ -43,9 +43,8 @@ def pack_residual(world, name):
     """Packs the residual image the rig's `world` loaded (from a temporary folder, which goes
     away) as the image "NAME residual"; nothing for a world without one (an empty residual).
     Found through the world, not by the file's name, which another image may have."""
-    for node in world.node_tree.nodes if world is not None and world.get(rig_builder.TAG) else ():
-        image = node.image if node.type == "TEX_ENVIRONMENT" else None
-        if image is not None and image.get(rig_builder.TAG) and image.packed_file is None:
+    for image in rig_builder.residual_images(world):
+        if image.packed_file is None:
             image.pack()
             image.name = name + " residual"
 

@@ -78,10 +78,10 @@ def _rig_world(scene, name, residual_image, original=None, camera_sees_original=
     alone."""
     for old in {scene.world, bpy.data.worlds.get(name)} - {None, original}:
         if old.get(TAG) and not _shown_elsewhere(old, scene):
-            images = [node.image for node in old.node_tree.nodes if node.type == "TEX_ENVIRONMENT"]
+            images = residual_images(old)
             bpy.data.worlds.remove(old)
             for image in images:
-                if image is not None and image.get(TAG) and image.users == 0:
+                if image.users == 0:
                     bpy.data.images.remove(image)
     shown = original is not None and original.node_tree is not None and world_output(original.node_tree) is not None
     world = original.copy() if shown else bpy.data.worlds.new(name)
@@ -124,6 +124,12 @@ def _rig_world(scene, name, residual_image, original=None, camera_sees_original=
     else:
         links.new(background.outputs["Background"], output.inputs["Surface"])
     return world
+
+
+def residual_images(world):
+    """The residual images this builder loaded that `world`'s nodes show."""
+    nodes = world.node_tree.nodes if world is not None and world.node_tree is not None else ()
+    return [node.image for node in nodes if node.type == "TEX_ENVIRONMENT" and node.image is not None and node.image.get(TAG)]
 
 
 def _residual_lookup(nodes, links, rotation):
