@@ -280,13 +280,6 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded> {
 pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loaded> {
     let format = Format::sniff(bytes)?;
     let mut raw = decode(format, bytes, options)?;
-    let primaries = match options.primaries.of(raw.primaries) {
-        Some(named) => named.to_rec709()?.map(|to_rec709| {
-            primaries::convert(&mut raw.pixels, &to_rec709);
-            named.describe()
-        }),
-        None => None,
-    };
     let projection = match options.projection {
         Some(p) => p,
         None if raw.width == 2 * raw.height || (raw.width, raw.height) == (1, 1) => Projection::Latlong,
@@ -297,6 +290,14 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
             )))
         }
         None => return Err(Error::invalid(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height))),
+    };
+    // After the shape is known good: a refused map is not converted first.
+    let primaries = match options.primaries.of(raw.primaries) {
+        Some(named) => named.to_rec709()?.map(|to_rec709| {
+            primaries::convert(&mut raw.pixels, &to_rec709);
+            named.describe()
+        }),
+        None => None,
     };
     let source = Source {
         path: path.to_string(),
