@@ -171,11 +171,8 @@ fn the_same_input_gives_byte_identical_output() {
 #[test]
 fn a_map_in_other_primaries_says_it_was_converted_and_the_rig_records_it() {
     let dir = tempfile::tempdir().unwrap();
-    let hdr = std::fs::read(shared_hdri("blender-data_sunrise.hdr")).unwrap();
-    let first = hdr.iter().position(|&b| b == b'\n').unwrap() + 1;
-    let line = b"PRIMARIES= 0.713 0.293 0.165 0.830 0.128 0.044 0.32168 0.33767\n";
     let map = dir.path().join("aces.hdr");
-    std::fs::write(&map, [&hdr[..first], &line[..], &hdr[first..]].concat()).unwrap();
+    std::fs::write(&map, common::sunrise_hdr_with(common::ACESCG_PRIMARIES)).unwrap();
     let rig_path = dir.path().join("aces.json");
     let out = lightrig(&["extract", path(&map), "-o", path(&rig_path)]);
     assert!(stderr(&out).contains("converted from ACEScg (AP1) primaries to linear Rec. 709"), "{}", stderr(&out));

@@ -249,20 +249,15 @@ fn an_acescg_exr_is_converted_to_the_rec709_it_was_made_from() {
 #[test]
 fn a_radiance_primaries_line_is_converted_and_a_broken_one_refused() {
     let hdr = std::fs::read(shared_hdri("blender-data_sunrise.hdr")).unwrap();
-    let with_line = |line: &str| {
-        let first = hdr.iter().position(|&b| b == b'\n').unwrap() + 1;
-        [&hdr[..first], line.as_bytes(), b"\n", &hdr[first..]].concat()
-    };
     let plain = load_bytes(&hdr, "s.hdr", &LoadOptions::default()).unwrap();
-    let aces =
-        load_bytes(&with_line("PRIMARIES= 0.713 0.293 0.165 0.830 0.128 0.044 0.32168 0.33767"), "a.hdr", &LoadOptions::default()).unwrap();
+    let aces = load_bytes(&sunrise_hdr_with(ACESCG_PRIMARIES), "a.hdr", &LoadOptions::default()).unwrap();
     assert_eq!(aces.source.primaries.as_deref(), Some("ACEScg (AP1)"));
     for (got, p) in aces.map.pixels.iter().zip(&plain.map.pixels) {
         let want = times(AP1_TO_REC709, *p).map(|c| c.max(0.0));
         let scale = p.iter().fold(f32::MIN_POSITIVE, |m, &c| m.max(c));
         assert!((0..3).all(|c| (got[c] - want[c]).abs() <= 1e-4 * scale), "{got:?} vs {want:?}");
     }
-    let err = load_bytes(&with_line("PRIMARIES= 0.64 0.33 0.30"), "b.hdr", &LoadOptions::default()).unwrap_err();
+    let err = load_bytes(&sunrise_hdr_with("PRIMARIES= 0.64 0.33 0.30"), "b.hdr", &LoadOptions::default()).unwrap_err();
     assert!(err.to_string().contains("PRIMARIES") && err.to_string().contains("eight numbers"), "{err}");
 }
 

@@ -12,6 +12,16 @@ pub fn shared_hdri(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/hdri").join(name)
 }
 
+/// ACEScg's primaries as a Radiance header states them.
+pub const ACESCG_PRIMARIES: &str = "PRIMARIES= 0.713 0.293 0.165 0.830 0.128 0.044 0.32168 0.33767";
+
+/// The shared sunrise map as Radiance RGBE, with `line` added to its header (after the magic).
+pub fn sunrise_hdr_with(line: &str) -> Vec<u8> {
+    let hdr = std::fs::read(shared_hdri("blender-data_sunrise.hdr")).unwrap();
+    let first = hdr.iter().position(|&b| b == b'\n').unwrap() + 1;
+    [&hdr[..first], line.as_bytes(), b"\n", &hdr[first..]].concat()
+}
+
 /// Every shared EXR map.
 pub fn shared_maps() -> Vec<PathBuf> {
     let mut maps: Vec<PathBuf> = std::fs::read_dir(shared_hdri(""))
