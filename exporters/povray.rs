@@ -1,4 +1,4 @@
-//! POV-Ray 3.7 include file (.inc), guarded by `#ifndef`, in POV-Ray's left-handed y-up axes
+//! POV-Ray 3.7 include file (.inc), guarded by `#ifndef` on a hash of the rig, in POV-Ray's left-handed y-up axes
 //! (<x, y, z>_pov = <x, z, y>_rig).
 //!
 //! Each light is a `parallel` light_source placed at `LightRig_Distance` (`distance` unless the
@@ -15,6 +15,7 @@ use crate::error::Result;
 use crate::rig::Rig;
 use crate::units::{disk_diameter_subtending, pov_colour_from_irradiance, pov_from_rig};
 use glam::DVec3;
+use sha2::{Digest, Sha256};
 use std::fmt::Write;
 
 /// The POV-Ray include writer.
@@ -40,11 +41,10 @@ impl Exporter for PovRay {
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
         let sky = if options.pov_residual == PovResidual::Sky { residual::image_file(rig, options)? } else { None };
         let distance = options.light_distance()?;
+        // Everything inside the include guard; its defaults are #local, so each rig keeps the
+        // ones it was written with and leaves none to the scene or to the next rig.
         let mut s = String::new();
-        let _ = writeln!(s, "// Light rig for POV-Ray 3.7, written by {}.", ascii_only(&rig.generator));
-        let _ = writeln!(s, "// Use with finish {{ diffuse 1 ambient 0 }}: light colours are E/pi.");
-        let _ = writeln!(s, "#ifndef (LightRig_Inc_Temp)");
-        let _ = writeln!(s, "#declare LightRig_Inc_Temp = version;");
+        let _ = writeln!(s, "#local LightRig_Version = version;");
         let _ = writeln!(s, "#version 3.7;");
         let _ = writeln!(s);
         let _ = writeln!(s, "#declare LightRig_Source = {};", pov_string(&rig.source.path));
@@ -53,11 +53,11 @@ impl Exporter for PovRay {
         // scene must be able to move the lights out; area lights are sized per unit of it.
         let _ = writeln!(s, "// Lights stand LightRig_Distance units out and are shadowed only by what is nearer:");
         let _ = writeln!(s, "// for a larger scene, #declare LightRig_Distance = (more than its size); before the #include.");
-        let _ = writeln!(s, "#ifndef (LightRig_Distance) #declare LightRig_Distance = {}; #end", num(distance));
+        let _ = writeln!(s, "#ifndef (LightRig_Distance) #local LightRig_Distance = {}; #end", num(distance));
         // Turning an HDRI is everyday work; a union cannot hold the sky_sphere, a transform can.
         let _ = writeln!(s, "// To turn the rig, lights and sky together: #declare LightRig_Transform = transform {{ rotate y * 30 }}");
         let _ = writeln!(s, "// before the #include.");
-        let _ = writeln!(s, "#ifndef (LightRig_Transform) #declare LightRig_Transform = transform {{ }} #end");
+        let _ = writeln!(s, "#ifndef (LightRig_Transform) #local LightRig_Transform = transform {{ }} #end");
         let _ = writeln!(s, "#declare LightRig_Lights = {};", rig.lights.len());
         let _ = writeln!(s);
         for light in &rig.lights {
@@ -84,7 +84,7 @@ impl Exporter for PovRay {
                     let _ = writeln!(s, "// The residual as an HDR sky for radiosity, from the image {image_name} beside this file.");
                     let _ = writeln!(s, "// Rendering in another folder, #declare LightRig_Folder = \"path/to/this/folder/\";");
                     let _ = writeln!(s, "// before the #include (or add the folder to POV-Ray's Library_Path, +L).");
-                    let _ = writeln!(s, "#ifndef (LightRig_Folder) #declare LightRig_Folder = \"\"; #end");
+                    let _ = writeln!(s, "#ifndef (LightRig_Folder) #local LightRig_Folder = \"\"; #end");
                     let _ = writeln!(s, "sky_sphere {{");
                     let _ = writeln!(s, "  pigment {{");
                     let _ =
@@ -101,9 +101,19 @@ impl Exporter for PovRay {
             PovResidual::None => {}
         }
         let _ = writeln!(s);
-        let _ = writeln!(s, "#version LightRig_Inc_Temp;");
-        let _ = writeln!(s, "#end");
-        Ok(Written { main: s.into_bytes(), sidecars: sky.into_iter().collect() })
+        let _ = writeln!(s, "#version LightRig_Version;");
+        // The guard is named after the rig, so a rig included twice lights the scene once and
+        // another rig still lights it too.
+        let digest = Sha256::digest(s.as_bytes());
+        let guard = format!("LightRig_{:016x}", u64::from_be_bytes(digest[..8].try_into().expect("8 of 32 bytes")));
+        let mut file = String::new();
+        let _ = writeln!(file, "// Light rig for POV-Ray 3.7, written by {}.", ascii_only(&rig.generator));
+        let _ = writeln!(file, "// Use with finish {{ diffuse 1 ambient 0 }}: light colours are E/pi.");
+        let _ = writeln!(file, "#ifndef ({guard})");
+        let _ = writeln!(file, "#declare {guard} = 1;");
+        file.push_str(&s);
+        let _ = writeln!(file, "#end");
+        Ok(Written { main: file.into_bytes(), sidecars: sky.into_iter().collect() })
     }
 }
 

@@ -1,16 +1,17 @@
 // Light rig for POV-Ray 3.7, written by lightrig 0.1.0.
 // Use with finish { diffuse 1 ambient 0 }: light colours are E/pi.
-#ifndef (LightRig_Inc_Temp)
-#declare LightRig_Inc_Temp = version;
+#ifndef (LightRig_8dc03deaa7344d4f)
+#declare LightRig_8dc03deaa7344d4f = 1;
+#local LightRig_Version = version;
 #version 3.7;
 
 #declare LightRig_Source = "samples/sunrise.exr";
 // Lights stand LightRig_Distance units out and are shadowed only by what is nearer:
 // for a larger scene, #declare LightRig_Distance = (more than its size); before the #include.
-#ifndef (LightRig_Distance) #declare LightRig_Distance = 1000; #end
+#ifndef (LightRig_Distance) #local LightRig_Distance = 1000; #end
 // To turn the rig, lights and sky together: #declare LightRig_Transform = transform { rotate y * 30 }
 // before the #include.
-#ifndef (LightRig_Transform) #declare LightRig_Transform = transform { } #end
+#ifndef (LightRig_Transform) #local LightRig_Transform = transform { } #end
 #declare LightRig_Lights = 64;
 
 // light-000
@@ -527,5 +528,5 @@ light_source {
 }
 // The residual: 0 fill lights.
 
-#version LightRig_Inc_Temp;
+#version LightRig_Version;
 #end

@@ -1,6 +1,7 @@
 """POV-Ray: the include parses cleanly in real POV-Ray and the scene renders, with each of the
 residual forms and with area lights."""
 
+import functools
 import os
 import shutil
 import subprocess
@@ -35,6 +36,21 @@ def render(folder, include, width=48, height=36, before="", scene_text=None):
     return done
 
 
+def blocked_scene(rig, scale):
+    """The ground 3000·scale units out, seen from above, and a ball in front of the rig's sun."""
+    sun = max(rig["lights"], key=lambda light: light["irradiance"][1])["direction"]
+    return "\n".join([
+        "#version 3.7;",
+        "global_settings { assumed_gamma 1.0 }",
+        '#include "sunrise.inc"',
+        "#declare K = %r;" % scale,
+        "#declare P = <3000, 0, 0> * K;",
+        "camera { orthographic location P + <0, 100, 0> * K look_at P sky z right x * 10 * K up z * 10 * K }",
+        "plane { y, 0 pigment { rgb 1 } finish { diffuse 1 ambient 0 } }",
+        "sphere { P + 300 * K * <%r, %r, %r>, 100 * K pigment { rgb 1 } }" % (sun[0], sun[2], sun[1]),  # POV-Ray's <x, z, y>
+    ])
+
+
 @pytest.mark.parametrize("extra", [[], ["--pov-area-lights"], ["--pov-residual", "sky"], ["--pov-residual", "none"]])
 def test_include_parses_and_renders(exported, tmp_path, extra):
     include = tmp_path / "rig.inc"
@@ -64,22 +80,7 @@ def test_a_scene_larger_than_the_light_distance_declares_a_farther_one(exported,
     all, renders the same at either distance."""
     include = tmp_path / "one.inc"
     lightrig("-q", "export", exported["json"], "-o", include, "--pov-area-lights", "--fill-lights", "0")
-    sun = max(exported["rig"]["lights"], key=lambda light: light["irradiance"][1])["direction"]
-    towards_sun = "<%r, %r, %r>" % (sun[0], sun[2], sun[1])  # POV-Ray's <x, z, y>
-
-    def blocked(scale):
-        """The ground 3000·scale units out, seen from above, and a ball in front of the sun."""
-        return "\n".join([
-            "#version 3.7;",
-            "global_settings { assumed_gamma 1.0 }",
-            '#include "sunrise.inc"',
-            "#declare K = %r;" % scale,
-            "#declare P = <3000, 0, 0> * K;",
-            "camera { orthographic location P + <0, 100, 0> * K look_at P sky z right x * 10 * K up z * 10 * K }",
-            "plane { y, 0 pigment { rgb 1 } finish { diffuse 1 ambient 0 } }",
-            "sphere { P + 300 * K * %s, 100 * K pigment { rgb 1 } }" % towards_sun,
-        ])
-
+    blocked = functools.partial(blocked_scene, exported["rig"])
     def rendered(before, scene_text=None, size=(48, 36)):
         render(tmp_path, include, *size, before=before, scene_text=scene_text)
         return canon.read_exr(tmp_path / "render.exr")
@@ -124,9 +125,46 @@ def test_hostile_source_name_parses(hostile):
     render(hostile["folder"], hostile["inc"])
 
 
-def test_include_guard_allows_a_second_include(exported, tmp_path):
-    include = tmp_path / "rig.inc"
-    shutil.copy(exported["inc"], include)
-    twice = tmp_path / "twice.inc"
-    twice.write_text('#include "rig.inc"\n#include "rig.inc"\n')
-    render(tmp_path, twice)
+def test_two_rigs_add_and_one_rig_twice_counts_once(exported, with_residual, tmp_path):
+    """A scene may take the sun of one rig and the sky of another: both rigs light it, and a rig
+    included twice (by two include files of the scene, say) lights it once."""
+    one, other = tmp_path / "one.inc", tmp_path / "other.inc"
+    lightrig("-q", "export", exported["json"], "-o", one, "--pov-residual", "none")
+    lightrig("-q", "export", with_residual["json"], "-o", other, "--fill-lights", "16")
+    both = tmp_path / "both.inc"
+
+    def rendered(*includes):
+        both.write_text("".join('#include "%s"\n' % include.name for include in includes))
+        render(tmp_path, both)
+        return canon.read_exr(tmp_path / "render.exr")
+
+    a, b = rendered(one), rendered(other)
+    assert a.mean() > 0.05 and b.mean() > 0.05
+    # Lights add; the renders are half floats (measured: 2e-4 apart at most).
+    assert np.allclose(rendered(one, other), a + b, rtol=2e-3, atol=1e-3)
+    assert np.array_equal(rendered(one, one), a) and np.array_equal(rendered(one, other, other, one), rendered(one, other))
+
+
+def test_a_rigs_default_distance_stays_in_its_file(exported, tmp_path):
+    """Each rig stands at the distance it was written with, whichever rig the scene includes
+    first: a rig written 100000 units out is shadowed by the ball 3000 out after a rig at the
+    default 1000 units as it is alone, and neither leaves its defaults to the scene."""
+    near, far = tmp_path / "near.inc", tmp_path / "far.inc"
+    lightrig("-q", "export", exported["json"], "-o", near, "--pov-residual", "none")
+    lightrig("-q", "export", exported["json"], "-o", far, "--pov-residual", "none", "--distance", "100000")
+    both = tmp_path / "both.inc"
+
+    def rendered(*lines):
+        both.write_text("\n".join(lines) + "\n")
+        render(tmp_path, both, 8, 8, scene_text=blocked_scene(exported["rig"], 1.0))
+        return canon.read_exr(tmp_path / "render.exr")
+
+    lit, shadowed = rendered('#include "near.inc"'), rendered('#include "far.inc"')
+    assert lit.mean() > 1.5 * shadowed.mean() > 0
+    after = rendered(
+        '#include "near.inc"',
+        '#ifdef (LightRig_Distance) #error "near.inc left its LightRig_Distance to the scene" #end',
+        '#include "far.inc"',
+        '#ifdef (LightRig_Transform) #error "far.inc left its LightRig_Transform to the scene" #end',
+    )
+    assert np.allclose(after, lit + shadowed, rtol=2e-3, atol=1e-3)
