@@ -146,7 +146,8 @@ fn stage(path: &Path, bytes: &[u8]) -> Result<PathBuf> {
     })
 }
 
-/// Encodes a linear RGB image as a float OpenEXR file (ZIP compression), top row first.
+/// Encodes a linear Rec. 709 image as a float OpenEXR file (ZIP compression), top row first,
+/// whose `chromaticities` say so, for readers that would otherwise assume their own primaries.
 pub fn encode_exr(width: usize, height: usize, pixels: &[[f32; 3]]) -> Result<Vec<u8>> {
     use exr::prelude::{Compression, Encoding, Image, Layer, LayerAttributes, SpecificChannels, Vec2, WritableImage};
     let channels = SpecificChannels::rgb(|p: Vec2<usize>| {
@@ -156,10 +157,9 @@ pub fn encode_exr(width: usize, height: usize, pixels: &[[f32; 3]]) -> Result<Ve
     let mut layer = Layer::new((width, height), LayerAttributes::default(), Encoding::SMALL_LOSSLESS, channels);
     layer.encoding.compression = Compression::ZIP16;
     let mut bytes = std::io::Cursor::new(Vec::new());
-    Image::from_layer(layer)
-        .write()
-        .to_buffered(&mut bytes)
-        .map_err(|e| crate::Error::invalid(format!("could not encode OpenEXR: {e}")))?;
+    let mut image = Image::from_layer(layer);
+    image.attributes.chromaticities = Some(crate::input::primaries::REC709.into());
+    image.write().to_buffered(&mut bytes).map_err(|e| crate::Error::invalid(format!("could not encode OpenEXR: {e}")))?;
     Ok(bytes.into_inner())
 }
 

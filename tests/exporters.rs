@@ -108,6 +108,18 @@ fn an_empty_residual_gets_no_environment_light_and_no_image() {
     }
 }
 
+#[test]
+fn the_residual_image_says_its_primaries_are_rec709() {
+    // Its radiance is lightrig's linear Rec. 709 whatever the map's primaries were: a reader that
+    // honours `chromaticities` (OpenImageIO, Nuke, Mitsuba) must not take it for its own space.
+    let (_, bytes) = residual::image_file(&rig_with_residual(), &Options::default()).unwrap().unwrap();
+    let meta = exr::meta::MetaData::read_from_buffered(std::io::Cursor::new(&bytes), false).unwrap();
+    let stated = meta.headers[0].shared_attributes.chromaticities.expect("a chromaticities attribute");
+    let xy = |v: exr::math::Vec2<f32>| (v.x(), v.y());
+    let stated = [stated.red, stated.green, stated.blue, stated.white].map(xy);
+    assert_eq!(stated, [(0.64, 0.33), (0.30, 0.60), (0.15, 0.06), (0.3127, 0.3290)], "BT.709 primaries, D65 white");
+}
+
 /// Unshadowed irradiance E(n) = Σ Y·Ω·max(0, n·d) of the map (box-downsampled 8×, which keeps
 /// its energy) and of a set of distant lights, over 2562 Fibonacci normals: the relative RMSE
 /// of the fidelity issue.

@@ -173,12 +173,7 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Res
     let layers = colour_layers(&meta.headers).iter().map(Layer::shown).collect();
     // Luminance is luminance in any primaries; only R, G, B are converted.
     let primaries = match layer.layout {
-        Layout::Rgb => layer.header.shared_attributes.chromaticities.map(|c| Chromaticities {
-            red: [c.red.x(), c.red.y()].map(f64::from),
-            green: [c.green.x(), c.green.y()].map(f64::from),
-            blue: [c.blue.x(), c.blue.y()].map(f64::from),
-            white: [c.white.x(), c.white.y()].map(f64::from),
-        }),
+        Layout::Rgb => layer.header.shared_attributes.chromaticities.map(Chromaticities::from),
         Layout::Luminance => None,
     };
     Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name), layers, primaries })

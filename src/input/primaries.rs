@@ -20,6 +20,22 @@ pub struct Chromaticities {
     pub white: [f64; 2],
 }
 
+/// OpenEXR's `chromaticities` attribute, read.
+impl From<exr::meta::attribute::Chromaticities> for Chromaticities {
+    fn from(c: exr::meta::attribute::Chromaticities) -> Self {
+        let xy = |v: exr::math::Vec2<f32>| [v.x(), v.y()].map(f64::from);
+        Chromaticities { red: xy(c.red), green: xy(c.green), blue: xy(c.blue), white: xy(c.white) }
+    }
+}
+
+/// OpenEXR's `chromaticities` attribute, to write.
+impl From<Chromaticities> for exr::meta::attribute::Chromaticities {
+    fn from(c: Chromaticities) -> Self {
+        let xy = |[x, y]: [f64; 2]| exr::math::Vec2(x as f32, y as f32);
+        exr::meta::attribute::Chromaticities { red: xy(c.red), green: xy(c.green), blue: xy(c.blue), white: xy(c.white) }
+    }
+}
+
 /// ITU-R BT.709 primaries with the D65 white (OpenEXR's default when a file names none).
 pub const REC709: Chromaticities = Chromaticities { red: [0.64, 0.33], green: [0.30, 0.60], blue: [0.15, 0.06], white: [0.3127, 0.3290] };
 
