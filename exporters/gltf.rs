@@ -12,7 +12,7 @@ use super::residual::fill_lights;
 use super::{Exporter, FormatInfo, GltfUnits, Options, Written};
 use crate::error::{Error, Result};
 use crate::rig::Rig;
-use crate::units::{gltf_directional, y_up_orientation_towards};
+use crate::units::{gltf_directional, gltf_from_rig, orientation_towards};
 use glam::DVec3;
 use gltf_json::extensions::scene::khr_lights_punctual as khr;
 use gltf_json::validation::Checked;
@@ -88,7 +88,7 @@ fn document(rig: &Rig, options: &Options) -> gltf_json::Root {
             spot: None,
             type_: Checked::Valid(khr::Type::Directional),
         });
-        let q = y_up_orientation_towards(direction);
+        let q = orientation_towards(gltf_from_rig(direction));
         nodes.push(gltf_json::Node {
             name: Some(name),
             rotation: Some(gltf_json::scene::UnitQuaternion([q.x as f32, q.y as f32, q.z as f32, q.w as f32])),

@@ -69,6 +69,8 @@ pub struct Options {
     pub gltf_units: GltfUnits,
     /// USDA light type.
     pub usd_lights: UsdLights,
+    /// USDA stage's up axis.
+    pub usd_up_axis: crate::units::UpAxis,
     /// Distance of positioned lights (USD sphere lights, POV-Ray light positions), scene units.
     pub distance: f64,
     /// Fill lights made from the residual where a target has no environment light.
@@ -89,6 +91,7 @@ impl Default for Options {
             stem: "rig".into(),
             gltf_units: GltfUnits::Standard,
             usd_lights: UsdLights::Sphere,
+            usd_up_axis: crate::units::UpAxis::Y,
             distance: 1000.0,
             fill_lights: 16,
             pov_area_lights: false,

@@ -1,5 +1,6 @@
-//! USDA (text USD) with UsdLux lights, written by hand: `#usda 1.0`, upAxis "Y",
-//! metersPerUnit 1, defaultPrim `/LightRig`.
+//! USDA (text USD) with UsdLux lights, written by hand: `#usda 1.0`, upAxis "Y" (or "Z" with
+//! `--usd-up-axis z`, for the Z-up stage that references it), metersPerUnit 1, defaultPrim
+//! `/LightRig`.
 //!
 //! Default: each light a SphereLight at `distance` towards its direction, of radius
 //! D·sin(θ/2) so it subtends the light's solid angle, normalize off (UsdLux: SphereLight
@@ -9,13 +10,14 @@
 //! (illuminance at normal incidence), angle = angular diameter in degrees, shining along local
 //! −Z. The residual is a DomeLight on a lat-long EXR beside the file; the DomeLight's image
 //! centre faces +Z and its top +Y (UsdLux), and rotateXYZ = (0, 90, 0) turns the centre to +X,
-//! which matches the rig frame's (and Blender's) lat-long (REFERENCE.md).
+//! which matches the rig frame's (and Blender's) lat-long (REFERENCE.md); Z-up, (90, 0, 90)
+//! first turns the top to +Z, then the centre from −Y to +X.
 
 use super::{num, residual, Exporter, FormatInfo, Options, UsdLights, Written};
 use crate::error::Result;
 use crate::rig::Rig;
 use crate::units::{
-    gltf_from_rig, luminance_and_colour, sphere_light_radiance, sphere_radius_subtending, usd_sphere_diameter, y_up_orientation_towards,
+    luminance_and_colour, orientation_towards, sphere_light_radiance, sphere_radius_subtending, usd_from_rig, usd_sphere_diameter, UpAxis,
 };
 use glam::DVec3;
 use std::fmt::Write;
@@ -47,7 +49,8 @@ impl Exporter for Usda {
         let _ = writeln!(s, "    defaultPrim = \"LightRig\"");
         let _ = writeln!(s, "    doc = {}", usd_string(&format!("Light rig written by {}", rig.generator)));
         let _ = writeln!(s, "    metersPerUnit = 1");
-        let _ = writeln!(s, "    upAxis = \"Y\"");
+        let up = options.usd_up_axis;
+        let _ = writeln!(s, "    upAxis = \"{}\"", if up == UpAxis::Z { "Z" } else { "Y" });
         let _ = writeln!(s, ")");
         let _ = writeln!(s);
         let _ = writeln!(s, "def Xform \"LightRig\"");
@@ -59,7 +62,7 @@ impl Exporter for Usda {
                 UsdLights::Sphere => {
                     let diameter = usd_sphere_diameter(light.angular_diameter);
                     let (y, colour) = luminance_and_colour(sphere_light_radiance(light.irradiance, diameter));
-                    let p = gltf_from_rig(direction) * distance;
+                    let p = usd_from_rig(direction, up) * distance;
                     let radius = sphere_radius_subtending(distance, diameter);
                     let _ = writeln!(s, "    def SphereLight \"{name}\"");
                     let _ = writeln!(s, "    {{");
@@ -73,7 +76,7 @@ impl Exporter for Usda {
                 }
                 UsdLights::Distant => {
                     let (y, colour) = luminance_and_colour(light.irradiance);
-                    let q = y_up_orientation_towards(direction);
+                    let q = orientation_towards(usd_from_rig(direction, up));
                     let _ = writeln!(s, "    def DistantLight \"{name}\"");
                     let _ = writeln!(s, "    {{");
                     let _ = writeln!(s, "        float inputs:angle = {}", num(light.angular_diameter.to_degrees()));
@@ -93,7 +96,8 @@ impl Exporter for Usda {
             let _ = writeln!(s, "        float inputs:intensity = 1");
             let _ = writeln!(s, "        asset inputs:texture:file = @./{image_name}@");
             let _ = writeln!(s, "        token inputs:texture:format = \"latlong\"");
-            let _ = writeln!(s, "        float3 xformOp:rotateXYZ = (0, 90, 0)");
+            let turn = if up == UpAxis::Z { "(90, 0, 90)" } else { "(0, 90, 0)" };
+            let _ = writeln!(s, "        float3 xformOp:rotateXYZ = {turn}");
             let _ = writeln!(s, "        uniform token[] xformOpOrder = [\"xformOp:rotateXYZ\"]");
             let _ = writeln!(s, "    }}");
         }

@@ -221,6 +221,10 @@ pub struct WriterArgs {
     /// USDA light type: sphere (SphereLights at --distance) or distant (UsdLux DistantLights).
     #[arg(long, value_enum, value_name = "T", default_value = "sphere")]
     pub usd_lights: crate::exporters::UsdLights,
+    /// USDA up axis: y, or z for a Z-up stage to reference the rig in (Omniverse, Unreal), as USD
+    /// does not turn a referenced layer's axes into the stage's.
+    #[arg(long, value_enum, value_name = "A", default_value = "y")]
+    pub usd_up_axis: crate::units::UpAxis,
     /// Distance of positioned lights (USD sphere lights, POV-Ray light positions), scene units.
     #[arg(long, value_name = "D", default_value_t = 1000.0, allow_negative_numbers = true, value_parser = positive)]
     pub distance: f64,
@@ -300,6 +304,7 @@ impl WriterArgs {
             stem: path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "rig".into()),
             gltf_units: self.gltf_units,
             usd_lights: self.usd_lights,
+            usd_up_axis: self.usd_up_axis,
             distance: self.distance,
             fill_lights: self.fill_lights,
             pov_area_lights: self.pov_area_lights,

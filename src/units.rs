@@ -129,11 +129,32 @@ pub fn mitsuba_travel_from_rig(d: DVec3) -> DVec3 {
     -gltf_from_rig(d)
 }
 
-/// The rotation, in a Y-up target (glTF, USD, Mitsuba), that turns local +Z into the direction
-/// towards the light `d` (rig frame): lights that shine along their local −Z then shine from d.
+/// A USD stage's up axis (its `upAxis` metadata), which lightrig writes in, as the stage that
+/// references the rig has it: USD composes layers without turning one's axes into another's.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum UpAxis {
+    /// Y up, as glTF: Houdini, Maya, usdview's default.
+    #[default]
+    Y,
+    /// Z up: the rig frame itself (Blender's), as Omniverse and Unreal stages are.
+    Z,
+}
+
+/// A USD stage's axes from the rig frame: upAxis "Y" is glTF's ([`gltf_from_rig`]); upAxis "Z"
+/// is the rig frame itself, right-handed and z up.
 #[must_use]
-pub fn y_up_orientation_towards(d: DVec3) -> glam::DQuat {
-    glam::DQuat::from_rotation_arc(DVec3::Z, gltf_from_rig(d).normalize())
+pub fn usd_from_rig(d: DVec3, up: UpAxis) -> DVec3 {
+    match up {
+        UpAxis::Y => gltf_from_rig(d),
+        UpAxis::Z => d,
+    }
+}
+
+/// The rotation that turns local +Z into `towards` (in the target's axes): lights that shine
+/// along their local −Z (glTF, UsdLux, Mitsuba) then shine from there.
+#[must_use]
+pub fn orientation_towards(towards: DVec3) -> glam::DQuat {
+    glam::DQuat::from_rotation_arc(DVec3::Z, towards.normalize())
 }
 
 #[cfg(test)]
@@ -154,9 +175,12 @@ mod tests {
     #[test]
     fn orientation_turns_local_minus_z_into_the_light_travel_direction() {
         let d = DVec3::new(0.3, -0.4, 0.8).normalize();
-        let q = y_up_orientation_towards(d);
+        let q = orientation_towards(gltf_from_rig(d));
         let shines = q * -DVec3::Z;
         assert!((shines + gltf_from_rig(d)).length() < 1e-12);
+        // USD Z-up is the rig frame, USD Y-up glTF's.
+        assert_eq!(usd_from_rig(d, UpAxis::Z), d);
+        assert_eq!(usd_from_rig(d, UpAxis::Y), gltf_from_rig(d));
     }
 
     #[test]

@@ -10,7 +10,7 @@ from conftest import angle_deg, luminance, need
 
 try:
     import bpy
-    from mathutils import Vector
+    from mathutils import Euler, Vector
 except ImportError:
     bpy = None
 
@@ -211,3 +211,35 @@ def test_blender_usd_importer_reads_sphere_lights(exported):
     obj = next(o for o in points if o.name.startswith(item["id"].replace("-", "_")))
     # REFERENCE.md: SphereLight -> point light of energy pi x intensity, radius kept.
     assert obj.data.shadow_soft_size == pytest.approx(1000 * math.sin(item["angular_diameter"] / 2), rel=1e-4)
+
+
+@pytest.mark.parametrize("lights", ["sphere", "distant"])
+def test_blender_usd_importer_reads_a_z_up_stage_as_the_y_up_one(with_residual, tmp_path, lights):
+    """Blender's importer turns a Y-up stage into its Z-up frame and takes a Z-up one as it is:
+    the --usd-up-axis z stage must give the same lights, where they were, and the same world."""
+    from conftest import lightrig
+
+    def imported(up):
+        out = tmp_path / f"{up}.usda"
+        lightrig("-q", "export", with_residual["json"], "-o", out, "--usd-lights", lights, "--usd-up-axis", up)
+        fresh_scene()
+        bpy.context.scene.world = bpy.data.worlds.new("World")
+        bpy.ops.wm.usd_import(filepath=str(out))
+        bpy.context.view_layer.update()
+        # What a light's place is: a point light's position, a sun's direction (not its roll).
+        placed = {o.name: Vector(o.matrix_world.translation if lights == "sphere" else shines(o))
+                  for o in bpy.data.objects if o.type == "LIGHT"}
+        mapping = next(n for n in bpy.context.scene.world.node_tree.nodes if n.type == "MAPPING")
+        return placed, Euler(mapping.inputs["Rotation"].default_value).to_matrix()
+
+    (y_lights, y_world), (z_lights, z_world) = imported("y"), imported("z")
+    assert sorted(y_lights) == sorted(z_lights) and len(z_lights) == len(with_residual["rig"]["lights"])
+    for name, placed in z_lights.items():
+        assert (placed - y_lights[name]).length < 1e-6 * placed.length, name
+    # Blender lays the dome's image as its own world, turned by the Mapping node (measured: a
+    # Z-up dome turned (0, 0, 30) shows as Mapping rotation (90°, 30°, 90°)).
+    assert max(abs(a - b) for a, b in zip(_flat(z_world), _flat(y_world))) < 1e-6
+
+
+def _flat(matrix):
+    return [value for row in matrix for value in row]

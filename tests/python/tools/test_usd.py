@@ -85,9 +85,28 @@ def test_dome_light_points_at_the_residual_image(with_residual):
     asset = dome.GetTextureFileAttr().Get()
     assert asset.resolvedPath and asset.resolvedPath.endswith("sunrise.residual.exr")
     xf = UsdGeom.Xformable(dome.GetPrim()).ComputeLocalToWorldTransform(Usd.TimeCode.Default())
-    # The dome's image centre (+Z unrotated) must face the rig's +X, which is USD's +X.
-    centre = xf.TransformDir(Gf.Vec3d(0, 0, 1))
-    assert angle_deg(tuple(centre), (1, 0, 0)) < 1e-6
+    # The dome's image centre (+Z unrotated) must face the rig's +X, which is USD's +X, and its
+    # top (+Y unrotated) the stage's up.
+    assert angle_deg(tuple(xf.TransformDir(Gf.Vec3d(0, 0, 1))), (1, 0, 0)) < 1e-6
+    assert angle_deg(tuple(xf.TransformDir(Gf.Vec3d(0, 1, 0))), (0, 1, 0)) < 1e-6
+
+
+@pytest.mark.parametrize("lights", ["sphere", "distant"])
+def test_a_z_up_stage_puts_every_light_and_the_dome_where_the_rig_has_them(with_residual, tmp_path, lights):
+    """With --usd-up-axis z the stage is the rig frame itself (right-handed, z up): each light at
+    its direction, and the dome's top up and its centre at +X, as in the Y-up stage turned."""
+    out = tmp_path / "z-up.usda"
+    lightrig("-q", "export", with_residual["json"], "-o", out, "--usd-lights", lights, "--usd-up-axis", "z")
+    stage = open_stage(out)
+    assert UsdGeom.GetStageUpAxis(stage) == "Z" and validation_errors(stage) == []
+    now = Usd.TimeCode.Default()
+    for item in with_residual["rig"]["lights"]:
+        xf = UsdGeom.Xformable(stage.GetPrimAtPath("/LightRig/" + item["id"].replace("-", "_"))).ComputeLocalToWorldTransform(now)
+        towards = xf.ExtractTranslation() if lights == "sphere" else -xf.TransformDir(Gf.Vec3d(0, 0, -1))
+        assert angle_deg(tuple(towards), item["direction"]) < 1e-4, item["id"]
+    dome = UsdGeom.Xformable(stage.GetPrimAtPath("/LightRig/Residual")).ComputeLocalToWorldTransform(now)
+    assert angle_deg(tuple(dome.TransformDir(Gf.Vec3d(0, 0, 1))), (1, 0, 0)) < 1e-6
+    assert angle_deg(tuple(dome.TransformDir(Gf.Vec3d(0, 1, 0))), (0, 0, 1)) < 1e-6
 
 
 def test_an_empty_residual_gets_no_dome_light(exported):
