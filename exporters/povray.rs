@@ -1,5 +1,5 @@
-//! POV-Ray 3.7 include file (.inc), guarded by `#ifndef` on a hash of the rig, in POV-Ray's left-handed y-up axes
-//! (<x, y, z>_pov = <x, z, y>_rig).
+//! POV-Ray 3.7 include file (.inc), guarded by `#ifndef` on a hash of the rig, in POV-Ray's
+//! left-handed y-up axes (<x, y, z>_pov = <x, z, y>_rig).
 //!
 //! Each light is a `parallel` light_source placed at `LightRig_Distance` (`distance` unless the
 //! scene declares it first) towards its direction with `point_at <0,0,0>`, colour = E/π:
