@@ -30,7 +30,7 @@ impl Exporter for Mitsuba {
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
         let image = residual::image_file(rig, options)?;
         let image_name = image.as_ref().map(|(name, _)| name.as_str());
-        let xml = scene(rig, image_name).map_err(|e| Error::invalid(format!("could not write XML: {e}")))?;
+        let xml = scene(rig, image_name, &options.safe_stem()).map_err(|e| Error::invalid(format!("could not write XML: {e}")))?;
         Ok(Written { main: xml, sidecars: image.into_iter().collect() })
     }
 }
@@ -38,8 +38,9 @@ impl Exporter for Mitsuba {
 /// The scene parameter that holds the folder of the residual's image.
 const FOLDER: &str = "lightrig_folder";
 
-/// The scene: a directional emitter per light, and the residual's envmap if it has one.
-fn scene(rig: &Rig, residual_image: Option<&str>) -> std::io::Result<Vec<u8>> {
+/// The scene: a directional emitter per light, and the residual's envmap if it has one. Their
+/// ids begin with `stem`, so that a scene can include two rigs (Mitsuba refuses an id twice).
+fn scene(rig: &Rig, residual_image: Option<&str>, stem: &str) -> std::io::Result<Vec<u8>> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 4);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("utf-8"), None)))?;
     w.write_event(Event::Comment(BytesText::from_escaped(comment_safe(&format!(
@@ -49,7 +50,8 @@ fn scene(rig: &Rig, residual_image: Option<&str>) -> std::io::Result<Vec<u8>> {
     w.write_event(Event::Start(BytesStart::new("scene").with_attributes([("version", "3.0.0")])))?;
     for light in &rig.lights {
         let travel = mitsuba_travel_from_rig(DVec3::from_array(light.direction));
-        w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "directional"), ("id", light.id.as_str())])))?;
+        let id = format!("{stem}_{}", light.id);
+        w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "directional"), ("id", id.as_str())])))?;
         let (x, y, z) = (num(travel.x), num(travel.y), num(travel.z));
         w.write_event(Event::Empty(BytesStart::new("vector").with_attributes([
             ("name", "direction"),
@@ -71,7 +73,8 @@ fn scene(rig: &Rig, residual_image: Option<&str>) -> std::io::Result<Vec<u8>> {
         ))))?;
         w.write_event(Event::Empty(BytesStart::new("default").with_attributes([("name", FOLDER), ("value", ".")])))?;
         let path = format!("${FOLDER}/{image_name}");
-        w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "envmap"), ("id", "residual")])))?;
+        let id = format!("{stem}_residual");
+        w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "envmap"), ("id", id.as_str())])))?;
         w.write_event(Event::Empty(BytesStart::new("string").with_attributes([("name", "filename"), ("value", path.as_str())])))?;
         w.write_event(Event::Start(BytesStart::new("transform").with_attributes([("name", "to_world")])))?;
         w.write_event(Event::Empty(BytesStart::new("rotate").with_attributes([("y", "1"), ("angle", "90")])))?;

@@ -113,11 +113,15 @@ impl Options {
         }
     }
 
-    /// The name of the residual image beside the main file. Made only of `[A-Za-z0-9._-]`, so
-    /// that it needs no escaping in any target (USD asset paths cannot escape `@`).
+    /// The stem made only of `[A-Za-z0-9._-]`, so that a name made from it needs no escaping in
+    /// any target (USD asset paths cannot escape `@`).
+    pub fn safe_stem(&self) -> String {
+        self.stem.chars().map(|c| if c.is_ascii_alphanumeric() || "._-".contains(c) { c } else { '_' }).collect()
+    }
+
+    /// The name of the residual image beside the main file.
     pub fn residual_image_name(&self) -> String {
-        let safe: String = self.stem.chars().map(|c| if c.is_ascii_alphanumeric() || "._-".contains(c) { c } else { '_' }).collect();
-        format!("{safe}.residual.exr")
+        format!("{}.residual.exr", self.safe_stem())
     }
 }
 

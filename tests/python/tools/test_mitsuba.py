@@ -64,7 +64,7 @@ def test_directional_emitters_carry_irradiance_and_direction(exported):
     by_id = {l["id"]: l for l in rig["lights"]}
     found = 0
     for emitter in scene.emitters():
-        name = emitter.id()
+        name = emitter.id().removeprefix("sunrise_")
         if name not in by_id:
             continue
         found += 1
@@ -106,7 +106,7 @@ def test_envmap_is_oriented_like_the_rig(exported, tmp_path):
         scene = mi.load_file(str(xml))
     finally:
         os.chdir(cwd)
-    envmap = [e for e in scene.emitters() if e.id() == "residual"][0]
+    envmap = [e for e in scene.emitters() if e.id().endswith("_residual")][0]
 
     def radiance_towards(d):
         si = mi.SurfaceInteraction3f()
@@ -137,7 +137,7 @@ def test_a_residual_envmap_loads_from_a_scene_in_another_folder(with_residual, t
     (shot / "bare.xml").write_text('<scene version="3.0.0"><include filename="../rig/sunrise.xml"/></scene>')
 
     def envmap_values(scene):
-        envmap = [e for e in scene.emitters() if e.id() == "residual"][0]
+        envmap = [e for e in scene.emitters() if e.id().endswith("_residual")][0]
         return np.array(mi.traverse(envmap)["data"])
 
     own = envmap_values(mi.load_file(str(rig / "sunrise.xml")))
@@ -158,3 +158,19 @@ def test_hostile_xml_loads(hostile):
         mi.load_file(str(hostile["xml"]))
     finally:
         os.chdir(cwd)
+
+
+def test_two_rigs_load_in_one_scene(exported, with_residual, tmp_path):
+    """A scene may take the sun of one rig and the sky of another: their emitters' ids begin with
+    each file's name, so the scene loads with both rigs' lights (Mitsuba refuses an id twice)."""
+    mi = variant()
+    from conftest import lightrig
+
+    lightrig("-q", "export", exported["json"], "-o", tmp_path / "sun.xml")
+    lightrig("-q", "export", with_residual["json"], "-o", tmp_path / "sky.xml")
+    both = tmp_path / "both.xml"
+    both.write_text('<scene version="3.0.0"><include filename="sun.xml"/><include filename="sky.xml"/></scene>')
+    ids = sorted(e.id() for e in mi.load_file(str(both)).emitters())
+    expected = ["sun_" + light["id"] for light in exported["rig"]["lights"]]
+    expected += ["sky_" + light["id"] for light in with_residual["rig"]["lights"]] + ["sky_residual"]
+    assert ids == sorted(expected)
