@@ -246,6 +246,11 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     }
     if !cli.quiet {
         eprint!("{}", report::batch_table(&outcomes));
+        for outcome in &outcomes {
+            if let Ok(rig) = &outcome.result {
+                report_notes(&args.export.notes(rig, &args.export.targets(&outputs_of(&outcome.map))?));
+            }
+        }
     }
     if failed > 0 {
         return Err(Error::invalid(format!("{failed} of {} failed", report::count(outcomes.len(), "map"))));

@@ -99,6 +99,33 @@ fn an_output_that_leaves_the_residual_out_says_so() {
     assert!(quiet.status.success() && quiet.stderr.is_empty());
     // The default rig has no residual to leave out.
     assert!(notes(&[&["extract", path(&map), "--lights", "4"][..], &outputs, &options].concat()).is_empty());
+    // Batch mode says so for each map, after its table.
+    let sunrise = shared_hdri("blender-data_sunrise.exr");
+    std::fs::create_dir(dir.path().join("out")).unwrap();
+    let batch = ["extract", path(&map), path(&sunrise), "--lights", "4", "--lambda", "0", "--out-dir", "out", "--formats", "gltf,inc,json"];
+    let batch_notes = notes(&[&batch[..], &options].concat());
+    let said: Vec<(&str, &str)> = batch_notes
+        .iter()
+        .map(|note| {
+            let (file, rest) = note.strip_prefix("lightrig: note: ").unwrap().split_once(" leaves out the residual, ").unwrap();
+            (file, rest.rsplit_once('(').unwrap().1)
+        })
+        .collect();
+    let file = |name: &str| Path::new("out").join(name).display().to_string();
+    let (gltf, inc) = (
+        ["pmndrs-assets_sky.gltf", "blender-data_sunrise.gltf"].map(file),
+        ["pmndrs-assets_sky.inc", "blender-data_sunrise.inc"].map(file),
+    );
+    assert_eq!(
+        said,
+        [
+            (gltf[0].as_str(), "--fill-lights 0)"),
+            (inc[0].as_str(), "--pov-residual none)"),
+            (gltf[1].as_str(), "--fill-lights 0)"),
+            (inc[1].as_str(), "--pov-residual none)")
+        ]
+    );
+    assert!(batch_notes[0].contains(&percent), "the sky's share as extract alone gives it: {}", batch_notes[0]);
 }
 
 /// `lightrig args` run in a pseudo-terminal by util-linux's `script`: its exit status and what
