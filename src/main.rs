@@ -187,6 +187,9 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
             eprintln!("{found}");
         }
         report_written(&written);
+        if let Some(window) = &loaded.window {
+            eprintln!("lightrig: note: {}: {window}, {}", stdio::input_name(map).display(), input::WINDOW_READ);
+        }
         report_notes(&args.export.notes(&rig, &targets));
     }
     Ok(())

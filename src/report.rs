@@ -154,6 +154,9 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     } else if let Some(layer) = &src.layer {
         let _ = writeln!(s, "layer       {layer}");
     }
+    if let Some(window) = &loaded.window {
+        let _ = writeln!(s, "window      {window}, {}", crate::input::WINDOW_READ);
+    }
     if let Some(primaries) = &src.primaries {
         let _ = writeln!(s, "primaries   {primaries}, converted to linear Rec. 709");
     }

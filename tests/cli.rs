@@ -241,6 +241,23 @@ fn info_describes_the_map() {
     let whole = lightrig(&["info", shared_hdri("blender-data_studio.exr").to_str().unwrap(), "--lambda", "-1", "--spots", "0"]);
     let whole = String::from_utf8(whole.stdout).unwrap();
     assert!(whole.contains("bright spots 1 above τ(λ = -1)") && !whole.contains("azimuth"), "{whole}");
+    assert!(!text.contains("window"), "the studio's data window is its display window");
+}
+
+#[test]
+fn a_cropped_exr_says_which_window_it_was_read_as() {
+    let dir = tempfile::tempdir().unwrap();
+    let map = dir.path().join("cropped.exr");
+    std::fs::write(&map, common::cropped_exr(32, 16, (8, 4), &[[1.0, 0.5, 0.25]; 32 * 16])).unwrap();
+    let said = "OpenEXR data window 32x16 at (8, 4) in a 64x32 display window, read as the data window alone, as Blender reads it";
+    let info = lightrig(&["info", path(&map)]);
+    assert!(String::from_utf8(info.stdout).unwrap().contains(&format!("\nwindow      {said}\n")));
+    let extract = lightrig(&["extract", path(&map), "-o", path(&dir.path().join("r.json"))]);
+    assert!(
+        extract.status.success() && stderr(&extract).contains(&format!("lightrig: note: {}: {said}\n", map.display())),
+        "{}",
+        stderr(&extract)
+    );
 }
 
 #[test]

@@ -326,6 +326,23 @@ fn shapes_that_are_not_a_lat_long_need_to_be_told() {
     assert!(load_bytes(&wrong, "x.gif", &LoadOptions::default()).unwrap_err().to_string().contains("magic"));
 }
 
+#[test]
+fn a_cropped_exr_is_read_as_its_data_window_and_says_so() {
+    // Blender 5.0 shows a cropped file's data window alone, stretched over the sphere (measured):
+    // so does lightrig, that the rig and the world agree, and it says so.
+    let pixels = test_pixels(32, 16);
+    let cropped = load_bytes(&cropped_exr(32, 16, (8, 4), &pixels), "cropped.exr", &LoadOptions::default()).unwrap();
+    assert_eq!(cropped.window.as_deref(), Some("OpenEXR data window 32x16 at (8, 4) in a 64x32 display window"));
+    let whole = load_bytes(&write_exr(32, 16, exr::prelude::Compression::ZIP1, false), "whole.exr", &LoadOptions::default()).unwrap();
+    assert!(whole.window.is_none());
+    assert_eq!(cropped.map.pixels, whole.map.pixels);
+    // A data window not 2:1 is refused with both windows named, not as a map of the wrong shape.
+    let err = load_bytes(&cropped_exr(40, 16, (8, 4), &test_pixels(40, 16)), "odd.exr", &LoadOptions::default()).unwrap_err();
+    let expected = "a lat-long map must be 2:1, this one is 40x16 (OpenEXR data window 40x16 at (8, 4) in a 64x32 display window: \
+                    read as the data window alone, as Blender reads it)";
+    assert_eq!(err.to_string(), expected);
+}
+
 /// Renders a sun-on-sky world into a probe of the given projection, 4×4 sub-samples per pixel.
 fn probe_of_sun(projection: Projection, size: usize, centre: DVec3, radius_deg: f64) -> Vec<[f32; 3]> {
     let probe = Probe::new(projection, size);

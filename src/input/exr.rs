@@ -53,6 +53,25 @@ impl Layer<'_> {
     }
 }
 
+/// The data window described, when it is not the display window (a render region, an
+/// auto-cropped write): Blender 5.0 shows the data window alone, stretched over the sphere
+/// (measured), and so lightrig reads it, that rig and world agree.
+fn cropped(header: &Header) -> Option<String> {
+    let (position, size) = (header.own_attributes.layer_position, header.layer_size);
+    let display = header.shared_attributes.display_window;
+    (position != display.position || size != display.size).then(|| {
+        format!(
+            "OpenEXR data window {}x{} at ({}, {}) in a {}x{} display window",
+            size.width(),
+            size.height(),
+            position.x(),
+            position.y(),
+            display.size.width(),
+            display.size.height()
+        )
+    })
+}
+
 /// Width and height of the layer [`decode`] would read, from the headers alone.
 pub(super) fn dimensions(head: &[u8], wanted: Option<&str>) -> Result<(usize, usize)> {
     let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(head), false).map_err(from_exr)?;
@@ -176,7 +195,7 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Res
         Layout::Rgb => layer.header.shared_attributes.chromaticities.map(Chromaticities::from),
         Layout::Luminance => None,
     };
-    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name), layers, primaries })
+    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name), layers, primaries, window: cropped(layer.header) })
 }
 
 /// Reads `channels` of one part of a multi-part file: the exr crate reads the first part that

@@ -130,7 +130,13 @@ pub struct RawImage {
     pub layers: Vec<String>,
     /// The RGB primaries the file names, if it names any (`pixels` are in them).
     pub primaries: Option<Chromaticities>,
+    /// An OpenEXR data window that is not its display window, described; `pixels` are the data
+    /// window's.
+    pub window: Option<String>,
 }
+
+/// What lightrig makes of an OpenEXR data window that is not the display window.
+pub const WINDOW_READ: &str = "read as the data window alone, as Blender reads it";
 
 /// How messages name an OpenEXR file's own R, G, B among its layers (they have no layer name).
 pub const OWN_LAYER: &str = "(the file's own R, G, B)";
@@ -241,6 +247,8 @@ pub struct Loaded {
     /// Every colour layer the file holds (OpenEXR; empty for other formats), the one read among
     /// them.
     pub layers: Vec<String>,
+    /// An OpenEXR data window read that is not the file's display window ([`RawImage::window`]).
+    pub window: Option<String>,
 }
 
 /// Loading options.
@@ -280,16 +288,19 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded> {
 pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loaded> {
     let format = Format::sniff(bytes)?;
     let mut raw = decode(format, bytes, options)?;
+    let (layers, window) = (raw.layers.clone(), raw.window.clone());
+    // A map of the wrong shape may be a cropped OpenEXR: say which window its size is.
+    let shape_error = |message: String| match &window {
+        Some(window) => Error::invalid(format!("{message} ({window}: {WINDOW_READ})")),
+        None => Error::invalid(message),
+    };
     let projection = match options.projection {
         Some(p) => p,
         None if raw.width == 2 * raw.height || (raw.width, raw.height) == (1, 1) => Projection::Latlong,
         None if raw.width == raw.height => {
-            return Err(Error::invalid(format!(
-                "square image ({0}x{0}): say what it is with --projection angular or mirrorball",
-                raw.width
-            )))
+            return Err(shape_error(format!("square image ({0}x{0}): say what it is with --projection angular or mirrorball", raw.width)))
         }
-        None => return Err(Error::invalid(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height))),
+        None => return Err(shape_error(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height))),
     };
     // After the shape is known good: a refused map is not converted first.
     let primaries = match options.primaries.of(raw.primaries) {
@@ -309,7 +320,6 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
         layer: raw.layer.clone(),
         primaries,
     };
-    let layers = raw.layers.clone();
     let (map, clamped) = match projection {
         Projection::Latlong => {
             // A single pixel is a uniform environment: the 2×1 lat-long of that colour.
@@ -319,7 +329,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
                 raw
             };
             if raw.width != 2 * raw.height {
-                return Err(Error::invalid(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height)));
+                return Err(shape_error(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height)));
             }
             let mut map = EnvMap::new(raw.width, raw.height, raw.pixels);
             // Solid angles from the table: two sines per texel were a tenth of a 4K decode.
@@ -329,7 +339,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
         }
         Projection::Angular | Projection::Mirrorball => {
             if raw.width != raw.height {
-                return Err(Error::invalid(format!(
+                return Err(shape_error(format!(
                     "{} probe must be square, this one is {}x{}",
                     if projection == Projection::Angular { "an angular" } else { "a mirror-ball" },
                     raw.width,
@@ -343,7 +353,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
             (probe.to_latlong(&pixels, &solid_angles), clamped)
         }
     };
-    Ok(Loaded { map, source, clamped, layers })
+    Ok(Loaded { map, source, clamped, layers, window })
 }
 
 fn decode(format: Format, bytes: &[u8], options: &LoadOptions) -> Result<RawImage> {

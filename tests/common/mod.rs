@@ -98,3 +98,20 @@ pub fn exr_of_channels(channels: &[(String, f32)]) -> Vec<u8> {
 pub fn layer(prefix: &str, names: &str, values: &[f32]) -> Vec<(String, f32)> {
     names.chars().zip(values).map(|(c, v)| (format!("{prefix}{c}"), *v)).collect()
 }
+
+/// An OpenEXR file whose `width × height` data window of `pixels` sits at `position` in a 64×32
+/// display window, as a render region or an auto-cropped write leaves it.
+pub fn cropped_exr(width: usize, height: usize, position: (i32, i32), pixels: &[[f32; 3]]) -> Vec<u8> {
+    use exr::prelude::*;
+    let channels = SpecificChannels::rgb(|p: Vec2<usize>| {
+        let [r, g, b] = pixels[p.y() * width + p.x()];
+        (r, g, b)
+    });
+    let attributes = LayerAttributes { layer_position: Vec2(position.0, position.1), ..LayerAttributes::default() };
+    let layer = Layer::new((width, height), attributes, Encoding::FAST_LOSSLESS, channels);
+    let mut image = Image::from_layer(layer);
+    image.attributes.display_window = IntegerBounds::new((0, 0), (64, 32));
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    image.write().to_buffered(&mut bytes).unwrap();
+    bytes.into_inner()
+}
