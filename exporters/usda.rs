@@ -50,7 +50,13 @@ impl Exporter for Usda {
         let _ = writeln!(s, "    doc = {}", usd_string(&format!("Light rig written by {}", rig.generator)));
         let _ = writeln!(s, "    metersPerUnit = 1");
         let up = options.usd_up_axis;
-        let _ = writeln!(s, "    upAxis = \"{}\"", if up == UpAxis::Z { "Z" } else { "Y" });
+        // The stage's upAxis token and the DomeLight turn that faces its image centre to +X
+        // with its top up (module notes), side by side for each axis.
+        let (up_token, dome_turn) = match up {
+            UpAxis::Y => ("Y", "(0, 90, 0)"),
+            UpAxis::Z => ("Z", "(90, 0, 90)"),
+        };
+        let _ = writeln!(s, "    upAxis = \"{up_token}\"");
         let _ = writeln!(s, ")");
         let _ = writeln!(s);
         let _ = writeln!(s, "def Xform \"LightRig\"");
@@ -96,8 +102,7 @@ impl Exporter for Usda {
             let _ = writeln!(s, "        float inputs:intensity = 1");
             let _ = writeln!(s, "        asset inputs:texture:file = @./{image_name}@");
             let _ = writeln!(s, "        token inputs:texture:format = \"latlong\"");
-            let turn = if up == UpAxis::Z { "(90, 0, 90)" } else { "(0, 90, 0)" };
-            let _ = writeln!(s, "        float3 xformOp:rotateXYZ = {turn}");
+            let _ = writeln!(s, "        float3 xformOp:rotateXYZ = {dome_turn}");
             let _ = writeln!(s, "        uniform token[] xformOpOrder = [\"xformOp:rotateXYZ\"]");
             let _ = writeln!(s, "    }}");
         }
