@@ -4,7 +4,7 @@
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 use lightrig::batch::{self, MemoryBudget};
-use lightrig::cli::{Cli, Command, CompareArgs, ExportArgs, ExtractArgs, InfoArgs, MapArgs};
+use lightrig::cli::{Cli, Command, CompareArgs, ExportArgs, ExtractArgs, InfoArgs, MapArgs, Target, WriterArgs};
 use lightrig::input::{self, LoadOptions, Loaded};
 use lightrig::metrics::Cases;
 use lightrig::output::FileSet;
@@ -187,12 +187,16 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
             eprintln!("{found}");
         }
         report_written(&written);
-        if let Some(window) = &loaded.window {
-            eprintln!("lightrig: note: {}: {window}, {}", stdio::input_name(map).display(), input::WINDOW_READ);
-        }
-        report_notes(&args.export.notes(&rig, &targets));
+        report_notes(&notes(map, &loaded, &rig, &args.export, &targets));
     }
     Ok(())
+}
+
+/// What to say of a map's outputs after they are written: how its data window was read, and
+/// the writers' notes (`WriterArgs::notes`).
+fn notes(map: &Path, loaded: &Loaded, rig: &Rig, export: &WriterArgs, targets: &[Target]) -> Vec<String> {
+    let window = loaded.window.as_deref().map(|w| format!("note: {}: {}", stdio::input_name(map).display(), input::window_read(w)));
+    window.into_iter().chain(export.notes(rig, targets)).collect()
 }
 
 /// `extract MAP... --out-dir DIR`: every map in parallel under the memory budget; a summary
@@ -206,15 +210,18 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         let stem = map.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         args.formats.iter().map(|ext| dir.join(format!("{stem}.{ext}"))).collect()
     };
-    // Refuse name clashes, unknown formats and outputs over maps before any work.
+    // Each map's outputs are resolved once, and name clashes, unknown formats and outputs over
+    // maps refused, before any work.
     let maps: Vec<&Path> = args.maps.iter().map(PathBuf::as_path).collect();
+    let mut targets_of = std::collections::HashMap::new();
     let mut seen = std::collections::BTreeMap::new();
-    for map in &args.maps {
+    for map in &maps {
         if stdio::is_dash(map) {
             return Err(Error::invalid("batch mode reads maps from files, not - (standard input): give the map's path"));
         }
-        for (path, _) in args.export.targets(&outputs_of(map))? {
-            lightrig::output::check_target(&path, &maps)?;
+        let targets = args.export.targets(&outputs_of(map))?;
+        for (path, _) in &targets {
+            lightrig::output::check_target(path, &maps)?;
         }
         if let Some(other) = seen.insert(outputs_of(map), map) {
             return Err(Error::invalid(format!(
@@ -224,20 +231,23 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
                 dir.display()
             )));
         }
+        targets_of.insert(*map, targets);
     }
     let workers = args.jobs.or_else(|| std::thread::available_parallelism().ok()).map_or(1, std::num::NonZeroUsize::get);
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let progress = Progress::of_maps(cli, args.maps.len());
-    let work = |map: &Path| -> Result<Rig> {
-        let converted = rig_of(map, args, &|_| {}).and_then(|(_, rig, _, found)| {
-            args.export.files(&rig, &args.export.targets(&outputs_of(map))?, &maps)?.commit()?;
-            Ok((rig, found))
+    let work = |map: &Path| -> Result<(Rig, Vec<String>)> {
+        let targets = &targets_of[map];
+        let converted = rig_of(map, args, &|_| {}).and_then(|(loaded, rig, _, found)| {
+            args.export.files(&rig, targets, &maps)?.commit()?;
+            let notes = notes(map, &loaded, &rig, &args.export, targets);
+            Ok(((rig, notes), found))
         });
         progress.done(|| match &converted {
             Ok((_, found)) => format!("lightrig: done {}{}", map.display(), found.as_ref().map(|f| format!(" ({f})")).unwrap_or_default()),
             Err(_) => format!("lightrig: failed {}", map.display()),
         });
-        converted.map(|(rig, _)| rig)
+        converted.map(|(done, _)| done)
     };
     let outcomes = batch::run(&args.maps, workers, &budget, &|map| batch::estimate(map, &load_options(&args.map)), &work);
     progress.finish();
@@ -249,10 +259,8 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     }
     if !cli.quiet {
         eprint!("{}", report::batch_table(&outcomes));
-        for outcome in &outcomes {
-            if let Ok(rig) = &outcome.result {
-                report_notes(&args.export.notes(rig, &args.export.targets(&outputs_of(&outcome.map))?));
-            }
+        for (_, notes) in outcomes.iter().filter_map(|o| o.result.as_ref().ok()) {
+            report_notes(notes);
         }
     }
     if failed > 0 {
@@ -273,7 +281,7 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     Ok(())
 }
 
-/// The writers' notes (`WriterArgs::notes`), after what was written.
+/// Notes on what was written ([`notes`], or the writers' alone for a rig), after it.
 fn report_notes(notes: &[String]) {
     for note in notes {
         eprintln!("lightrig: {note}");

@@ -155,7 +155,7 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
         let _ = writeln!(s, "layer       {layer}");
     }
     if let Some(window) = &loaded.window {
-        let _ = writeln!(s, "window      {window}, {}", crate::input::WINDOW_READ);
+        let _ = writeln!(s, "window      {}", crate::input::window_read(window));
     }
     if let Some(primaries) = &src.primaries {
         let _ = writeln!(s, "primaries   {primaries}, converted to linear Rec. 709");
@@ -191,15 +191,16 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     s
 }
 
-/// The table `extract --out-dir` prints at the end: one row per map.
-pub fn batch_table(outcomes: &[crate::batch::Outcome<Rig>]) -> String {
+/// The table `extract --out-dir` prints at the end: one row per map, from each map's rig (and
+/// its notes, not shown here).
+pub fn batch_table(outcomes: &[crate::batch::Outcome<(Rig, Vec<String>)>]) -> String {
     let mut s = String::new();
     let width = outcomes.iter().map(|o| o.map.display().to_string().chars().count()).max().unwrap_or(3).max(3);
     let _ = writeln!(s, "{:<width$} {:>7} {:>8} {:>9} {:>8}  status", "map", "lights", "lights%", "residual%", "seconds");
     for o in outcomes {
         let name = o.map.display().to_string();
         match &o.result {
-            Ok(rig) => {
+            Ok((rig, _)) => {
                 let e = &rig.energy;
                 let _ = writeln!(
                     s,

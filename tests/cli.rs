@@ -252,12 +252,15 @@ fn a_cropped_exr_says_which_window_it_was_read_as() {
     let said = "OpenEXR data window 32x16 at (8, 4) in a 64x32 display window, read as the data window alone, as Blender reads it";
     let info = lightrig(&["info", path(&map)]);
     assert!(String::from_utf8(info.stdout).unwrap().contains(&format!("\nwindow      {said}\n")));
+    let note = format!("lightrig: note: {}: {said}\n", map.display());
     let extract = lightrig(&["extract", path(&map), "-o", path(&dir.path().join("r.json"))]);
-    assert!(
-        extract.status.success() && stderr(&extract).contains(&format!("lightrig: note: {}: {said}\n", map.display())),
-        "{}",
-        stderr(&extract)
-    );
+    assert!(extract.status.success() && stderr(&extract).contains(&note), "{}", stderr(&extract));
+    // A batch says it too, after its table, of the cropped map alone.
+    let whole = dir.path().join("whole.exr");
+    std::fs::write(&whole, common::cropped_exr(64, 32, (0, 0), &[[1.0, 0.5, 0.25]; 64 * 32])).unwrap();
+    let batch = lightrig(&["extract", path(&map), path(&whole), "--out-dir", path(dir.path()), "--formats", "json"]);
+    let said = stderr(&batch);
+    assert!(batch.status.success() && said.ends_with(&note) && said.matches("note:").count() == 1, "{said}");
 }
 
 #[test]

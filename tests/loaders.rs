@@ -338,7 +338,7 @@ fn a_cropped_exr_is_read_as_its_data_window_and_says_so() {
     assert_eq!(cropped.map.pixels, whole.map.pixels);
     // A data window not 2:1 is refused with both windows named, not as a map of the wrong shape.
     let err = load_bytes(&cropped_exr(40, 16, (8, 4), &test_pixels(40, 16)), "odd.exr", &LoadOptions::default()).unwrap_err();
-    let expected = "a lat-long map must be 2:1, this one is 40x16 (OpenEXR data window 40x16 at (8, 4) in a 64x32 display window: \
+    let expected = "a lat-long map must be 2:1, this one is 40x16 (OpenEXR data window 40x16 at (8, 4) in a 64x32 display window, \
                     read as the data window alone, as Blender reads it)";
     assert_eq!(err.to_string(), expected);
 }

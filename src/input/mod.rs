@@ -135,8 +135,10 @@ pub struct RawImage {
     pub window: Option<String>,
 }
 
-/// What lightrig makes of an OpenEXR data window that is not the display window.
-pub const WINDOW_READ: &str = "read as the data window alone, as Blender reads it";
+/// `window` ([`Loaded::window`]) with what lightrig makes of it, as every message says it.
+pub fn window_read(window: &str) -> String {
+    format!("{window}, read as the data window alone, as Blender reads it")
+}
 
 /// How messages name an OpenEXR file's own R, G, B among its layers (they have no layer name).
 pub const OWN_LAYER: &str = "(the file's own R, G, B)";
@@ -291,7 +293,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
     let (layers, window) = (raw.layers.clone(), raw.window.clone());
     // A map of the wrong shape may be a cropped OpenEXR: say which window its size is.
     let shape_error = |message: String| match &window {
-        Some(window) => Error::invalid(format!("{message} ({window}: {WINDOW_READ})")),
+        Some(window) => Error::invalid(format!("{message} ({})", window_read(window))),
         None => Error::invalid(message),
     };
     let projection = match options.projection {
