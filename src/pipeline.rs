@@ -137,6 +137,10 @@ fn make_rig(prepared: &Prepared, params: &Params, stage: &(dyn Fn(&str) + Sync))
             (lights, 0, 0)
         }
     };
+    // A cell of black texels alone (when fewer texels give light than lights are asked for,
+    // as at τ < 0 on a mostly black map) is no light: its texels, of no energy, go to the
+    // residual rather than to a light that a target would draw and shade for nothing.
+    lights.retain(|l| l.irradiance.iter().any(|&e| e > 0.0));
     lights.sort_by(Light::brightest_first);
 
     stage("residual");

@@ -90,8 +90,7 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
         if rig.lights.is_empty() {
             let _ = writeln!(s, "  no texel is above τ: the whole map is the residual");
         } else if rig.lights.len() < n {
-            let are = if rig.lights.len() == 1 { "is" } else { "are" };
-            let _ = writeln!(s, "  only {} {are} above τ: fewer lights than requested", count(rig.lights.len(), "texel"));
+            let _ = writeln!(s, "  fewer lights than requested: too few texels above τ give light to cut into more");
         }
     }
     if p.components_in_residual > 0 {

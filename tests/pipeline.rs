@@ -145,6 +145,31 @@ fn the_budget_is_exact_or_capped_by_the_texels_above_tau() {
 }
 
 #[test]
+fn no_method_writes_a_light_that_gives_no_light() {
+    // Three bright texels on black, two of them across the seam, at the default λ = −1 (τ < 0,
+    // so black texels are above it): the rig has a light per bright texel at most, never one
+    // of black texels, and every texel's energy.
+    let (width, height) = (64, 32);
+    let mut pixels = vec![[0.0f32; 3]; width * height];
+    for (x, y) in [(0, 5), (width - 1, 5), (20, 20)] {
+        pixels[y * width + x] = [900.0, 800.0, 700.0];
+    }
+    let loaded = loaded(EnvMap::new(width, height, pixels));
+    for method in lightrig::methods::Method::ALL.into_iter().filter(|&m| m != lightrig::methods::Method::Importance) {
+        let params = Params { budget: Budget::Lights(64), method, ..Params::default() };
+        let rig = extract(&loaded, &params, &|_| {}).expect("extraction succeeds");
+        let dark: Vec<&str> = rig.lights.iter().filter(|l| l.irradiance.iter().all(|&e| e <= 0.0)).map(|l| l.id.as_str()).collect();
+        assert!(dark.is_empty() && (1..=3).contains(&rig.lights.len()), "{}: {} lights, dark {dark:?}", method.name(), rig.lights.len());
+        assert_eq!(rig.energy.residual, [0.0; 3], "{}", method.name());
+        for c in 0..3 {
+            assert!((rig.energy.lights[c] / rig.energy.map[c] - 1.0).abs() < 1e-12, "{}", method.name());
+        }
+        let summary = lightrig::report::summary(&rig, false);
+        assert!(summary.contains("(64 requested)") && summary.contains("fewer lights than requested"), "{summary}");
+    }
+}
+
+#[test]
 fn epsilon_mode_bounds_each_light_solid_angle() {
     let loaded = loaded(sun_on_sky(512, dir_az_el(0.0, 30.0), 6.0, 100.0, 1.0));
     let eps = 2e-3;
