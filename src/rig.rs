@@ -150,8 +150,18 @@ impl Rig {
             return bad(format!("frame {:?} is not {FRAME:?}", self.frame));
         }
         let finite_non_negative = |v: &[f64]| v.iter().all(|x| x.is_finite() && *x >= 0.0);
+        let mut ids = std::collections::HashSet::new();
         for light in &self.lights {
             let id = &light.id;
+            // Every target names a light by its id: in a comment of a POV-Ray include, as a USD
+            // prim, a Mitsuba id, a Blender object. An edited rig may rename lights freely, but
+            // each its own way and on one line.
+            if id.is_empty() || id.chars().any(char::is_control) {
+                return bad(format!("light {id:?}: an id must be one line of text, not empty"));
+            }
+            if !ids.insert(id) {
+                return bad(format!("light {id}: two lights have this id; each needs its own"));
+            }
             let d = light.direction;
             if !d.iter().all(|x| x.is_finite()) {
                 return bad(format!("light {id}: direction is not finite"));

@@ -24,6 +24,11 @@ def test_rigs_validate_against_the_schema(exported):
     jsonschema.validate(converted, SCHEMA)
 
 
+def test_renamed_lights_validate_against_the_schema(renamed):
+    need(jsonschema is not None, "jsonschema (pip)")
+    jsonschema.validate(renamed["rig"], SCHEMA)
+
+
 @pytest.mark.parametrize(
     "break_it",
     [
@@ -31,6 +36,8 @@ def test_rigs_validate_against_the_schema(exported):
         lambda r: r.pop("lights"),
         lambda r: r["lights"][0].update(irradiance=[-1, 0, 0]),
         lambda r: r["lights"][0].pop("solid_angle"),
+        lambda r: r["lights"][0].update(id=""),
+        lambda r: r["lights"][0].update(id="sun\nlight_source { 0 }"),
         lambda r: r["source"].update(primaries=["ACEScg"]),
     ],
 )
