@@ -61,7 +61,7 @@ impl Exporter for PovRay {
         let _ = writeln!(s, "#declare LightRig_Lights = {};", rig.lights.len());
         let _ = writeln!(s);
         for light in &rig.lights {
-            let _ = writeln!(s, "// {}", light.id);
+            let _ = writeln!(s, "// {}", ascii_only(&light.id));
             let area = options.pov_area_lights.then(|| disk_diameter_subtending(1.0, light.angular_diameter));
             light_source(&mut s, DVec3::from_array(light.direction), light.irradiance, area);
         }

@@ -61,8 +61,7 @@ impl Exporter for Usda {
         let _ = writeln!(s);
         let _ = writeln!(s, "def Xform \"LightRig\"");
         let _ = writeln!(s, "{{");
-        for light in &rig.lights {
-            let name = prim_name(&light.id);
+        for (light, name) in rig.lights.iter().zip(prim_names(rig)) {
             let direction = DVec3::from_array(light.direction);
             match options.usd_lights {
                 UsdLights::Sphere => {
@@ -97,7 +96,7 @@ impl Exporter for Usda {
             let _ = writeln!(s);
         }
         if let Some((image_name, _)) = &image {
-            let _ = writeln!(s, "    def DomeLight \"Residual\"");
+            let _ = writeln!(s, "    def DomeLight \"{RESIDUAL_PRIM}\"");
             let _ = writeln!(s, "    {{");
             let _ = writeln!(s, "        float inputs:intensity = 1");
             let _ = writeln!(s, "        asset inputs:texture:file = @./{image_name}@");
@@ -109,6 +108,25 @@ impl Exporter for Usda {
         let _ = writeln!(s, "}}");
         Ok(Written { main: s.into_bytes(), sidecars: image.into_iter().collect() })
     }
+}
+
+/// The DomeLight's prim name.
+const RESIDUAL_PRIM: &str = "Residual";
+
+/// Each light's prim name ([`prim_name`] of its id), unique among the rig's prims: a USD stage
+/// refuses a name twice, and ids an artist gave ("Key light", "Key_light", "Residual") can
+/// meet as prim names, so a name already taken gets the first free `_2`, `_3`, ...
+fn prim_names(rig: &Rig) -> Vec<String> {
+    let mut taken = std::collections::HashSet::from([RESIDUAL_PRIM.to_string()]);
+    let mut names = Vec::with_capacity(rig.lights.len());
+    for light in &rig.lights {
+        let base = prim_name(&light.id);
+        let name = std::iter::once(base.clone()).chain((2..).map(|n| format!("{base}_{n}"))).find(|n| !taken.contains(n));
+        let name = name.expect("some suffix is free");
+        taken.insert(name.clone());
+        names.push(name);
+    }
+    names
 }
 
 /// A USD prim name from a light id: identifiers allow `[A-Za-z0-9_]`, not starting with a digit.

@@ -90,6 +90,31 @@ def hostile(tmp_path_factory, request):
     return outputs
 
 
+# Ids an artist may give lights in an edited rig: two that meet as USD prim names, one that is
+# the USD DomeLight's name, and some that try to break out of a comment, a string or an id.
+RENAMED_IDS = ["Key light", "Key_light", "Residual", 'sun" -- --> #declare X = 1; // {brace} \\', "Sonne é ☀"]
+
+
+@pytest.fixture(scope="session")
+def renamed(tmp_path_factory, with_residual):
+    """Every format exported (lightrig export) from the residual rig with its first lights
+    renamed to RENAMED_IDS."""
+    folder = tmp_path_factory.mktemp("renamed")
+    rig = json.loads(with_residual["json"].read_text())
+    for light, name in zip(rig["lights"], RENAMED_IDS):
+        light["id"] = name
+    assert len(rig["lights"]) > len(RENAMED_IDS)
+    edited = folder / "edited.json"
+    edited.write_text(json.dumps(rig, indent=2))
+    outputs = {ext: folder / f"renamed.{ext}" for ext in FORMATS if ext != "json"}
+    args = ["-q", "export", edited]
+    for path in outputs.values():
+        args += ["-o", path]
+    lightrig(*args)
+    outputs["rig"], outputs["folder"] = rig, folder
+    return outputs
+
+
 # Independent re-statements of ../shared/REFERENCE.md, to check the writers against.
 
 def luminance(rgb):

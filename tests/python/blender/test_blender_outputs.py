@@ -180,6 +180,12 @@ def test_hostile_map_name_runs_nothing_but_the_rig(hostile, capfd):
     assert len(suns()) == 64
 
 
+def test_renamed_lights_are_named_as_the_rig_names_them(renamed):
+    fresh_scene()
+    runpy.run_path(str(renamed["py"]), run_name="__main__")
+    assert sorted(o.name for o in suns()) == sorted(light["id"] for light in renamed["rig"]["lights"])
+
+
 def test_blender_gltf_importer_reads_sun_strength_as_irradiance(exported):
     fresh_scene()
     bpy.ops.import_scene.gltf(filepath=str(exported["gltf"]))

@@ -160,6 +160,19 @@ def test_hostile_xml_loads(hostile):
         os.chdir(cwd)
 
 
+def test_renamed_lights_keep_their_ids(renamed):
+    mi = variant()
+    import os
+
+    cwd = os.getcwd()
+    os.chdir(renamed["folder"])
+    try:
+        ids = [e.id() for e in mi.load_file(str(renamed["xml"])).emitters()]
+    finally:
+        os.chdir(cwd)
+    assert sorted(ids) == sorted(["renamed_" + light["id"] for light in renamed["rig"]["lights"]] + ["renamed_residual"])
+
+
 def test_two_rigs_load_in_one_scene(exported, with_residual, tmp_path):
     """A scene may take the sun of one rig and the sky of another: their emitters' ids begin with
     each file's name, so the scene loads with both rigs' lights (Mitsuba refuses an id twice)."""

@@ -125,6 +125,14 @@ def test_hostile_source_name_parses(hostile):
     render(hostile["folder"], hostile["inc"])
 
 
+def test_renamed_lights_light_the_scene_as_before(renamed, with_residual, tmp_path):
+    """A light's id, whatever an artist renamed it to, stays in its comment."""
+    render(renamed["folder"], renamed["inc"])
+    shutil.copy(with_residual["inc"], tmp_path / "before.inc")
+    render(tmp_path, tmp_path / "before.inc")
+    assert (canon.read_exr(renamed["folder"] / "render.exr") == canon.read_exr(tmp_path / "render.exr")).all()
+
+
 def test_two_rigs_add_and_one_rig_twice_counts_once(exported, with_residual, tmp_path):
     """A scene may take the sun of one rig and the sky of another: both rigs light it, and a rig
     included twice (by two include files of the scene, say) lights it once."""

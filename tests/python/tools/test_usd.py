@@ -121,3 +121,15 @@ def test_hostile_source_name_is_kept_as_data(hostile):
     stage = open_stage(hostile["usda"])
     data = stage.GetRootLayer().customLayerData
     assert data["lightrig_source"] == hostile["source"]
+
+
+def test_renamed_lights_are_each_their_own_prim(renamed):
+    """Ids that meet as prim names, or name the DomeLight, still give a prim per light: a stage
+    refuses a name twice."""
+    stage = open_stage(renamed["usda"])
+    lights = [p for p in stage.Traverse() if p.IsA(UsdLux.SphereLight)]
+    assert len(lights) == len(renamed["rig"]["lights"])
+    names = [p.GetName() for p in lights[:3]]
+    assert names == ["Key_light", "Key_light_2", "Residual_2"]
+    assert [p.GetName() for p in stage.Traverse() if p.IsA(UsdLux.DomeLight)] == ["Residual"]
+    assert validation_errors(stage) == []
