@@ -277,6 +277,10 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     if !cli.quiet {
         report_written(&written);
         report_notes(&args.export.notes(&rig, &targets));
+        let edited = rig.edited_lights();
+        if !edited.is_empty() {
+            eprintln!("lightrig: note: {}: {}", stdio::input_name(&args.rig).display(), report::edited_lights(&edited));
+        }
     }
     Ok(())
 }

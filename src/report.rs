@@ -190,6 +190,17 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     s
 }
 
+/// What `export` says of lights an edit left with a radiance that is not irradiance / solid_angle
+/// ([`Rig::edited_lights`]).
+pub fn edited_lights(ids: &[&str]) -> String {
+    let (first, more) = (ids.iter().take(4).copied().collect::<Vec<_>>().join(", "), ids.len().saturating_sub(4));
+    let more = if more > 0 { format!(" and {more} more") } else { String::new() };
+    format!(
+        "{first}{more}: radiance is not irradiance / solid_angle, as if edited; the writers read a light's direction, \
+         irradiance and angular_diameter alone (edit irradiance to tint or dim it, angular_diameter to size it)"
+    )
+}
+
 /// The table `extract --out-dir` prints at the end: one row per map, from each map's rig (and
 /// its notes, not shown here).
 pub fn batch_table(outcomes: &[crate::batch::Outcome<(Rig, Vec<String>)>]) -> String {

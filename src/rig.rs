@@ -117,6 +117,16 @@ pub struct Energy {
 }
 
 impl Rig {
+    /// Ids of the lights whose `radiance` is not `irradiance / solid_angle` (to 1e-9): an edit
+    /// changed one and not the other, and may have meant a change the writers do not see, as
+    /// they read a light's direction, irradiance and angular_diameter alone.
+    pub fn edited_lights(&self) -> Vec<&str> {
+        let agrees = |l: &RigLight| {
+            (0..3).all(|c| (l.radiance[c] * l.solid_angle - l.irradiance[c]).abs() <= 1e-9 * l.irradiance[c].max(f64::MIN_POSITIVE))
+        };
+        self.lights.iter().filter(|l| !agrees(l)).map(|l| l.id.as_str()).collect()
+    }
+
     /// The rig as pretty JSON with a final newline; floats are shortest round-trip decimals.
     pub fn to_json(&self) -> Vec<u8> {
         let mut out = serde_json::to_vec_pretty(self).expect("a rig always serialises");

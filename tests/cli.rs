@@ -73,6 +73,31 @@ fn every_file_written_is_reported_side_files_included() {
 }
 
 #[test]
+fn an_edit_the_writers_do_not_read_is_pointed_out() {
+    // An artist who dims a light by its radiance changes nothing the writers read: export says
+    // which lights look edited so, and what to edit instead; a rig as written gets no such note.
+    let dir = tempfile::tempdir().unwrap();
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let rig_path = dir.path().join("rig.json");
+    assert!(lightrig(&["-q", "extract", path(&map), "--lights", "8", "-o", path(&rig_path)]).status.success());
+    let gltf = dir.path().join("rig.gltf");
+    let exported = lightrig(&["export", path(&rig_path), "-o", path(&gltf)]);
+    assert!(exported.status.success() && !stderr(&exported).contains("note:"), "{}", stderr(&exported));
+    let written = std::fs::read(&gltf).unwrap();
+    let mut rig: serde_json::Value = serde_json::from_slice(&std::fs::read(&rig_path).unwrap()).unwrap();
+    for light in [2, 5] {
+        rig["lights"][light]["radiance"][0] = serde_json::json!(0.5 * rig["lights"][light]["radiance"][0].as_f64().unwrap());
+    }
+    let edited = dir.path().join("edited.json");
+    std::fs::write(&edited, serde_json::to_vec(&rig).unwrap()).unwrap();
+    let out = lightrig(&["export", path(&edited), "-o", path(&gltf)]);
+    let said = stderr(&out);
+    let note = format!("lightrig: note: {}: light-002, light-005: radiance is not irradiance / solid_angle", edited.display());
+    assert!(out.status.success() && said.contains(&note) && said.contains("edit irradiance to tint or dim it"), "{said}");
+    assert_eq!(std::fs::read(&gltf).unwrap(), written, "the writers do not read radiance");
+}
+
+#[test]
 fn an_output_that_leaves_the_residual_out_says_so() {
     // Asked to (no fill lights, no POV-Ray residual, the Blender world kept), a file carries
     // the lights alone: the run says which, and how much of the map's light that leaves out.
