@@ -180,7 +180,8 @@ pub fn by_extension(path: &Path) -> Option<&'static dyn Exporter> {
 
 /// Picks the writer for `path` (by `format` if given, else by extension).
 pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter> {
-    let names = || REGISTRY.iter().map(|e| e.name()).collect::<Vec<_>>().join(", ");
+    // `rig`, the JSON rig file, is no writer's, but is a format --format takes (cli::WriterArgs).
+    let names = || std::iter::once("rig").chain(REGISTRY.iter().map(|e| e.name())).collect::<Vec<_>>().join(", ");
     match format {
         Some(f) => by_name(f).ok_or_else(|| Error::invalid(format!("unknown format {f:?}; known: {}", names()))),
         None => by_extension(path).ok_or_else(|| {

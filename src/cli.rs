@@ -278,6 +278,7 @@ impl WriterArgs {
             .iter()
             .filter(|path| seen.insert(*path))
             .map(|path| {
+                crate::output::not_a_folder(path)?;
                 let is_rig = match self.format.as_deref() {
                     Some(f) => f == "rig",
                     None => crate::stdio::is_dash(path) || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")),

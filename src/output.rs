@@ -98,11 +98,17 @@ pub fn check_target(path: &Path, inputs: &[&Path]) -> Result<()> {
     if !folder_of(path).is_dir() {
         return Err(Error::invalid(format!("output folder {} does not exist", folder_of(path).display())).in_file(path));
     }
-    if path.is_dir() {
-        return Err(Error::invalid("is a folder, not a file").in_file(path));
-    }
+    not_a_folder(path)?;
     if let Some(input) = inputs.iter().find(|input| replaces(path, input)) {
         return Err(Error::invalid(format!("would write over the input {}: name the output otherwise", input.display())).in_file(path));
+    }
+    Ok(())
+}
+
+/// Refuses a target that is a folder, before its extension is asked for a format.
+pub fn not_a_folder(path: &Path) -> Result<()> {
+    if path.is_dir() {
+        return Err(Error::invalid("is a folder, not a file: -o takes a file name (--out-dir a folder, for several maps)").in_file(path));
     }
     Ok(())
 }

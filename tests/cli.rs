@@ -447,6 +447,11 @@ fn outputs_are_written_all_or_none() {
     let out = lightrig(&args);
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(gltf.is_file() && blocked.is_file() && std::fs::read(&rig_path).unwrap() != b"old");
+
+    // A folder named as -o is said to be one, not a file of no known extension.
+    let out = lightrig(&["export", path(&rig_path), "-o", path(dir.path())]);
+    let said = stderr(&out);
+    assert!(out.status.code() == Some(1) && said.contains("is a folder, not a file: -o takes a file name"), "{said}");
 }
 
 #[test]

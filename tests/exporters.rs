@@ -33,8 +33,9 @@ fn every_extension_finds_its_writer() {
         assert_eq!(exporters::by_name(name).unwrap().name(), name);
     }
     let err = exporters::choose(Path::new("x.fbx"), None).err().expect("no writer for .fbx");
-    assert!(err.to_string().contains("--format"));
-    assert!(exporters::choose(Path::new("x.fbx"), Some("maya")).is_err());
+    assert!(err.to_string().contains("use --format (rig, gltf, glb, usda, povray, blender, mitsuba)"), "{err}");
+    let err = exporters::choose(Path::new("x.fbx"), Some("maya")).err().expect("no writer named maya");
+    assert!(err.to_string().contains("known: rig, gltf"), "{err}");
 }
 
 #[test]
