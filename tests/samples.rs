@@ -54,3 +54,22 @@ fn contact_sheet_is_up_to_date() {
     let same = std::fs::read(dir.path().join("contact.png")).unwrap() == std::fs::read(root.join("samples").join(CONTACT_SHEET)).unwrap();
     assert!(same, "samples/{CONTACT_SHEET} is stale: regenerate it (README.md, \"Measuring fidelity\")");
 }
+
+#[test]
+fn the_sample_rig_exports_what_extract_wrote() {
+    // A rig read back from its file is the rig extract had, to the bit: export of
+    // samples/sunrise.rig.json writes every sample byte for byte.
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir().unwrap();
+    let mut command = Command::new(env!("CARGO_BIN_EXE_lightrig"));
+    command.current_dir(&root).args(["-q", "export", "samples/sunrise.rig.json"]);
+    for name in OUTPUTS {
+        command.arg("-o").arg(dir.path().join(name));
+    }
+    let out = command.output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for name in OUTPUTS {
+        let same = std::fs::read(dir.path().join(name)).unwrap() == std::fs::read(root.join("samples").join(name)).unwrap();
+        assert!(same, "export wrote another {name} than extract");
+    }
+}
