@@ -116,6 +116,10 @@ pub struct Energy {
     pub residual: [f64; 3],
 }
 
+/// How far from 1 the length of a direction read may be: one typed by hand to three decimals
+/// (`[0.707, 0.707, 0]`) is meant as a unit vector, and is read normalised.
+const DIRECTION_LENGTH_TOLERANCE: f64 = 1e-2;
+
 impl Rig {
     /// Ids of the lights whose `radiance` is not `irradiance / solid_angle` (to 1e-9): an edit
     /// changed one and not the other, and may have meant a change the writers do not see, as
@@ -148,8 +152,16 @@ impl Rig {
             }
             None => return Err(Error::invalid("not a rig file: no \"schema\" field")),
         }
-        let rig: Rig = serde_json::from_slice(bytes).map_err(|e| Error::invalid(format!("invalid rig file: {e}")))?;
+        let mut rig: Rig = serde_json::from_slice(bytes).map_err(|e| Error::invalid(format!("invalid rig file: {e}")))?;
         rig.validate()?;
+        // A direction as lightrig writes it is kept to the bit, so that export gives what
+        // extract gave.
+        for light in &mut rig.lights {
+            let d = glam::DVec3::from_array(light.direction);
+            if (d.length() - 1.0).abs() > 1e-12 {
+                light.direction = d.normalize().to_array();
+            }
+        }
         Ok(rig)
     }
 
@@ -177,8 +189,8 @@ impl Rig {
                 return bad(format!("light {id}: direction is not finite"));
             }
             let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-            if (len - 1.0).abs() > 1e-6 {
-                return bad(format!("light {id}: direction is not a unit vector (length {len})"));
+            if (len - 1.0).abs() > DIRECTION_LENGTH_TOLERANCE {
+                return bad(format!("light {id}: direction is not a unit vector (length {len}; within 1% is read as one)"));
             }
             if !finite_non_negative(&light.irradiance) || !finite_non_negative(&light.radiance) {
                 return bad(format!("light {id}: irradiance and radiance must be finite and >= 0"));

@@ -178,6 +178,11 @@ fn rig_files_are_validated_on_read() {
         (good.replacen("\"light-001\"", "\"sun\\nlight_source { 0 }\"", 1), "one line"),
         ("{]".to_string(), "JSON"),
     ];
+    // A direction typed by hand to three decimals is read as the unit vector it means.
+    let mut typed: serde_json::Value = serde_json::from_str(&good).unwrap();
+    typed["lights"][0]["direction"] = serde_json::json!([0.707, 0.707, 0.0]);
+    let read = Rig::from_json(&serde_json::to_vec(&typed).unwrap()).unwrap();
+    assert_eq!(read.lights[0].direction, DVec3::new(1.0, 1.0, 0.0).normalize().to_array());
     for (text, needle) in broken {
         assert_ne!(text, good, "the edit for {needle:?} applied");
         let err = Rig::from_json(text.as_bytes()).unwrap_err().to_string();
