@@ -116,8 +116,8 @@ pub struct Energy {
     pub residual: [f64; 3],
 }
 
-/// How far from 1 the length of a direction read may be: one typed by hand to three decimals
-/// (`[0.707, 0.707, 0]`) is meant as a unit vector, and is read normalised.
+/// How far from 1 the length of a direction in a rig file may be: one typed by hand to three
+/// decimals (`[0.707, 0.707, 0]`) is meant as a unit vector, and is read normalised.
 const DIRECTION_LENGTH_TOLERANCE: f64 = 1e-2;
 
 impl Rig {
@@ -153,15 +153,15 @@ impl Rig {
             None => return Err(Error::invalid("not a rig file: no \"schema\" field")),
         }
         let mut rig: Rig = serde_json::from_slice(bytes).map_err(|e| Error::invalid(format!("invalid rig file: {e}")))?;
-        rig.validate()?;
         // A direction as lightrig writes it is kept to the bit, so that export gives what
         // extract gave.
         for light in &mut rig.lights {
             let d = glam::DVec3::from_array(light.direction);
-            if (d.length() - 1.0).abs() > 1e-12 {
+            if (d.length() - 1.0).abs() > 1e-12 && (d.length() - 1.0).abs() <= DIRECTION_LENGTH_TOLERANCE {
                 light.direction = d.normalize().to_array();
             }
         }
+        rig.validate()?;
         Ok(rig)
     }
 
@@ -189,7 +189,7 @@ impl Rig {
                 return bad(format!("light {id}: direction is not finite"));
             }
             let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-            if (len - 1.0).abs() > DIRECTION_LENGTH_TOLERANCE {
+            if (len - 1.0).abs() > 1e-6 {
                 return bad(format!("light {id}: direction is not a unit vector (length {len}; within 1% is read as one)"));
             }
             if !finite_non_negative(&light.irradiance) || !finite_non_negative(&light.radiance) {
