@@ -7,7 +7,7 @@
 //! centre faces +Z; `rotate y 90` turns it to +X, where the rig's lat-long centre is
 //! (checked by evaluating the emitter in tests/python).
 
-use super::{num, residual, Exporter, FormatInfo, Options, Written};
+use super::{light_names, num, residual, Exporter, FormatInfo, Options, Written};
 use crate::error::{Error, Result};
 use crate::rig::Rig;
 use crate::units::mitsuba_travel_from_rig;
@@ -38,6 +38,9 @@ impl Exporter for Mitsuba {
 /// The scene parameter that holds the folder of the residual's image.
 const FOLDER: &str = "lightrig_folder";
 
+/// The residual envmap's id after the file's stem.
+const RESIDUAL_ID: &str = "residual";
+
 /// The scene: a directional emitter per light, and the residual's envmap if it has one. Their
 /// ids begin with `stem`, so that a scene can include two rigs (Mitsuba refuses an id twice).
 fn scene(rig: &Rig, residual_image: Option<&str>, stem: &str) -> std::io::Result<Vec<u8>> {
@@ -48,9 +51,9 @@ fn scene(rig: &Rig, residual_image: Option<&str>, stem: &str) -> std::io::Result
         rig.generator, rig.source.path, rig.source.sha256
     )))))?;
     w.write_event(Event::Start(BytesStart::new("scene").with_attributes([("version", "3.0.0")])))?;
-    for light in &rig.lights {
+    for (light, name) in rig.lights.iter().zip(light_names(rig, RESIDUAL_ID, str::to_owned)) {
         let travel = mitsuba_travel_from_rig(DVec3::from_array(light.direction));
-        let id = format!("{stem}_{}", light.id);
+        let id = format!("{stem}_{name}");
         w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "directional"), ("id", id.as_str())])))?;
         let (x, y, z) = (num(travel.x), num(travel.y), num(travel.z));
         w.write_event(Event::Empty(BytesStart::new("vector").with_attributes([
@@ -73,7 +76,7 @@ fn scene(rig: &Rig, residual_image: Option<&str>, stem: &str) -> std::io::Result
         ))))?;
         w.write_event(Event::Empty(BytesStart::new("default").with_attributes([("name", FOLDER), ("value", ".")])))?;
         let path = format!("${FOLDER}/{image_name}");
-        let id = format!("{stem}_residual");
+        let id = format!("{stem}_{RESIDUAL_ID}");
         w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "envmap"), ("id", id.as_str())])))?;
         w.write_event(Event::Empty(BytesStart::new("string").with_attributes([("name", "filename"), ("value", path.as_str())])))?;
         w.write_event(Event::Start(BytesStart::new("transform").with_attributes([("name", "to_world")])))?;

@@ -125,6 +125,23 @@ impl Options {
     }
 }
 
+/// A name for each of the rig's lights in a target that refuses a name twice (a USD prim, a
+/// Mitsuba id): `name_of` its id, or, when an earlier light or `reserved` (the residual's own
+/// name there) has that name already, the first free one of `_2`, `_3`, ... after it. An
+/// edited rig's ids ("Key light" and "Key_light", or "residual") can meet so.
+pub fn light_names(rig: &Rig, reserved: &str, name_of: impl Fn(&str) -> String) -> Vec<String> {
+    let mut taken = std::collections::HashSet::from([reserved.to_string()]);
+    let mut names = Vec::with_capacity(rig.lights.len());
+    for light in &rig.lights {
+        let base = name_of(&light.id);
+        let name = std::iter::once(base.clone()).chain((2..).map(|n| format!("{base}_{n}"))).find(|n| !taken.contains(n));
+        let name = name.expect("some suffix is free");
+        taken.insert(name.clone());
+        names.push(name);
+    }
+    names
+}
+
 /// What names a writer: for `--format`, for extensions, for `--help`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FormatInfo {

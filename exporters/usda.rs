@@ -13,7 +13,7 @@
 //! which matches the rig frame's (and Blender's) lat-long (REFERENCE.md); Z-up, (90, 0, 90)
 //! first turns the top to +Z, then the centre from −Y to +X.
 
-use super::{num, residual, Exporter, FormatInfo, Options, UsdLights, Written};
+use super::{light_names, num, residual, Exporter, FormatInfo, Options, UsdLights, Written};
 use crate::error::Result;
 use crate::rig::Rig;
 use crate::units::{
@@ -61,7 +61,7 @@ impl Exporter for Usda {
         let _ = writeln!(s);
         let _ = writeln!(s, "def Xform \"LightRig\"");
         let _ = writeln!(s, "{{");
-        for (light, name) in rig.lights.iter().zip(prim_names(rig)) {
+        for (light, name) in rig.lights.iter().zip(light_names(rig, RESIDUAL_PRIM, prim_name)) {
             let direction = DVec3::from_array(light.direction);
             match options.usd_lights {
                 UsdLights::Sphere => {
@@ -112,22 +112,6 @@ impl Exporter for Usda {
 
 /// The DomeLight's prim name.
 const RESIDUAL_PRIM: &str = "Residual";
-
-/// Each light's prim name ([`prim_name`] of its id), unique among the rig's prims: a USD stage
-/// refuses a name twice, and ids an artist gave ("Key light", "Key_light", "Residual") can
-/// meet as prim names, so a name already taken gets the first free `_2`, `_3`, ...
-fn prim_names(rig: &Rig) -> Vec<String> {
-    let mut taken = std::collections::HashSet::from([RESIDUAL_PRIM.to_string()]);
-    let mut names = Vec::with_capacity(rig.lights.len());
-    for light in &rig.lights {
-        let base = prim_name(&light.id);
-        let name = std::iter::once(base.clone()).chain((2..).map(|n| format!("{base}_{n}"))).find(|n| !taken.contains(n));
-        let name = name.expect("some suffix is free");
-        taken.insert(name.clone());
-        names.push(name);
-    }
-    names
-}
 
 /// A USD prim name from a light id: identifiers allow `[A-Za-z0-9_]`, not starting with a digit.
 fn prim_name(id: &str) -> String {

@@ -90,9 +90,10 @@ def hostile(tmp_path_factory, request):
     return outputs
 
 
-# Ids an artist may give lights in an edited rig: two that meet as USD prim names, one that is
-# the USD DomeLight's name, and some that try to break out of a comment, a string or an id.
-RENAMED_IDS = ["Key light", "Key_light", "Residual", 'sun" -- --> #declare X = 1; // {brace} \\', "Sonne é ☀"]
+# Ids an artist may give lights in an edited rig: two that meet as USD prim names, the USD
+# DomeLight's and the Mitsuba envmap's names, and some that try to break out of a comment, a
+# string or an id.
+RENAMED_IDS = ["Key light", "Key_light", "Residual", "residual", 'sun" -- --> #declare X = 1; // {brace} \\', "Sonne é ☀"]
 
 
 @pytest.fixture(scope="session")

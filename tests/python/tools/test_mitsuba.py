@@ -170,7 +170,10 @@ def test_renamed_lights_keep_their_ids(renamed):
         ids = [e.id() for e in mi.load_file(str(renamed["xml"])).emitters()]
     finally:
         os.chdir(cwd)
-    assert sorted(ids) == sorted(["renamed_" + light["id"] for light in renamed["rig"]["lights"]] + ["renamed_residual"])
+    # The light named residual takes the next free id: the envmap has that one.
+    lights = ["renamed_" + light["id"] for light in renamed["rig"]["lights"]]
+    lights[lights.index("renamed_residual")] = "renamed_residual_2"
+    assert sorted(ids) == sorted(lights + ["renamed_residual"])
 
 
 def test_two_rigs_load_in_one_scene(exported, with_residual, tmp_path):
