@@ -275,7 +275,8 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
 
 
 class LIGHTRIG_OT_import_rig(bpy.types.Operator, ImportHelper):
-    """Import a rig file made by `lightrig extract` as Sun lights, and its residual as the world"""
+    """Import a rig file made by `lightrig extract` (or edited since) as Sun lights, and its
+    residual as the world"""
 
     bl_idname = "lightrig.import_rig"
     bl_label = "Import Light Rig"
@@ -286,18 +287,20 @@ class LIGHTRIG_OT_import_rig(bpy.types.Operator, ImportHelper):
 
     def execute(self, context):
         try:
-            with open(self.filepath, encoding="utf-8") as f:
-                rig = json.load(f)
-            keeps_residual = self.world_mode != "keep" and not rig_builder.residual_is_empty(rig)
             with tempfile.TemporaryDirectory(prefix="lightrig-") as folder:
-                residual = os.path.join(folder, "rig.residual.exr") if keeps_residual else None
-                if keeps_residual:  # the image the binary renders of the residual, beside a script
-                    exe = binary.find(binary_preference(context))
-                    export = [exe, "-q", "export", self.filepath, "-o", os.path.join(folder, "rig.py")]
-                    binary.Run(export, what="lightrig export").wait()
+                # The binary reads the file as `lightrig export` does, so that an edited rig is
+                # refused for what the command line refuses (two lights of one id, a negative
+                # irradiance) and read as it reads it; beside a script it renders the residual.
+                read, script = os.path.join(folder, "rig.json"), os.path.join(folder, "rig.py")
+                export = binary.Run([binary.find(binary_preference(context)), "export", self.filepath, "-o", read, "-o", script],
+                                    what="lightrig export")
+                export.wait()
+                with open(read, encoding="utf-8") as f:
+                    rig = json.load(f)
+                keeps_residual = self.world_mode != "keep" and not rig_builder.residual_is_empty(rig)
                 root = rig_builder.build_rig(
-                    rig, residual_image=residual, world_mode=self.world_mode, scene=context.scene,
-                    original_world=self._original_world(context.scene),
+                    rig, residual_image=os.path.join(folder, "rig.residual.exr") if keeps_residual else None,
+                    world_mode=self.world_mode, scene=context.scene, original_world=self._original_world(context.scene),
                 )
                 if keeps_residual:
                     pack_residual(context.scene.world, root.name)
@@ -305,6 +308,8 @@ class LIGHTRIG_OT_import_rig(bpy.types.Operator, ImportHelper):
             self.report({"ERROR"}, "Could not import %s: %s" % (self.filepath, e))
             return {"CANCELLED"}
         self.report({"INFO"}, "lightrig: imported %s" % summary(rig))
+        for note in export.notes():
+            self.report({"WARNING"}, "lightrig: " + note)
         if self.world_mode == "keep" and not rig_builder.residual_is_empty(rig):
             self.report({"WARNING"}, "lightrig: the residual is not in the scene (World: Keep world); "
                         "import with World Residual or Camera to light the scene with it")

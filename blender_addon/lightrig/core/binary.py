@@ -65,6 +65,11 @@ class Run:
         stages = (m.group(1) for m in map(STAGE.match, reversed(self._lines)) if m)
         return next(stages, "")
 
+    def notes(self):
+        """After it ended: what it noted of its work ("note: ..."), as it said it."""
+        self._reader.join()
+        return [line[len("lightrig: "):] for line in self._lines if line.startswith("lightrig: note: ")]
+
     def seconds(self):
         return time.monotonic() - self.started
 

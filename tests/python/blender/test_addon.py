@@ -898,6 +898,29 @@ def test_file_import_reads_a_rig_file(addon, tmp_path):
         bpy.ops.lightrig.import_rig(filepath=str(broken))
 
 
+def test_file_import_reads_an_edited_rig_as_the_command_line_does(addon, tmp_path, capfd):
+    """An artist's edits: a direction typed to three decimals is the unit vector it means, a
+    light dimmed by its radiance is pointed out, and a copied light (two of one id) is refused
+    with the command line's message, building nothing."""
+    rig = rig_of(tmp_path, 12)
+    rig["lights"][0]["direction"] = [0.707, 0.0, 0.707]
+    rig["lights"][1]["radiance"] = [r / 2 for r in rig["lights"][1]["radiance"]]
+    edited = tmp_path / "edited.json"
+    edited.write_text(json.dumps(rig))
+    empty_scene()
+    capfd.readouterr()
+    assert bpy.ops.lightrig.import_rig(filepath=str(edited)) == {"FINISHED"}
+    assert "light-001: radiance is not irradiance / solid_angle" in capfd.readouterr().out
+    sun = next(o for o in rig_suns() if o.name == "light-000")
+    assert towards(sun) == pytest.approx((math.sqrt(0.5), 0.0, math.sqrt(0.5)), abs=1e-6)
+    rig["lights"][2]["id"] = rig["lights"][3]["id"]
+    edited.write_text(json.dumps(rig))
+    empty_scene()
+    with pytest.raises(RuntimeError, match="light-003: two lights have this id"):
+        bpy.ops.lightrig.import_rig(filepath=str(edited))
+    assert not rig_suns()
+
+
 def test_file_import_builds_the_rigs_residual_as_the_world_when_asked(addon, tmp_path, capfd):
     import numpy as np
 
