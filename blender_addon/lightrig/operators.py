@@ -32,8 +32,10 @@ PICTURE, SUMMARY = "lightrig_picture", "lightrig_summary"
 
 
 def summary(rig):
-    """How many lights a rig has and how its energy splits, in a line."""
-    energy = {part: rig_builder.luminance(rig["energy"][part]) for part in ("map", "lights", "residual")}
+    """How many lights a rig has and how its energy splits, in a line; the lights' share from
+    the lights themselves, so that a rig edited since (a light deleted, dimmed) says what it has."""
+    energy = {part: rig_builder.luminance(rig["energy"][part]) for part in ("map", "residual")}
+    energy["lights"] = sum(rig_builder.luminance(light["irradiance"]) for light in rig["lights"])
     total = energy["map"] or 1.0
     return "%d lights, %.1f%% of the energy in lights, %.1f%% in the residual" % (
         len(rig["lights"]), 100 * energy["lights"] / total, 100 * energy["residual"] / total)

@@ -19,7 +19,7 @@ import time
 import pytest
 
 import scene as canon  # tests/python/scene.py, beside conftest
-from conftest import LIGHTRIG, SAMPLE, angle_deg, lightrig
+from conftest import LIGHTRIG, SAMPLE, angle_deg, lightrig, luminance
 
 try:
     import bpy
@@ -913,6 +913,14 @@ def test_file_import_reads_an_edited_rig_as_the_command_line_does(addon, tmp_pat
     assert "light-001: radiance is not irradiance / solid_angle" in capfd.readouterr().out
     sun = next(o for o in rig_suns() if o.name == "light-000")
     assert towards(sun) == pytest.approx((math.sqrt(0.5), 0.0, math.sqrt(0.5)), abs=1e-6)
+    # With its brightest light deleted, the import says what share of the map the rest holds.
+    kept = dict(rig, lights=rig["lights"][1:])
+    edited.write_text(json.dumps(kept))
+    capfd.readouterr()
+    assert bpy.ops.lightrig.import_rig(filepath=str(edited)) == {"FINISHED"}
+    share = sum(luminance(light["irradiance"]) for light in kept["lights"]) / luminance(rig["energy"]["map"])
+    assert "imported 11 lights, %.1f%% of the energy in lights" % (100 * share) in capfd.readouterr().out
+    assert share < 0.95
     rig["lights"][2]["id"] = rig["lights"][3]["id"]
     edited.write_text(json.dumps(rig))
     empty_scene()
