@@ -198,8 +198,9 @@ impl Rig {
             if !(light.solid_angle.is_finite() && light.solid_angle > 0.0 && light.solid_angle <= 4.0 * std::f64::consts::PI) {
                 return bad(format!("light {id}: solid_angle must be in (0, 4π]"));
             }
-            if !(light.angular_diameter.is_finite() && light.angular_diameter > 0.0) {
-                return bad(format!("light {id}: angular_diameter must be > 0"));
+            // A disk on the sphere is at most the whole sphere, 2π across.
+            if !(light.angular_diameter > 0.0 && light.angular_diameter <= 2.0 * std::f64::consts::PI) {
+                return bad(format!("light {id}: angular_diameter must be in (0, 2π] radians"));
             }
         }
         let r = &self.residual;

@@ -173,6 +173,7 @@ fn rig_files_are_validated_on_read() {
         (good.replacen("\"irradiance\": [\n        1.", "\"irradiance\": [\n        -1.", 1), "irradiance"),
         (good.replacen("\"direction\": [\n        0.8", "\"direction\": [\n        1.8", 1), "unit vector"),
         (good.replacen("\"energy\": {", "\"energy\": NaN, \"x\": {", 1), "JSON"),
+        (good.replacen("\"angular_diameter\": ", "\"angular_diameter\": 7", 1), "angular_diameter must be in (0, 2π]"),
         (good.replacen("\"light-001\"", "\"light-000\"", 1), "two lights have this id"),
         (good.replacen("\"light-001\"", "\"\"", 1), "not empty"),
         (good.replacen("\"light-001\"", "\"sun\\nlight_source { 0 }\"", 1), "one line"),

@@ -36,6 +36,7 @@ def test_renamed_lights_validate_against_the_schema(renamed):
         lambda r: r.pop("lights"),
         lambda r: r["lights"][0].update(irradiance=[-1, 0, 0]),
         lambda r: r["lights"][0].pop("solid_angle"),
+        lambda r: r["lights"][0].update(angular_diameter=7.0),
         lambda r: r["lights"][0].update(id=""),
         lambda r: r["lights"][0].update(id="sun\nlight_source { 0 }"),
         lambda r: r["source"].update(primaries=["ACEScg"]),
