@@ -140,6 +140,8 @@ impl Rig {
 
     /// Parses and validates a rig file.
     pub fn from_json(bytes: &[u8]) -> Result<Self> {
+        // Some editors begin a UTF-8 file with a byte-order mark, which JSON does not allow.
+        let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
         #[derive(Deserialize)]
         struct Tag {
             schema: Option<serde_json::Value>,

@@ -179,6 +179,9 @@ fn rig_files_are_validated_on_read() {
         (good.replacen("\"light-001\"", "\"sun\\nlight_source { 0 }\"", 1), "one line"),
         ("{]".to_string(), "JSON"),
     ];
+    // A file an editor saved with a byte-order mark and Windows line ends reads as the rig.
+    let saved = [&b"\xEF\xBB\xBF"[..], good.replace('\n', "\r\n").as_bytes()].concat();
+    assert_eq!(Rig::from_json(&saved).unwrap().to_json(), good.as_bytes());
     // A direction typed by hand to three decimals is read as the unit vector it means.
     let mut typed: serde_json::Value = serde_json::from_str(&good).unwrap();
     typed["lights"][0]["direction"] = serde_json::json!([0.707, 0.707, 0.0]);

@@ -899,14 +899,14 @@ def test_file_import_reads_a_rig_file(addon, tmp_path):
 
 
 def test_file_import_reads_an_edited_rig_as_the_command_line_does(addon, tmp_path, capfd):
-    """An artist's edits: a direction typed to three decimals is the unit vector it means, a
-    light dimmed by its radiance is pointed out, and a copied light (two of one id) is refused
-    with the command line's message, building nothing."""
+    """An artist's edits, saved with a byte-order mark: a direction typed to three decimals is
+    the unit vector it means, a light dimmed by its radiance is pointed out, and a copied light
+    (two of one id) is refused with the command line's message, building nothing."""
     rig = rig_of(tmp_path, 12)
     rig["lights"][0]["direction"] = [0.707, 0.0, 0.707]
     rig["lights"][1]["radiance"] = [r / 2 for r in rig["lights"][1]["radiance"]]
     edited = tmp_path / "edited.json"
-    edited.write_text(json.dumps(rig))
+    edited.write_bytes(b"\xef\xbb\xbf" + json.dumps(rig).encode())  # as some editors save it
     empty_scene()
     capfd.readouterr()
     assert bpy.ops.lightrig.import_rig(filepath=str(edited)) == {"FINISHED"}
