@@ -11,18 +11,23 @@ const OVERLAY: &str = "sunrise.lights.png";
 /// `lightrig compare`'s contact sheet of the sample (its contact.png).
 const CONTACT_SHEET: &str = "sunrise.contact.png";
 
+/// Runs `lightrig -q ARGS` from the repository's root with an `-o` into `dir` for each of
+/// [`OUTPUTS`].
+fn write_outputs(args: &[&str], dir: &std::path::Path) {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_lightrig"));
+    command.current_dir(env!("CARGO_MANIFEST_DIR")).arg("-q").args(args);
+    for name in OUTPUTS {
+        command.arg("-o").arg(dir.join(name));
+    }
+    let out = command.output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
 #[test]
 fn samples_are_up_to_date() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let dir = tempfile::tempdir().unwrap();
-    let mut command = Command::new(env!("CARGO_BIN_EXE_lightrig"));
-    command.current_dir(&root).args(["-q", "extract", "samples/sunrise.exr"]);
-    for name in OUTPUTS {
-        command.arg("-o").arg(dir.path().join(name));
-    }
-    command.arg("--overlay").arg(dir.path().join(OVERLAY));
-    let out = command.output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    write_outputs(&["extract", "samples/sunrise.exr", "--overlay", &dir.path().join(OVERLAY).to_string_lossy()], dir.path());
     // Whatever the command writes (the outputs, and the residual image if the residual holds
     // light) is in samples/, byte for byte, and samples/ holds no output it no longer writes.
     let names = |dir: &std::path::Path| -> Vec<String> {
@@ -61,13 +66,7 @@ fn the_sample_rig_exports_what_extract_wrote() {
     // samples/sunrise.rig.json writes every sample byte for byte.
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let dir = tempfile::tempdir().unwrap();
-    let mut command = Command::new(env!("CARGO_BIN_EXE_lightrig"));
-    command.current_dir(&root).args(["-q", "export", "samples/sunrise.rig.json"]);
-    for name in OUTPUTS {
-        command.arg("-o").arg(dir.path().join(name));
-    }
-    let out = command.output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    write_outputs(&["export", "samples/sunrise.rig.json"], dir.path());
     for name in OUTPUTS {
         let same = std::fs::read(dir.path().join(name)).unwrap() == std::fs::read(root.join("samples").join(name)).unwrap();
         assert!(same, "export wrote another {name} than extract");
