@@ -174,7 +174,7 @@ pub struct ExtractArgs {
     /// `lightrig compare`) is below X, a fraction (0.02 = 2%), found by doubling the count and
     /// then narrowing the bracket: one light fewer misses X, though the error is not quite
     /// monotone in the count. Each count tried is logged with -v.
-    #[arg(long, value_name = "X", conflicts_with_all = ["epsilon", "out_dir"], allow_negative_numbers = true, value_parser = positive)]
+    #[arg(long, value_name = "X", conflicts_with = "epsilon", allow_negative_numbers = true, value_parser = positive)]
     pub target_error: Option<f64>,
     /// Instead of --lights: split every bright region until each light covers less than E
     /// steradians (the seed method's ε).

@@ -240,8 +240,10 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         let targets = &targets_of[map];
         let converted = rig_of(map, args, &|_| {}).and_then(|(loaded, rig, _, found)| {
             args.export.files(&rig, targets, &maps)?.commit()?;
-            let notes = notes(map, &loaded, &rig, &args.export, targets);
-            Ok(((rig, notes), found))
+            // What --target-error found, then the notes, after the table as extract says them.
+            let searched = found.iter().map(|f| format!("{}: {f}", map.display()));
+            let said = searched.chain(notes(map, &loaded, &rig, &args.export, targets)).collect();
+            Ok(((rig, said), found))
         });
         progress.done(|| match &converted {
             Ok((_, found)) => format!("lightrig: done {}{}", map.display(), found.as_ref().map(|f| format!(" ({f})")).unwrap_or_default()),

@@ -520,6 +520,26 @@ fn target_error_logs_each_count_it_tries_and_says_what_it_found() {
     assert!(found.ends_with(&format!("below the target 5.000% ({} lights miss it)", n - 1)), "{found}");
 }
 
+#[test]
+fn batch_mode_finds_each_maps_light_count_for_a_target_error() {
+    // Every map of a batch gets the count extract alone finds for it, and the run says each.
+    let dir = tempfile::tempdir().unwrap();
+    let maps = [shared_hdri("pmndrs-assets_sky.exr"), shared_hdri("blender-data_studio.exr")];
+    let search = ["--method", "median-cut", "--target-error", "0.05"];
+    let batch = lightrig(&[&["extract", path(&maps[0]), path(&maps[1]), "--out-dir", path(dir.path())][..], &search].concat());
+    let said = stderr(&batch);
+    assert!(batch.status.success(), "{said}");
+    for (map, stem) in maps.iter().zip(["pmndrs-assets_sky", "blender-data_studio"]) {
+        let alone = dir.path().join(format!("{stem}.alone.json"));
+        assert!(lightrig(&[&["-q", "extract", path(map), "-o", path(&alone)][..], &search].concat()).status.success());
+        let lights = |p: &Path| lightrig::rig::Rig::from_json(&std::fs::read(p).unwrap()).unwrap().lights.len();
+        let n = lights(&alone);
+        assert_eq!(lights(&dir.path().join(format!("{stem}.json"))), n, "{stem}");
+        let found = format!("lightrig: {}: {n} lights: occlusion error ", map.display());
+        assert!(said.lines().any(|l| l.starts_with(&found) && l.contains("below the target 5.000%")), "{found} in\n{said}");
+    }
+}
+
 /// Runs the binary in `dir` with `input` on its standard input.
 fn lightrig_in(dir: &Path, args: &[&str], input: &[u8]) -> Output {
     use std::io::Write;
