@@ -104,8 +104,10 @@ pub struct CompareArgs {
 /// How to read maps.
 #[derive(Debug, Args)]
 pub struct MapArgs {
-    /// How the image covers the sphere. A 2:1 image is lat-long by default; a square probe must
-    /// be told (angular = Debevec's light-probe format, mirrorball = a chrome-ball photo).
+    /// How the image covers the sphere. By default an OpenEXR file's `envmap` attribute says
+    /// (lat-long or cube), else a 2:1 image is lat-long; a square probe must be told (angular =
+    /// Debevec's light-probe format, mirrorball = a chrome-ball photo), as must a cube map that
+    /// does not say it is one (cube = OpenEXR's layout, six faces stacked, as exrenvmap writes).
     #[arg(long, value_enum, value_name = "P")]
     pub projection: Option<Projection>,
     /// Refuse images with more pixels than this (checked before decoding).

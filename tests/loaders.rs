@@ -5,7 +5,7 @@ mod common;
 
 use common::*;
 use glam::DVec3;
-use lightrig::input::{load_bytes, pfm, probe::Probe, Limits, LoadOptions, Projection};
+use lightrig::input::{cube::CubeMap, load_bytes, pfm, probe::Probe, resample::Projected, Limits, LoadOptions, Projection};
 use lightrig::pipeline::{extract, Budget, Params};
 
 fn test_pixels(width: usize, height: usize) -> Vec<[f32; 3]> {
@@ -387,5 +387,131 @@ fn angular_and_mirror_ball_probes_find_the_sun_where_it_is() {
         let disk = 2.0 * std::f64::consts::PI * (1.0 - 4f64.to_radians().cos());
         let want = 4.0 * std::f64::consts::PI + 199.0 * disk;
         assert!((rig.energy.map[0] / want - 1.0).abs() < 0.01, "{projection:?}: {} vs {want}", rig.energy.map[0]);
+    }
+}
+
+/// Renders a sun-on-sky world into a cube map in OpenEXR's layout (`input::cube`) of
+/// `face`-pixel faces: each pixel the sky plus the sun's share of its solid angle, from 4×4
+/// sub-samples over the part of the face it covers.
+fn cube_of_sun(face: usize, centre: DVec3, radius_deg: f64) -> Vec<[f32; 3]> {
+    let cos_r = radius_deg.to_radians().cos();
+    let extent = |i: usize| {
+        let half = 1.0 / (face - 1) as f64;
+        let c = 2.0 * i as f64 * half - 1.0;
+        ((c - half).max(-1.0), (c + half).min(1.0))
+    };
+    let n = 4;
+    let mut pixels = Vec::with_capacity(6 * face * face);
+    for f in 0..6 {
+        for y in 0..face {
+            for x in 0..face {
+                let ((a0, a1), (b0, b1)) = (extent(x), extent(y));
+                let (mut inside, mut total) = (0.0, 0.0);
+                for j in 0..n {
+                    let b = b0 + (b1 - b0) * (j as f64 + 0.5) / n as f64;
+                    for i in 0..n {
+                        let a = a0 + (a1 - a0) * (i as f64 + 0.5) / n as f64;
+                        let d = CubeMap::direction(f, a, b);
+                        let w = d.length().powi(-3); // dΩ/dA on a face one unit out
+                        total += w;
+                        if d.normalize().dot(centre) >= cos_r {
+                            inside += w;
+                        }
+                    }
+                }
+                pixels.push([(1.0 + 199.0 * inside / total) as f32; 3]);
+            }
+        }
+    }
+    pixels
+}
+
+/// `pixels` of `width × height` as a float OpenEXR file whose `envmap` attribute is `envmap`.
+fn exr_with_envmap(width: usize, height: usize, pixels: &[[f32; 3]], envmap: exr::meta::attribute::EnvironmentMap) -> Vec<u8> {
+    use exr::prelude::*;
+    let channels = SpecificChannels::rgb(|p: Vec2<usize>| {
+        let [r, g, b] = pixels[p.y() * width + p.x()];
+        (r, g, b)
+    });
+    let attributes = LayerAttributes { environment_map: Some(envmap), ..LayerAttributes::default() };
+    let layer = Layer::new((width, height), attributes, Encoding::FAST_LOSSLESS, channels);
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    Image::from_layer(layer).write().to_buffered(&mut bytes).unwrap();
+    bytes.into_inner()
+}
+
+#[test]
+fn a_cube_map_finds_the_sun_where_it_is_on_every_kind_of_face_point() {
+    let face = 64;
+    let cube = Projection::Cube;
+    // A side face, a cube corner (1, 1, 1), near the zenith on the top face, the bottom face.
+    for centre in [dir_az_el(-40.0, 25.0), dir_az_el(45.0, 35.26), dir_az_el(100.0, 80.0), dir_az_el(170.0, -60.0)] {
+        let bytes = pfm::encode(face, 6 * face, &cube_of_sun(face, centre, 4.0));
+        let loaded = load_bytes(&bytes, "cube.pfm", &LoadOptions { projection: Some(cube), ..LoadOptions::default() }).unwrap();
+        assert_eq!((loaded.map.grid.width, loaded.map.grid.height), (4 * face, 2 * face));
+        assert_eq!(loaded.source.projection, cube);
+        let rig = extract(&loaded, &Params { budget: Budget::Lights(1), ..Params::default() }, &|_| {}).unwrap();
+        let found = DVec3::from_array(rig.lights[0].direction);
+        assert!(degrees_between(found, centre) < 0.3, "{centre}: {}°", degrees_between(found, centre));
+        // The resampled map's energy is the cube's, exactly but for its f32 radiance, and so 4π
+        // of sky plus the sun's extra to the sub-sampling's precision.
+        let omega = CubeMap::new(face).pixel_solid_angles();
+        let pixels = cube_of_sun(face, centre, 4.0);
+        let exact: f64 = pixels.iter().zip(&omega).map(|(p, o)| p[0] as f64 * o).sum();
+        assert!((rig.energy.map[0] / exact - 1.0).abs() < 1e-6, "{} vs {exact}", rig.energy.map[0]);
+        let disk = 2.0 * std::f64::consts::PI * (1.0 - 4f64.to_radians().cos());
+        let want = 4.0 * std::f64::consts::PI + 199.0 * disk;
+        assert!((exact / want - 1.0).abs() < 0.01, "{exact} vs {want}");
+    }
+}
+
+#[test]
+fn an_exr_that_says_it_is_a_cube_map_is_read_as_one() {
+    use exr::meta::attribute::EnvironmentMap;
+    let face = 16;
+    let pixels = cube_of_sun(face, dir_az_el(30.0, 10.0), 6.0);
+    let told = load_bytes(
+        &pfm::encode(face, 6 * face, &pixels),
+        "cube.pfm",
+        &LoadOptions { projection: Some(Projection::Cube), ..LoadOptions::default() },
+    )
+    .unwrap();
+    let declared =
+        load_bytes(&exr_with_envmap(face, 6 * face, &pixels, EnvironmentMap::Cube), "cube.exr", &LoadOptions::default()).unwrap();
+    assert_eq!(declared.source.projection, Projection::Cube);
+    assert_eq!(declared.map.pixels, told.map.pixels);
+    // --projection says otherwise and wins; a declared lat-long is a lat-long.
+    let latlong = LoadOptions { projection: Some(Projection::Latlong), ..LoadOptions::default() };
+    let err = load_bytes(&exr_with_envmap(face, 6 * face, &pixels, EnvironmentMap::Cube), "cube.exr", &latlong).unwrap_err();
+    assert!(err.to_string().contains("must be 2:1"), "{err}");
+    let map = test_pixels(32, 16);
+    let as_latlong =
+        load_bytes(&exr_with_envmap(32, 16, &map, EnvironmentMap::LatitudeLongitude), "ll.exr", &LoadOptions::default()).unwrap();
+    assert_eq!((as_latlong.source.projection, as_latlong.map.pixels), (Projection::Latlong, map));
+    // A declared cube map of the wrong shape says where the claim came from.
+    let err =
+        load_bytes(&exr_with_envmap(32, 16, &test_pixels(32, 16), EnvironmentMap::Cube), "odd.exr", &LoadOptions::default()).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "a cube map is six square faces stacked, N wide and 6N high (the file's envmap attribute says so); this one is 32x16"
+    );
+    // Six squares stacked, not declared: the user is asked, not guessed for.
+    let err = load_bytes(&pfm::encode(face, 6 * face, &pixels), "strip.pfm", &LoadOptions::default()).unwrap_err();
+    assert!(err.to_string().contains("--projection cube") && err.to_string().contains("16x96"), "{err}");
+}
+
+#[test]
+fn resampled_maps_are_the_same_on_any_number_of_threads() {
+    let cube = pfm::encode(32, 192, &cube_of_sun(32, dir_az_el(30.0, 10.0), 5.0));
+    let probe = pfm::encode(64, 64, &probe_of_sun(Projection::Angular, 64, dir_az_el(-40.0, 25.0), 4.0));
+    for (bytes, projection) in [(cube, Projection::Cube), (probe, Projection::Angular)] {
+        let options = LoadOptions { projection: Some(projection), ..LoadOptions::default() };
+        let on = |threads| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| load_bytes(&bytes, "map.pfm", &options).unwrap().map.pixels)
+        };
+        let one = on(1);
+        assert_eq!(one, on(2), "{projection:?}");
+        assert_eq!(one, on(3), "{projection:?}");
     }
 }

@@ -3,10 +3,11 @@
 #   rustfmt and clippy (warnings are errors), cargo tests (unit, pipeline, loaders, CLI, writers,
 #   hostile input, samples), a bounded fuzzing run of every loader (LIGHTRIG_FUZZ_SECONDS each,
 #   default 60), and the Python tests that load every output in its real consumer
-#   (gltf-validator, usd-core, POV-Ray, Mitsuba, bpy).
-# Installs: povray (apt), gltf-validator (npm, into target/node), two virtual environments in
-# target/venvs (bpy==5.0.1 apart from usd-core, as REFERENCE.md advises). An intact venv from an
-# earlier run is reused. With CI=true a missing tool fails the tests instead of skipping them.
+#   (gltf-validator, usd-core, POV-Ray, Mitsuba, bpy) and read maps a real tool wrote (exrenvmap).
+# Installs: povray and openexr (apt; exrenvmap makes cube maps), gltf-validator (npm, into
+# target/node), two virtual environments in target/venvs (bpy==5.0.1 apart from usd-core, as
+# REFERENCE.md advises). An intact venv from an earlier run is reused. With CI=true a missing
+# tool fails the tests instead of skipping them.
 # The installs wait on the network and the disk, so they run behind the Rust steps, which keep
 # both cores busy, and the Python tests wait for them.
 set -euo pipefail
@@ -16,10 +17,10 @@ cd "$(dirname "$0")/.."
 step() { printf '\n== [%4ds] %s\n' "$SECONDS" "$*"; }
 
 install() {
-    if ! command -v povray >/dev/null 2>&1; then
-        step "installing povray (apt)"
+    if ! command -v povray >/dev/null 2>&1 || ! command -v exrenvmap >/dev/null 2>&1; then
+        step "installing povray and openexr's tools (apt)"
         apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq povray >/dev/null
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq povray openexr >/dev/null
     fi
 
     if [ ! -d target/node/node_modules/gltf-validator ]; then
@@ -87,5 +88,5 @@ join "installing what the Python tests need" "$installs" "$installs_log"
 step "consumer tests: Blender (bpy $(target/venvs/bpy/bin/python -c 'import bpy; print(bpy.app.version_string)'))"
 target/venvs/bpy/bin/python -m pytest -c tests/python/pytest.ini tests/python/blender
 
-step "consumer tests: usd-core, mitsuba, povray, gltf-validator, jsonschema (after Blender: the POV-Ray round trip uses its references)"
+step "consumer tests: usd-core, mitsuba, povray, gltf-validator, jsonschema, exrenvmap (after Blender: the POV-Ray round trip uses its references)"
 target/venvs/tools/bin/python -m pytest -c tests/python/pytest.ini tests/python/tools

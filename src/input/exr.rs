@@ -1,7 +1,8 @@
 //! OpenEXR reader, on the `exr` crate: every compression it decodes (DWAA/DWAB included), half
 //! or float samples, and either R, G, B channels or a single luminance channel Y — the file's
 //! own, or one layer's of a multilayer or multi-part file (`colour_layer`), by name with
-//! `--layer`. The `chromaticities` attribute says which RGB primaries the samples are in.
+//! `--layer`. The `chromaticities` attribute says which RGB primaries the samples are in, the
+//! `envmap` attribute which projection (lat-long or cube) the image is in.
 //!
 //! The header is read first so that the size limit is checked before any pixel is allocated, and
 //! the samples are collected straight into the interleaved buffer (no per-channel copies).
@@ -11,6 +12,7 @@ use crate::error::{Error, Result};
 use exr::block::{chunk::TileCoordinates, BlockIndex, UncompressedBlock};
 use exr::image::read::image::{LayersReader, ReadLayers};
 use exr::image::read::layers::{ChannelsReader, ReadChannels};
+use exr::meta::attribute::EnvironmentMap;
 use exr::meta::header::Header;
 use exr::prelude::{read, ReadSpecificChannel};
 use std::io::Cursor;
@@ -195,7 +197,12 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Res
         Layout::Rgb => layer.header.shared_attributes.chromaticities.map(Chromaticities::from),
         Layout::Luminance => None,
     };
-    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name), layers, primaries, window: cropped(layer.header) })
+    let projection = layer.header.own_attributes.environment_map.map(|map| match map {
+        EnvironmentMap::LatitudeLongitude => super::Projection::Latlong,
+        EnvironmentMap::Cube => super::Projection::Cube,
+    });
+    let window = cropped(layer.header);
+    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name), layers, primaries, window, projection })
 }
 
 /// Reads `channels` of one part of a multi-part file: the exr crate reads the first part that

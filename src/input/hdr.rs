@@ -30,7 +30,7 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
         })
         .collect();
     let primaries = decoder_primaries(&metadata)?;
-    Ok(RawImage { width, height, pixels, layer: None, layers: Vec::new(), primaries, window: None })
+    Ok(RawImage { width, height, pixels, layer: None, layers: Vec::new(), primaries, window: None, projection: None })
 }
 
 /// The header's `PRIMARIES= rx ry gx gy bx by wx wy` line, if it has one (Radiance's

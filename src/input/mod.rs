@@ -4,14 +4,16 @@
 //!
 //! The format is found from the file's magic bytes, never its name. Sizes are checked against
 //! [`Limits`] from the header, before any pixel is allocated. Square light probes (angular or
-//! mirror-ball) are resampled onto a lat-long grid with their energy conserved exactly
-//! ([`probe`]).
+//! mirror-ball, [`probe`]) and cube maps ([`cube`]) are resampled onto a lat-long grid with
+//! their energy conserved exactly ([`resample`]).
 
+pub mod cube;
 mod exr;
 mod hdr;
 pub mod pfm;
 pub mod primaries;
 pub mod probe;
+pub mod resample;
 
 use crate::error::{Error, Result};
 use crate::sphere::{LatLong, TexelTable};
@@ -69,6 +71,9 @@ pub enum Projection {
     Angular,
     /// A photo of a chrome ball, seen from far away.
     Mirrorball,
+    /// OpenEXR's cube-face map: six square faces stacked top to bottom, +X, −X, +Y, −Y, +Z, −Z
+    /// (the image N wide, 6N high), as `exrenvmap` writes it.
+    Cube,
 }
 
 impl Projection {
@@ -78,6 +83,7 @@ impl Projection {
             Projection::Latlong => "lat-long",
             Projection::Angular => "angular",
             Projection::Mirrorball => "mirror ball",
+            Projection::Cube => "cube map",
         }
     }
 }
@@ -133,6 +139,8 @@ pub struct RawImage {
     /// An OpenEXR data window that is not its display window, described; `pixels` are the data
     /// window's.
     pub window: Option<String>,
+    /// The projection the file declares (OpenEXR's `envmap` attribute), if it declares one.
+    pub projection: Option<Projection>,
 }
 
 /// `window` ([`Loaded::window`]) with what lightrig makes of it, as every message says it.
@@ -256,7 +264,8 @@ pub struct Loaded {
 /// Loading options.
 #[derive(Clone, Debug, Default)]
 pub struct LoadOptions {
-    /// The projection; `None` takes lat-long for 2:1 images and refuses anything else.
+    /// The projection; `None` takes the one an OpenEXR file declares, else lat-long for 2:1
+    /// images, and refuses anything else.
     pub projection: Option<Projection>,
     /// Size limits.
     pub limits: Limits,
@@ -296,11 +305,18 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
         Some(window) => Error::invalid(format!("{message} ({})", window_read(window))),
         None => Error::invalid(message),
     };
-    let projection = match options.projection {
+    let projection = match options.projection.or(raw.projection) {
         Some(p) => p,
         None if raw.width == 2 * raw.height || (raw.width, raw.height) == (1, 1) => Projection::Latlong,
         None if raw.width == raw.height => {
             return Err(shape_error(format!("square image ({0}x{0}): say what it is with --projection angular or mirrorball", raw.width)))
+        }
+        None if raw.height == 6 * raw.width => {
+            return Err(shape_error(format!(
+                "image of six squares stacked ({}x{}): if it is a cube map in OpenEXR's layout (+X, −X, +Y, −Y, +Z, −Z \
+                 from the top), say --projection cube",
+                raw.width, raw.height
+            )))
         }
         None => return Err(shape_error(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height))),
     };
@@ -348,14 +364,29 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
                     raw.height
                 )));
             }
-            let probe = probe::Probe::new(projection, raw.width);
-            let mut pixels = raw.pixels;
-            let solid_angles = probe.pixel_solid_angles();
-            let clamped = sanitize(&mut pixels, |i| solid_angles[i]);
-            (probe.to_latlong(&pixels, &solid_angles), clamped)
+            resampled(&probe::Probe::new(projection, raw.width), raw.width, raw.pixels)
+        }
+        Projection::Cube => {
+            if raw.height != 6 * raw.width {
+                let declared = if options.projection.is_none() { " (the file's envmap attribute says so)" } else { "" };
+                return Err(shape_error(format!(
+                    "a cube map is six square faces stacked, N wide and 6N high{declared}; this one is {}x{}",
+                    raw.width, raw.height
+                )));
+            }
+            let cube = cube::CubeMap::new(raw.width);
+            resampled(&cube, cube.latlong_width(), raw.pixels)
         }
     };
     Ok(Loaded { map, source, clamped, layers, window })
+}
+
+/// A map of another projection, sanitised with its pixels' solid angles and resampled onto a
+/// lat-long grid `width` wide.
+fn resampled(source: &impl resample::Projected, width: usize, mut pixels: Vec<[f32; 3]>) -> (EnvMap, Clamped) {
+    let solid_angles = source.pixel_solid_angles();
+    let clamped = sanitize(&mut pixels, |i| solid_angles[i]);
+    (resample::to_latlong(source, width, &pixels, &solid_angles), clamped)
 }
 
 fn decode(format: Format, bytes: &[u8], options: &LoadOptions) -> Result<RawImage> {

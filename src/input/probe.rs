@@ -11,17 +11,12 @@
 //! α = 2·asin(r). Solid angle per unit of disk area is dΩ/dA = sin α · α′(r) / r, which is
 //! π·sin(πr)/r for angular maps and the constant 4 for a mirror ball.
 //!
-//! Resampling conserves energy exactly: each lat-long texel is cut into k×k sub-texels, k chosen
-//! so that sub-texels are no larger than the probe pixels they see, and each sub-texel s looks up the probe
-//! bilinearly, with weights w_sp on up to four pixels p, and every probe pixel's energy L·Ω is
-//! shared out among the sub-texels that looked at it, in proportion to w_sp·ω_s. Pixels that no sub-texel
-//! reached (they are tiny, near the rim of an angular map) give their energy to the texel of
-//! their centre. So Σ energy out = Σ energy in, to rounding.
+//! Resampled onto a lat-long grid with energy conserved exactly by [`super::resample`].
 
-use super::{EnvMap, Projection};
-use crate::sphere::{dir_from_uv, patch_solid_angle, LatLong};
+use super::resample::{grid_taps, Projected, Taps};
+use super::Projection;
 use glam::DVec3;
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::PI;
 
 /// The geometry of one square probe.
 #[derive(Clone, Copy, Debug)]
@@ -79,49 +74,19 @@ impl Probe {
             _ => 4.0,
         }
     }
+}
 
-    /// Bilinear lookup weights of disk point `(a, b)` over the pixels that cover part of the
-    /// disk (`solid_angles[p] > 0`), renormalised; up to four `(pixel, weight)` pairs.
-    fn bilinear(&self, (a, b): (f64, f64), solid_angles: &[f64]) -> ([(usize, f64); 4], usize) {
-        let s = self.size as isize;
-        let fx = (a + 1.0) * 0.5 * self.size as f64 - 0.5;
-        let fy = (1.0 - b) * 0.5 * self.size as f64 - 0.5;
-        let (x0, y0) = (fx.floor(), fy.floor());
-        let (tx, ty) = (fx - x0, fy - y0);
-        let mut taps = [(0usize, 0.0f64); 4];
-        let mut n = 0;
-        let mut total = 0.0;
-        for (dx, dy, w) in [(0, 0, (1.0 - tx) * (1.0 - ty)), (1, 0, tx * (1.0 - ty)), (0, 1, (1.0 - tx) * ty), (1, 1, tx * ty)] {
-            let x = (x0 as isize + dx).clamp(0, s - 1) as usize;
-            let y = (y0 as isize + dy).clamp(0, s - 1) as usize;
-            let p = y * self.size + x;
-            if w > 0.0 && solid_angles[p] > 0.0 {
-                taps[n] = (p, w);
-                n += 1;
-                total += w;
-            }
-        }
-        if n == 0 {
-            // On the very rim: the pixel under the point.
-            let x = ((fx + 0.5) as isize).clamp(0, s - 1) as usize;
-            let y = ((fy + 0.5) as isize).clamp(0, s - 1) as usize;
-            taps[0] = (y * self.size + x, 1.0);
-            return (taps, 1);
-        }
-        for t in &mut taps[..n] {
-            t.1 /= total;
-        }
-        (taps, n)
-    }
-
+impl Projected for Probe {
     /// Solid angle of every pixel (zero outside the disk), by midpoint quadrature of the
     /// density over the part of the pixel inside the disk: 4×4 sub-samples, 32×32 on the rim.
-    pub fn pixel_solid_angles(&self) -> Vec<f64> {
+    /// Rows in parallel.
+    fn pixel_solid_angles(&self) -> Vec<f64> {
+        use rayon::prelude::*;
         let s = self.size as f64;
         let pixel = 2.0 / s;
         let mut out = vec![0.0; self.size * self.size];
-        for y in 0..self.size {
-            for x in 0..self.size {
+        out.par_chunks_mut(self.size).enumerate().for_each(|(y, row)| {
+            for (x, omega) in row.iter_mut().enumerate() {
                 let (a0, b0) = (x as f64 * pixel - 1.0, 1.0 - (y + 1) as f64 * pixel);
                 // Nearest and farthest points of the pixel square from the disk centre.
                 let near_r = 0f64.clamp(a0, a0 + pixel).hypot(0f64.clamp(b0, b0 + pixel));
@@ -142,89 +107,31 @@ impl Probe {
                         }
                     }
                 }
-                out[y * self.size + x] = sum * step * step;
+                *omega = sum * step * step;
             }
-        }
+        });
         out
     }
 
-    /// Resamples probe radiance onto a lat-long map of width `size` (rounded up to even),
-    /// conserving Σ L·Ω exactly (module notes). `solid_angles` is [`Probe::pixel_solid_angles`].
-    pub fn to_latlong(&self, pixels: &[[f32; 3]], solid_angles: &[f64]) -> EnvMap {
-        let width = (self.size.max(2) + 1) & !1;
-        let target = LatLong::new(width, width / 2);
-        let pixel_area = (2.0 / self.size as f64).powi(2);
-        // Sub-texels of texel t: k×k, with k so that a sub-texel is at most about a quarter of
-        // the probe pixel under the texel's centre (at least 2, at most 16).
-        let for_each_subtexel = |t: usize, f: &mut dyn FnMut(DVec3, f64)| {
-            let (x, y) = (t % target.width, t / target.width);
-            let (a, b) = self.disk_from_dir(target.texel_dir(x, y));
-            let pixel_omega = self.density(a.hypot(b)) * pixel_area;
-            let ratio = target.texel_solid_angle(y) / pixel_omega.max(1e-30);
-            let k = (2.0 * ratio.sqrt()).ceil().clamp(2.0, 16.0) as usize;
-            let (w, h) = (target.width as f64, target.height as f64);
-            let dphi = TAU / (w * k as f64);
-            for j in 0..k {
-                let v0 = (y as f64 + j as f64 / k as f64) / h;
-                let v1 = (y as f64 + (j + 1) as f64 / k as f64) / h;
-                let omega = patch_solid_angle(PI * v0, PI * v1, dphi);
-                for i in 0..k {
-                    let u = (x as f64 + (i as f64 + 0.5) / k as f64) / w;
-                    f(dir_from_uv(u, 0.5 * (v0 + v1)), omega);
-                }
-            }
-        };
+    fn taps(&self, d: DVec3, solid_angles: &[f64]) -> Taps {
+        let (a, b) = self.disk_from_dir(d);
+        let fx = (a + 1.0) * 0.5 * self.size as f64 - 0.5;
+        let fy = (1.0 - b) * 0.5 * self.size as f64 - 0.5;
+        grid_taps((fx, fy), (self.size, self.size), |x, y| y * self.size + x, solid_angles)
+    }
 
-        // Pass 1: how much weighted solid angle, Σ_s w_sp·ω_s, each probe pixel feeds.
-        let mut fed = vec![0.0f64; pixels.len()];
-        for t in 0..target.len() {
-            for_each_subtexel(t, &mut |d, omega| {
-                let (taps, n) = self.bilinear(self.disk_from_dir(d), solid_angles);
-                for &(p, w) in &taps[..n] {
-                    fed[p] += w * omega;
-                }
-            });
-        }
-        // Pass 2: share each pixel's energy L·Ω among the sub-texels it fed.
-        let mut energy = vec![[0.0f64; 3]; target.len()];
-        for (t, e) in energy.iter_mut().enumerate() {
-            for_each_subtexel(t, &mut |d, omega| {
-                let (taps, n) = self.bilinear(self.disk_from_dir(d), solid_angles);
-                for &(p, w) in &taps[..n] {
-                    let share = solid_angles[p] * w * omega / fed[p];
-                    for c in 0..3 {
-                        e[c] += pixels[p][c] as f64 * share;
-                    }
-                }
-            });
-        }
-        // Pixels no sub-texel reached keep their energy in the texel of their centre.
+    fn pixel_solid_angle_at(&self, d: DVec3) -> f64 {
+        let (a, b) = self.disk_from_dir(d);
+        self.density(a.hypot(b)) * (2.0 / self.size as f64).powi(2)
+    }
+
+    fn pixel_dir(&self, p: usize) -> DVec3 {
         let pixel = 2.0 / self.size as f64;
-        for (p, &omega_p) in solid_angles.iter().enumerate() {
-            if fed[p] > 0.0 || omega_p == 0.0 {
-                continue;
-            }
-            let (x, y) = (p % self.size, p / self.size);
-            let (a, b) = ((x as f64 + 0.5) * pixel - 1.0, 1.0 - (y as f64 + 0.5) * pixel);
-            // A rim pixel's centre may lie just outside the disk: use the nearest rim point.
-            let inside = 1.0f64.min(1.0 / a.hypot(b));
-            let d = self.dir_from_disk(a * inside, b * inside).expect("clamped into the disk");
-            let (u, v) = crate::sphere::uv_from_dir(d);
-            let tx = ((u * target.width as f64) as usize).min(target.width - 1);
-            let ty = ((v * target.height as f64) as usize).min(target.height - 1);
-            for c in 0..3 {
-                energy[target.index(tx, ty)][c] += pixels[p][c] as f64 * omega_p;
-            }
-        }
-        let radiance = energy
-            .iter()
-            .enumerate()
-            .map(|(t, e)| {
-                let omega = target.texel_solid_angle(t / target.width);
-                e.map(|c| (c / omega) as f32)
-            })
-            .collect();
-        EnvMap::new(target.width, target.height, radiance)
+        let (x, y) = (p % self.size, p / self.size);
+        let (a, b) = ((x as f64 + 0.5) * pixel - 1.0, 1.0 - (y as f64 + 0.5) * pixel);
+        // A rim pixel's centre may lie just outside the disk: the nearest rim point.
+        let inside = 1.0f64.min(1.0 / a.hypot(b));
+        self.dir_from_disk(a * inside, b * inside).expect("clamped into the disk")
     }
 }
 
@@ -270,7 +177,7 @@ mod tests {
             let omega = probe.pixel_solid_angles();
             let pixels = vec![[1.0f32, 2.0, 0.5]; 96 * 96];
             let energy_in: f64 = omega.iter().sum::<f64>();
-            let map = probe.to_latlong(&pixels, &omega);
+            let map = super::super::resample::to_latlong(&probe, 96, &pixels, &omega);
             let out = map.energy();
             assert!((out[0] / energy_in - 1.0).abs() < 1e-6, "{projection:?}");
             assert!((out[1] / (2.0 * energy_in) - 1.0).abs() < 1e-6);

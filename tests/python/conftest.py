@@ -1,8 +1,8 @@
 """Shared fixtures for the tests that load lightrig's outputs in their real consumers.
 
 Two virtual environments run these tests (tests/run.sh makes them): tools/ needs usd-core,
-mitsuba, OpenEXR, numpy and jsonschema, plus povray and Node's gltf-validator on the machine;
-blender/ needs bpy==5.0.1. A missing tool fails the test when CI=true; elsewhere it skips with a
+mitsuba, OpenEXR, numpy and jsonschema, plus povray, OpenEXR's exrenvmap and Node's
+gltf-validator on the machine; blender/ needs bpy==5.0.1. A missing tool fails the test when CI=true; elsewhere it skips with a
 loud message, and a skip never counts as a pass.
 """
 
