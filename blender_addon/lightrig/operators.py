@@ -65,7 +65,8 @@ class Extraction:
         # from the primaries a file names, OpenEXR chromaticities or Radiance PRIMARIES=).
         primaries = ["--primaries", world.working_primaries()]
         texture, self.strength, self.rotation, self.left_out, self.baked_because = reading
-        projection = ["--projection", "mirrorball"] if texture and texture.projection == "MIRROR_BALL" else []
+        # As the texture node projects the image, whatever an OpenEXR file's envmap says.
+        projection = ["--projection", "mirrorball" if texture.projection == "MIRROR_BALL" else "latlong"] if texture else []
         if texture is None:
             self.name = "LightRig " + self.original.name
         else:

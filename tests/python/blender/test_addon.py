@@ -430,6 +430,26 @@ def test_a_mirror_ball_world_gives_the_lights_and_residual_cycles_shows(addon, t
     assert max(seen, key=seen.get) == (1.0, 0.0, 0.0), seen
 
 
+def test_an_image_is_read_as_its_texture_projects_it_whatever_its_envmap_says(addon, tmp_path):
+    """Cycles projects an Environment Texture's image as the node says and reads no OpenEXR
+    envmap attribute: the sample map saved with a header that calls it a cube map (one copied
+    from a cube map's) lights the scene as without it, and the button reads it so."""
+    import OpenEXR
+
+    header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
+    for name, extra in (("plain.exr", {}), ("tagged.exr", {"envmap": OpenEXR.ENVMAP_CUBE})):
+        with OpenEXR.File({**header, **extra}, {"RGB": canon.read_exr(SUNRISE).astype("float32")}) as f:
+            f.write(str(tmp_path / name))
+    suns = []
+    for image in (tmp_path / "plain.exr", tmp_path / "tagged.exr"):
+        world_with_hdri(image=image)
+        assert bpy.ops.lightrig.extract_lights(lights=8, source="IMAGE") == {"FINISHED"}
+        suns.append([(towards(o), o.data.energy) for o in rig_suns()])
+    assert len(suns[1]) == len(suns[0]) == 8
+    for (d0, e0), (d1, e1) in zip(*suns):
+        assert (d1, e1) == (d0, e0)
+
+
 def nodes_of(scene, kind):
     return [n for n in scene.world.node_tree.nodes if n.type == kind]
 
