@@ -1,12 +1,15 @@
-//! Benchmark: decode and extraction times and peak memory on 1K, 4K and 8K maps.
+//! Benchmark: decode and extraction times and peak memory on 1K, 4K and 8K maps, then the time
+//! to read cube maps and angular probes, which are resampled onto a lat-long grid.
 //!
 //! Run with `cargo bench --bench extract` (BENCHMARKS.md records the figures). The maps are made
 //! at run time by upsampling ../shared/hdri/blender-data_sunrise.exr (nearest texel, so the
 //! radiance distribution and the sun are kept) and written as ZIP-compressed OpenEXR files in a
 //! temporary folder. Each size is measured in a fresh child process, so that its peak resident
-//! memory (VmHWM) is its own.
+//! memory (VmHWM) is its own. The cube maps and probes sample the same map at their pixels'
+//! directions, nearest texel, and are written as PFM; `-- resampling` times them alone.
 
-use lightrig::input::{load, LoadOptions};
+use lightrig::input::resample::Projected;
+use lightrig::input::{cube::CubeMap, load, probe::Probe, EnvMap, LoadOptions, Projection};
 use lightrig::pipeline::{extract, Budget, Params};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -24,6 +27,11 @@ fn main() {
     let source = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/hdri/blender-data_sunrise.exr");
     let original = load(&source, &LoadOptions::default()).expect("shared map loads").map;
     let dir = tempfile::tempdir().expect("temporary folder");
+    // `cargo bench --bench extract -- resampling` times the resampled maps alone.
+    if args.iter().any(|a| a == "resampling") {
+        resampling(&original, dir.path());
+        return;
+    }
     println!("| map | decode (s) | extract 256 lights + SH2 (s) | peak RSS (MiB) | decoded image (MiB) | peak / image |");
     println!("|---|---|---|---|---|---|");
     for width in SIZES {
@@ -50,6 +58,46 @@ fn main() {
             image_mib,
             fields[2] / image_mib
         );
+    }
+    resampling(&original, dir.path());
+}
+
+/// Times reading cube maps and angular probes of `original`, best of RUNS.
+fn resampling(original: &EnvMap, dir: &Path) {
+    println!();
+    println!("| map | its pixels | resampled to | read and resample (s) |");
+    println!("|---|---|---|---|");
+    let cases: [(Projection, usize, Box<dyn Projected>); 4] = [
+        (Projection::Cube, 256, Box::new(CubeMap::new(256))),
+        (Projection::Cube, 1024, Box::new(CubeMap::new(1024))),
+        (Projection::Angular, 1024, Box::new(Probe::new(Projection::Angular, 1024))),
+        (Projection::Angular, 2048, Box::new(Probe::new(Projection::Angular, 2048))),
+    ];
+    for (projection, size, geometry) in cases {
+        let (width, height) = if projection == Projection::Cube { (size, 6 * size) } else { (size, size) };
+        let seen = geometry.pixel_solid_angles();
+        let pixels: Vec<[f32; 3]> = (0..width * height)
+            .map(|p| {
+                if seen[p] == 0.0 {
+                    return [0.0; 3];
+                }
+                let (u, v) = lightrig::sphere::uv_from_dir(geometry.pixel_dir(p));
+                let (x, y) = ((u * original.grid.width as f64) as usize, (v * original.grid.height as f64) as usize);
+                original.pixels[original.grid.index(x.min(original.grid.width - 1), y.min(original.grid.height - 1))]
+            })
+            .collect();
+        let path = dir.join(format!("{}_{size}.pfm", projection.name().replace(' ', "_")));
+        std::fs::write(&path, lightrig::input::pfm::encode(width, height, &pixels)).unwrap();
+        let options = LoadOptions { projection: Some(projection), ..LoadOptions::default() };
+        let mut best = f64::MAX;
+        let mut grid = (0, 0);
+        for _ in 0..RUNS {
+            let t = Instant::now();
+            let loaded = load(&path, &options).unwrap();
+            best = best.min(t.elapsed().as_secs_f64());
+            grid = (loaded.map.grid.width, loaded.map.grid.height);
+        }
+        println!("| {} | {width}x{height} | {}x{} | {best:.3} |", projection.name(), grid.0, grid.1);
     }
 }
 
