@@ -322,8 +322,21 @@ fn shapes_that_are_not_a_lat_long_need_to_be_told() {
         let err = load_bytes(&odd, "odd.pfm", &LoadOptions { projection: Some(projection), ..LoadOptions::default() }).unwrap_err();
         assert!(err.to_string().contains(&format!("{named} must be square, this one is 30x16")), "{err}");
     }
-    let wrong = b"GIF89a....".to_vec();
-    assert!(load_bytes(&wrong, "x.gif", &LoadOptions::default()).unwrap_err().to_string().contains("magic"));
+    // Images lightrig does not read are named, the formats it reads listed; others are unknown.
+    for (bytes, kind) in [
+        (&b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR"[..], "a PNG image"),
+        (b"\xff\xd8\xff\xe0\0\x10JFIF", "a JPEG image"),
+        (b"II*\0\x08\0\0\0", "a TIFF image"),
+        (b"GIF89a....", "a GIF image"),
+        (b"RIFF\x24\0\0\0WEBPVP8 ", "a WebP image"),
+        (b"\xabKTX 20\xbb\r\n\x1a\n", "a KTX 2 texture"),
+        (b"DDS \x7c\0\0\0", "a DDS texture"),
+    ] {
+        let err = load_bytes(bytes, "x", &LoadOptions::default()).unwrap_err();
+        assert_eq!(err.to_string(), format!("unsupported: {kind}: lightrig reads OpenEXR, Radiance HDR and PFM maps"));
+    }
+    let unknown = load_bytes(b"RIFF\x24\0\0\0WAVEfmt ", "x.wav", &LoadOptions::default()).unwrap_err();
+    assert!(unknown.to_string().contains("unknown magic bytes"), "{unknown}");
 }
 
 #[test]

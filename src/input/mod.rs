@@ -45,6 +45,8 @@ impl Format {
             Ok(Format::Pfm)
         } else if bytes.is_empty() {
             Err(Error::invalid("empty: no image to read"))
+        } else if let Some(kind) = other_image(bytes) {
+            Err(Error::unsupported(format!("{kind}: lightrig reads OpenEXR, Radiance HDR and PFM maps")))
         } else {
             Err(Error::invalid("not an OpenEXR, Radiance HDR or PFM file (unknown magic bytes)"))
         }
@@ -58,6 +60,23 @@ impl Format {
             Format::Pfm => "PFM",
         }
     }
+}
+
+/// What an image lightrig does not read is, by its magic bytes: the formats a map is often
+/// mistaken for (a panorama saved as 8-bit, a real-time engine's texture), named in the error.
+fn other_image(bytes: &[u8]) -> Option<&'static str> {
+    let kinds: [(&[u8], &str); 8] = [
+        (b"\x89PNG\r\n\x1a\n", "a PNG image"),
+        (b"\xff\xd8\xff", "a JPEG image"),
+        (b"II*\0", "a TIFF image"),
+        (b"MM\0*", "a TIFF image"),
+        (b"GIF8", "a GIF image"),
+        (b"\xabKTX 20\xbb", "a KTX 2 texture"),
+        (b"\xabKTX 11\xbb", "a KTX texture"),
+        (b"DDS ", "a DDS texture"),
+    ];
+    let webp = bytes.starts_with(b"RIFF") && bytes.get(8..12) == Some(b"WEBP");
+    kinds.iter().find(|(magic, _)| bytes.starts_with(magic)).map(|&(_, kind)| kind).or(webp.then_some("a WebP image"))
 }
 
 /// How the image covers the sphere.
