@@ -278,11 +278,10 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     let written = args.export.files(&rig, &targets, &[&args.rig])?.commit()?;
     if !cli.quiet {
         report_written(&written);
-        report_notes(&args.export.notes(&rig, &targets));
         let edited = rig.edited_lights();
-        if !edited.is_empty() {
-            eprintln!("lightrig: note: {}: {}", stdio::input_name(&args.rig).display(), report::edited_lights(&edited));
-        }
+        let edits =
+            (!edited.is_empty()).then(|| format!("note: {}: {}", stdio::input_name(&args.rig).display(), report::edited_lights(&edited)));
+        report_notes(&args.export.notes(&rig, &targets).into_iter().chain(edits).collect::<Vec<_>>());
     }
     Ok(())
 }

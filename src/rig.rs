@@ -159,7 +159,8 @@ impl Rig {
         // extract gave.
         for light in &mut rig.lights {
             let d = glam::DVec3::from_array(light.direction);
-            if (d.length() - 1.0).abs() > 1e-12 && (d.length() - 1.0).abs() <= DIRECTION_LENGTH_TOLERANCE {
+            let off = (d.length() - 1.0).abs();
+            if off > 1e-12 && off <= DIRECTION_LENGTH_TOLERANCE {
                 light.direction = d.normalize().to_array();
             }
         }
