@@ -1,6 +1,6 @@
 //! Stage 7, the rig: lights and residual as the versioned JSON file every writer reads
 //! (`"schema": "lightrig/1"`, documented in README.md, JSON Schema in
-//! `schema/lightrig-1.schema.json`).
+//! `src/rig.schema.json`).
 //!
 //! Reading a rig validates it: wrong schema, missing fields, non-finite or negative values and
 //! non-unit directions are refused with a message that says which field is wrong.
