@@ -44,7 +44,8 @@ pub enum Command {
     ///
     /// Example: lightrig compare samples/sunrise.exr --lights 16,64,256 -o compare/
     Compare(CompareArgs),
-    /// Describe a map: size, format, energy and its brightest spots.
+    /// Describe a map (size, format, energy and its brightest spots) or a rig file (the map it
+    /// came from, its lights and their share of the map's light).
     Info(InfoArgs),
     /// Print a shell's completion script for lightrig.
     ///
@@ -253,13 +254,14 @@ pub struct WriterArgs {
 /// Options of `info`.
 #[derive(Debug, Args)]
 pub struct InfoArgs {
-    /// The environment map: OpenEXR, Radiance .hdr or PFM; `-` reads it from standard input.
-    #[arg(value_name = "MAP")]
+    /// The environment map (OpenEXR, Radiance .hdr or PFM) or a rig file; `-` reads it from
+    /// standard input.
+    #[arg(value_name = "MAP|RIG.json")]
     pub map: PathBuf,
     #[command(flatten)]
     #[allow(missing_docs)]
     pub map_options: MapArgs,
-    /// How many bright spots to list.
+    /// How many bright spots (of a map) or lights (of a rig, brightest first) to list.
     #[arg(long, value_name = "N", default_value_t = 5)]
     pub spots: usize,
     /// Threshold of the bright spots, τ = μ + λσ. The default 0 is the original method's τ = μ,

@@ -5,7 +5,7 @@ use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
 use lightrig::batch::{self, MemoryBudget};
 use lightrig::cli::{Cli, Command, CompareArgs, ExportArgs, ExtractArgs, InfoArgs, MapArgs, Target, WriterArgs};
-use lightrig::input::{self, LoadOptions, Loaded};
+use lightrig::input::{self, primaries::Primaries, LoadOptions, Loaded};
 use lightrig::metrics::Cases;
 use lightrig::output::FileSet;
 use lightrig::pipeline::{self, Budget, Params};
@@ -277,6 +277,9 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     let targets = args.export.targets(&args.output)?;
     let written = args.export.files(&rig, &targets, &[&args.rig])?.commit()?;
     if !cli.quiet {
+        if cli.verbose {
+            eprint!("{}", report::lights(&rig));
+        }
         report_written(&written);
         let edited = rig.edited_lights();
         let edits =
@@ -331,7 +334,24 @@ fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
 }
 
 fn info(args: &InfoArgs) -> Result<()> {
-    let loaded = input::load(&args.map, &load_options(&args.map_options))?;
-    print!("{}", report::info(&loaded, args.lambda, args.spots));
+    let bytes = stdio::read(&args.map)?;
+    let in_file = |e: Error| e.in_file(stdio::input_name(&args.map));
+    if !input::is_json(&bytes) {
+        let loaded = input::load_bytes(&bytes, &args.map.to_string_lossy(), &load_options(&args.map_options)).map_err(in_file)?;
+        print!("{}", report::info(&loaded, args.lambda, args.spots));
+        return Ok(());
+    }
+    let m = &args.map_options;
+    let map_only = [
+        (m.projection.is_some(), "--projection"),
+        (m.layer.is_some(), "--layer"),
+        (m.primaries != Primaries::File, "--primaries"),
+        (args.lambda != 0.0, "--lambda"),
+    ];
+    if let Some((_, option)) = map_only.iter().find(|(given, _)| *given) {
+        return Err(in_file(Error::invalid(format!("a rig file: {option} is for reading a map"))));
+    }
+    let rig = Rig::from_json(&bytes).map_err(in_file)?;
+    print!("{}", report::rig_info(&rig, &args.map, args.spots));
     Ok(())
 }

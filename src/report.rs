@@ -1,9 +1,9 @@
 //! Human-readable summaries for the terminal: what `extract` made and what `info` found.
 
 use crate::components;
-use crate::input::Loaded;
+use crate::input::{Clamped, Loaded};
 use crate::lights::Light;
-use crate::rig::Rig;
+use crate::rig::{Rig, RigLight};
 use crate::threshold::Threshold;
 use crate::units::luminance;
 use std::fmt::Write;
@@ -119,20 +119,79 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
         );
     }
     if verbose {
-        let _ = writeln!(s, "  id          azimuth  elev.   Ω (sr)     diameter  share");
-        for l in &rig.lights {
-            let (az, el) = az_el(l.direction);
-            let _ = writeln!(
-                s,
-                "  {:<10} {:>7.2}° {:>6.2}°  {:<10.3e} {:>7.3}°  {:>5.2}%",
-                l.id,
-                az,
-                el,
-                l.solid_angle,
-                l.angular_diameter.to_degrees(),
-                percent(luminance(l.irradiance), map_y)
-            );
-        }
+        light_table(&mut s, &rig.lights, map_y);
+    }
+    s
+}
+
+/// The table of `lights` that `-v` and `info` print: where each points, its size and its share
+/// of the map's light (luminance `map_y`).
+fn light_table<'a>(s: &mut String, lights: impl IntoIterator<Item = &'a RigLight>, map_y: f64) {
+    let _ = writeln!(s, "  id          azimuth  elev.   Ω (sr)     diameter  share");
+    for l in lights {
+        let (az, el) = az_el(l.direction);
+        let _ = writeln!(
+            s,
+            "  {:<10} {:>7.2}° {:>6.2}°  {:<10.3e} {:>7.3}°  {:>5.2}%",
+            l.id,
+            az,
+            el,
+            l.solid_angle,
+            l.angular_diameter.to_degrees(),
+            percent(luminance(l.irradiance), map_y)
+        );
+    }
+}
+
+/// What `export -v` prints: every light of `rig`, as `extract -v` does.
+pub fn lights(rig: &Rig) -> String {
+    let mut s = String::new();
+    light_table(&mut s, &rig.lights, luminance(rig.energy.map));
+    s
+}
+
+fn clamped_line(s: &mut String, c: &Clamped) {
+    let _ = writeln!(s, "clamped     {} pixels ({} non-finite), {:.4}% of the energy", c.pixels, c.non_finite, 100.0 * c.energy_fraction);
+}
+
+/// What `info` prints of a rig file: the map it was made from and how, the share of the map's
+/// light its lights hold now (an edit may have dimmed or deleted some since `energy.lights`
+/// was written) and its `spots` brightest lights.
+pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
+    let mut s = String::new();
+    let (src, p) = (&rig.source, &rig.parameters);
+    let _ = writeln!(s, "file        {}", crate::stdio::input_name(file).display());
+    let _ = writeln!(s, "rig         {}, by {}", rig.schema, rig.generator);
+    let layer = src.layer.as_ref().map(|l| format!(", layer {l}")).unwrap_or_default();
+    let _ = writeln!(s, "map         {} ({} {}x{}, {}{layer})", src.path, src.format.name(), src.width, src.height, src.projection.name());
+    if let Some(primaries) = &src.primaries {
+        let _ = writeln!(s, "primaries   {primaries}, converted to linear Rec. 709");
+    }
+    let _ = writeln!(s, "sha256      {}", src.sha256);
+    let asked = match (p.lights_requested, p.epsilon) {
+        (Some(n), _) => format!(", {} requested", count(n, "light")),
+        (_, Some(e)) => format!(", ε = {e} sr"),
+        _ => String::new(),
+    };
+    let _ = writeln!(s, "method      {}, λ {}{asked}; residual SH order {}", p.method, p.lambda, rig.residual.sh_order);
+    let e = &rig.energy;
+    let _ = writeln!(s, "energy      R {:.4}  G {:.4}  B {:.4}  (the map's, Σ L·Ω)", e.map[0], e.map[1], e.map[2]);
+    clamped_line(&mut s, &rig.clamped);
+    let map_y = luminance(e.map);
+    let _ = writeln!(s, "residual    {:.2}% of the map's light", percent(luminance(rig.residual.energy), map_y));
+    let held: f64 = rig.lights.iter().map(|l| luminance(l.irradiance)).sum();
+    let made = luminance(e.lights);
+    let since = if (held - made).abs() > 1e-9 * made { format!(" ({:.2}% when it was made)", percent(made, map_y)) } else { String::new() };
+    let mut brightest: Vec<&RigLight> = rig.lights.iter().collect();
+    brightest.sort_by(|a, b| luminance(b.irradiance).total_cmp(&luminance(a.irradiance)));
+    let shown = if spots > 0 && !brightest.is_empty() { "; the brightest:" } else { "" };
+    let edited = rig.edited_lights();
+    if !edited.is_empty() {
+        let _ = writeln!(s, "edited      {}", edited_lights(&edited));
+    }
+    let _ = writeln!(s, "lights      {} holding {:.2}% of the map's light{since}{shown}", rig.lights.len(), percent(held, map_y));
+    if !shown.is_empty() {
+        light_table(&mut s, brightest.into_iter().take(spots), map_y);
     }
     s
 }
@@ -164,8 +223,7 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     }
     let _ = writeln!(s, "sha256      {}", src.sha256);
     let _ = writeln!(s, "energy      R {:.4}  G {:.4}  B {:.4}  (Σ L·Ω)", energy[0], energy[1], energy[2]);
-    let c = &loaded.clamped;
-    let _ = writeln!(s, "clamped     {} pixels ({} non-finite), {:.4}% of the energy", c.pixels, c.non_finite, 100.0 * c.energy_fraction);
+    clamped_line(&mut s, &loaded.clamped);
     let threshold = Threshold::measure(map, lambda);
     let _ = writeln!(s, "luminance   μ {:.4}  σ {:.4}", threshold.mean, threshold.sigma);
     let mut found: Vec<Light> =

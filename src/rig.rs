@@ -6,7 +6,7 @@
 //! non-unit directions are refused with a message that says which field is wrong.
 
 use crate::error::{Error, Result};
-use crate::input::{Clamped, Source};
+use crate::input::{Clamped, Format, Source};
 use crate::threshold::Threshold;
 use serde::{Deserialize, Serialize};
 
@@ -146,7 +146,15 @@ impl Rig {
         struct Tag {
             schema: Option<serde_json::Value>,
         }
-        let tag: Tag = serde_json::from_slice(bytes).map_err(|e| Error::invalid(format!("not a rig file (JSON error: {e})")))?;
+        let tag: Tag = serde_json::from_slice(bytes).map_err(|e| match Format::sniff(bytes) {
+            Ok(format) => Error::invalid(format!(
+                "{} {} map, not a rig file: `lightrig extract` makes a rig of it, or writes a tool's format from it \
+                 straight away (`-o OUT.gltf`)",
+                if format == Format::Exr { "an" } else { "a" },
+                format.name()
+            )),
+            Err(_) => Error::invalid(format!("not a rig file (JSON error: {e})")),
+        })?;
         match tag.schema {
             Some(serde_json::Value::String(s)) if s == SCHEMA => {}
             Some(other) => {

@@ -269,6 +269,92 @@ fn info_describes_the_map() {
     assert!(!text.contains("window"), "the studio's data window is its display window");
 }
 
+/// The rows of a light table (`extract -v`, `export -v`, `info` of a rig): (id, share in %).
+fn light_rows(text: &str) -> Vec<(String, f64)> {
+    let rows = text.lines().skip_while(|l| !l.starts_with("  id          azimuth")).skip(1);
+    rows.map_while(|l| {
+        let words: Vec<&str> = l.split_whitespace().collect();
+        let share = words.last()?.strip_suffix('%')?.parse().ok()?;
+        Some((words[0].to_owned(), share))
+    })
+    .collect()
+}
+
+#[test]
+fn info_describes_a_rig_by_what_its_lights_hold_now() {
+    // Handed a rig file, a pipeline engineer asks what is in it: the map it came from, how it
+    // was made, and the share of the map's light its lights hold, counted from the lights, so
+    // that a light deleted or dimmed since shows against what extract wrote.
+    let dir = tempfile::tempdir().unwrap();
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let rig_path = dir.path().join("rig.json");
+    assert!(lightrig(&["-q", "extract", path(&map), "--lights", "8", "--lambda", "0", "-o", path(&rig_path)]).status.success());
+    let info = |rig: &Path, extra: &[&str]| {
+        let out = lightrig(&[&["info", path(rig)][..], extra].concat());
+        assert!(out.status.success(), "{}", stderr(&out));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let mut rig: serde_json::Value = serde_json::from_slice(&std::fs::read(&rig_path).unwrap()).unwrap();
+    let y = |rgb: &serde_json::Value| -> f64 {
+        [0.2126, 0.7152, 0.0722].iter().zip(rgb.as_array().unwrap()).map(|(w, c)| w * c.as_f64().unwrap()).sum()
+    };
+    let map_y = y(&rig["energy"]["map"]);
+    let held = |rig: &serde_json::Value| 100.0 * rig["lights"].as_array().unwrap().iter().map(|l| y(&l["irradiance"])).sum::<f64>() / map_y;
+    let (made, residual) = (held(&rig), 100.0 * y(&rig["residual"]["energy"]) / map_y);
+    assert!(residual > 1.0 && made < 99.0, "λ = 0 leaves a residual: {residual}%");
+    let text = info(&rig_path, &[]);
+    for line in [
+        "rig         lightrig/1, by lightrig ".to_owned(),
+        format!("\nmap         {} (OpenEXR 512x256, lat-long)\n", map.display()),
+        "\nmethod      sis, λ 0, 8 lights requested; residual SH order 2\n".to_owned(),
+        format!("\nresidual    {residual:.2}% of the map's light\n"),
+        format!("\nlights      8 holding {made:.2}% of the map's light; the brightest:\n"),
+    ] {
+        assert!(text.contains(&line), "no {line:?} in\n{text}");
+    }
+    let ids: Vec<String> = light_rows(&text).into_iter().map(|(id, _)| id).collect();
+    assert_eq!(ids, ["light-000", "light-001", "light-002", "light-003", "light-004"], "{text}");
+    assert!(!text.contains("edited"), "{text}");
+
+    let lights = rig["lights"].as_array_mut().unwrap();
+    lights.remove(0);
+    lights[0]["irradiance"] =
+        serde_json::json!(lights[0]["irradiance"].as_array().unwrap().iter().map(|c| 0.01 * c.as_f64().unwrap()).collect::<Vec<_>>());
+    let edited = dir.path().join("edited.json");
+    std::fs::write(&edited, serde_json::to_vec(&rig).unwrap()).unwrap();
+    let text = info(&edited, &["--spots", "100"]);
+    let now = format!("\nlights      7 holding {:.2}% of the map's light ({made:.2}% when it was made); the brightest:\n", held(&rig));
+    assert!(text.contains(&now) && text.contains("\nedited      light-001: radiance is not irradiance / solid_angle"), "{text}");
+    let rows = light_rows(&text);
+    assert_eq!(rows.len(), 7, "{text}");
+    assert!(rows.windows(2).all(|w| w[0].1 >= w[1].1) && rows.last().unwrap().0 == "light-001", "the dimmed light last: {rows:?}");
+    assert!(!info(&edited, &["--spots", "0"]).contains("brightest"));
+
+    // How to read a map does not apply to a rig: said, not ignored.
+    let out = lightrig(&["info", path(&rig_path), "--layer", "DiffCol"]);
+    assert!(!out.status.success() && stderr(&out).contains("rig.json: a rig file: --layer is for reading a map"), "{}", stderr(&out));
+    // export -v lists every light as extract -v does.
+    let out = lightrig(&["-v", "export", path(&edited), "-o", path(&dir.path().join("e.gltf"))]);
+    assert_eq!(light_rows(&stderr(&out)).len(), 7, "{}", stderr(&out));
+}
+
+#[test]
+fn a_rig_given_for_a_map_or_a_map_for_a_rig_says_which_command_reads_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let (rig, out) = (Path::new("samples/sunrise.rig.json"), dir.path().join("out.json"));
+    let extracted = lightrig(&["extract", path(rig), "-o", path(&out)]);
+    let said = "samples/sunrise.rig.json: JSON text, not a map: a rig file is written in a tool's format by `lightrig export`";
+    assert!(!extracted.status.success() && stderr(&extracted).contains(said), "{}", stderr(&extracted));
+    for (map, kind) in
+        [(shared_hdri("blender-data_sunrise.exr"), "an OpenEXR"), (shared_hdri("blender-data_sunrise.hdr"), "a Radiance HDR")]
+    {
+        let exported = lightrig(&["export", path(&map), "-o", path(&dir.path().join("out.gltf"))]);
+        let said = format!("{}: {kind} map, not a rig file: `lightrig extract` makes a rig of it", map.display());
+        assert!(!exported.status.success() && stderr(&exported).contains(&said), "{}", stderr(&exported));
+    }
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
+}
+
 #[test]
 fn a_cropped_exr_says_which_window_it_was_read_as() {
     let dir = tempfile::tempdir().unwrap();

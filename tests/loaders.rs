@@ -335,6 +335,14 @@ fn shapes_that_are_not_a_lat_long_need_to_be_told() {
         let err = load_bytes(bytes, "x", &LoadOptions::default()).unwrap_err();
         assert_eq!(err.to_string(), format!("unsupported: {kind}: lightrig reads OpenEXR, Radiance HDR and PFM maps"));
     }
+    // A rig file given for a map is JSON, as typed or saved by an editor (a byte-order mark, white
+    // space first); JSON that is not an object is not a rig either.
+    for rig in [&b"{\"schema\": \"lightrig/1\"}"[..], b"\xEF\xBB\xBF\r\n  {}", b"\t{"] {
+        let err = load_bytes(rig, "rig.json", &LoadOptions::default()).unwrap_err();
+        assert!(err.to_string().starts_with("JSON text, not a map: a rig file is written"), "{err}");
+    }
+    let list = load_bytes(b"[1, 2]", "list.json", &LoadOptions::default()).unwrap_err();
+    assert!(list.to_string().contains("unknown magic bytes"), "{list}");
     let unknown = load_bytes(b"RIFF\x24\0\0\0WAVEfmt ", "x.wav", &LoadOptions::default()).unwrap_err();
     assert!(unknown.to_string().contains("unknown magic bytes"), "{unknown}");
 }

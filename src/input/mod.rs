@@ -47,6 +47,11 @@ impl Format {
             Err(Error::invalid("empty: no image to read"))
         } else if let Some(kind) = other_image(bytes) {
             Err(Error::unsupported(format!("{kind}: lightrig reads OpenEXR, Radiance HDR and PFM maps")))
+        } else if is_json(bytes) {
+            Err(Error::invalid(
+                "JSON text, not a map: a rig file is written in a tool's format by `lightrig export` and described by \
+                 `lightrig info`",
+            ))
         } else {
             Err(Error::invalid("not an OpenEXR, Radiance HDR or PFM file (unknown magic bytes)"))
         }
@@ -77,6 +82,13 @@ fn other_image(bytes: &[u8]) -> Option<&'static str> {
     ];
     let webp = bytes.starts_with(b"RIFF") && bytes.get(8..12) == Some(b"WEBP");
     kinds.iter().find(|(magic, _)| bytes.starts_with(magic)).map(|&(_, kind)| kind).or(webp.then_some("a WebP image"))
+}
+
+/// True when `bytes` are a JSON object, as a rig file is: the one file lightrig reads that is
+/// not a map. A UTF-8 byte-order mark and white space may come first.
+pub fn is_json(bytes: &[u8]) -> bool {
+    let text = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
+    text.iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'{')
 }
 
 /// How the image covers the sphere.
