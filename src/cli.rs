@@ -146,10 +146,12 @@ pub struct ExtractArgs {
     #[arg(long, value_name = "DIR")]
     pub out_dir: Option<PathBuf>,
     /// Also draw the rig on its map as a PNG: the map tone-mapped, each light's texels outlined,
-    /// a cross where each light points, the residual's texels darkened.
+    /// a cross where each light points, the residual's texels darkened (batch mode: --formats
+    /// png).
     #[arg(long, value_name = "FILE.png", conflicts_with = "out_dir")]
     pub overlay: Option<PathBuf>,
-    /// Batch mode: the formats to write for each map, by extension.
+    /// Batch mode: the formats to write for each map, by extension (json, gltf, glb, usda, inc,
+    /// py, xml), and png for the rig drawn on its map, as --overlay draws it.
     #[arg(long, value_name = "EXT,...", value_delimiter = ',', default_value = "json", conflicts_with = "output")]
     pub formats: Vec<String>,
     /// Batch mode: how many maps at once (default: the number of cores).

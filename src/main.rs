@@ -105,6 +105,11 @@ fn png(picture: &image::RgbImage, path: &Path) -> Result<Vec<u8>> {
     Ok(bytes.into_inner())
 }
 
+/// The rig drawn on its map (`--overlay`, batch mode's `png`), encoded for `path`.
+fn overlay_png(loaded: &Loaded, rig: &Rig, texels: &[Vec<u32>], path: &Path) -> Result<Vec<u8>> {
+    png(&lightrig::overlay::draw(&loaded.map, rig, texels, lightrig::overlay::MAX_WIDTH), path)
+}
+
 fn load_options(args: &MapArgs) -> LoadOptions {
     LoadOptions {
         projection: args.projection,
@@ -169,8 +174,7 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let overlay = match &args.overlay {
         Some(path) => {
             progress.stage("drawing the overlay");
-            let picture = lightrig::overlay::draw(&loaded.map, &rig, &texels, lightrig::overlay::MAX_WIDTH);
-            Some((path, png(&picture, path)?))
+            Some((path, overlay_png(&loaded, &rig, &texels, path)?))
         }
         None => None,
     };
@@ -219,8 +223,11 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         if stdio::is_dash(map) {
             return Err(Error::invalid("batch mode reads maps from files, not - (standard input): give the map's path"));
         }
-        let targets = args.export.targets(&outputs_of(map))?;
-        for (path, _) in &targets {
+        // A PNG is the overlay, which is drawn here rather than by a writer.
+        let (overlays, outputs): (Vec<PathBuf>, Vec<PathBuf>) =
+            outputs_of(map).into_iter().partition(|path| path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")));
+        let targets = args.export.targets(&outputs)?;
+        for path in targets.iter().map(|(path, _)| path).chain(&overlays) {
             lightrig::output::check_target(path, &maps)?;
         }
         if let Some(other) = seen.insert(outputs_of(map), map) {
@@ -231,15 +238,19 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
                 dir.display()
             )));
         }
-        targets_of.insert(*map, targets);
+        targets_of.insert(*map, (targets, overlays.into_iter().next()));
     }
     let workers = args.jobs.or_else(|| std::thread::available_parallelism().ok()).map_or(1, std::num::NonZeroUsize::get);
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let progress = Progress::of_maps(cli, args.maps.len());
     let work = |map: &Path| -> Result<(Rig, Vec<String>)> {
-        let targets = &targets_of[map];
-        let converted = rig_of(map, args, &|_| {}).and_then(|(loaded, rig, _, found)| {
-            args.export.files(&rig, targets, &maps)?.commit()?;
+        let (targets, overlay) = &targets_of[map];
+        let converted = rig_of(map, args, &|_| {}).and_then(|(loaded, rig, texels, found)| {
+            let mut files = args.export.files(&rig, targets, &maps)?;
+            if let Some(path) = overlay {
+                files.add(path, overlay_png(&loaded, &rig, &texels, path)?);
+            }
+            files.commit()?;
             // What --target-error found, then the notes, after the table as extract says them.
             let searched = found.iter().map(|f| format!("{}: {f}", map.display()));
             let said = searched.chain(notes(map, &loaded, &rig, &args.export, targets)).collect();

@@ -586,6 +586,18 @@ fn overlay_draws_the_rig_on_its_map_and_refuses_other_formats_before_writing() {
 
     let batch = lightrig(&["extract", map.to_str().unwrap(), "--out-dir", dir.path().to_str().unwrap(), "--overlay", "x.png"]);
     assert_eq!(batch.status.code(), Some(2), "one picture is for one map: {}", stderr(&batch));
+    // Batch mode draws each map's picture as a format of its own, the same picture.
+    let (out_dir, other) = (dir.path().join("batch"), shared_hdri("blender-data_studio.exr"));
+    std::fs::create_dir(&out_dir).unwrap();
+    let batch = lightrig(&["extract", path(&map), path(&other), "--lights", "8", "--out-dir", path(&out_dir), "--formats", "json,png"]);
+    assert!(batch.status.success(), "{}", stderr(&batch));
+    assert_eq!(std::fs::read(out_dir.join("pmndrs-assets_sky.png")).unwrap(), std::fs::read(&png).unwrap());
+    assert_eq!(std::fs::read(out_dir.join("pmndrs-assets_sky.json")).unwrap(), std::fs::read(&rig_path).unwrap());
+    assert_eq!(image::open(out_dir.join("blender-data_studio.png")).unwrap().width(), 1024);
+    // A PNG asked of -o, which only writers serve, says where pictures come from.
+    let asked = lightrig(&["extract", path(&map), "-o", path(&dir.path().join("x.png"))]);
+    assert!(stderr(&asked).contains("x.png: a PNG of a rig is the rig drawn on its map, which `extract MAP --overlay FILE.png` writes"));
+    assert!(!dir.path().join("x.png").exists());
 }
 
 #[test]
