@@ -329,7 +329,9 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded> {
 /// [`load`] from bytes in memory; `path` is only recorded.
 pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loaded> {
     let format = Format::sniff(bytes)?;
-    let mut raw = decode(format, bytes, options)?;
+    // The file's hash needs no decoded pixel: it runs on another core, beside the decoding.
+    let (sha256, raw) = rayon::join(|| hex(&Sha256::digest(bytes)), || decode(format, bytes, options));
+    let mut raw = raw?;
     let (layers, window) = (raw.layers.clone(), raw.window.clone());
     // A map of the wrong shape may be a cropped OpenEXR: say which window its size is.
     let shape_error = |message: String| match &window {
@@ -361,7 +363,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
     };
     let source = Source {
         path: path.to_string(),
-        sha256: hex(&Sha256::digest(bytes)),
+        sha256,
         format,
         width: raw.width,
         height: raw.height,
