@@ -266,6 +266,11 @@ pub struct InfoArgs {
     /// How many bright spots (of a map) or lights (of a rig, brightest first) to list.
     #[arg(long, value_name = "N", default_value_t = 5)]
     pub spots: usize,
+    /// With a rig file: the map to measure it against, with the errors `compare` reports
+    /// (unshadowed irradiance, occlusion, energy kept). The map is read with the projection and
+    /// layer the rig records unless --projection or --layer say otherwise.
+    #[arg(long = "map", value_name = "MAP")]
+    pub against: Option<PathBuf>,
     /// Threshold of the bright spots, τ = μ + λσ. The default 0 is the original method's τ = μ,
     /// which sets suns, lamps and windows apart; extract's default −1 makes the whole map one
     /// region.

@@ -348,21 +348,41 @@ fn info(args: &InfoArgs) -> Result<()> {
     let bytes = stdio::read(&args.map)?;
     let in_file = |e: Error| e.in_file(stdio::input_name(&args.map));
     if !input::is_json(&bytes) {
+        if args.against.is_some() {
+            return Err(in_file(Error::invalid("a map: --map measures a rig file against its map")));
+        }
         let loaded = input::load_bytes(&bytes, &args.map.to_string_lossy(), &load_options(&args.map_options)).map_err(in_file)?;
         print!("{}", report::info(&loaded, args.lambda, args.spots));
         return Ok(());
     }
     let m = &args.map_options;
+    let reads_a_map = args.against.is_some();
     let map_only = [
-        (m.projection.is_some(), "--projection"),
-        (m.layer.is_some(), "--layer"),
-        (m.primaries != Primaries::File, "--primaries"),
+        (m.projection.is_some() && !reads_a_map, "--projection"),
+        (m.layer.is_some() && !reads_a_map, "--layer"),
+        (m.primaries != Primaries::File && !reads_a_map, "--primaries"),
         (args.lambda != 0.0, "--lambda"),
     ];
     if let Some((_, option)) = map_only.iter().find(|(given, _)| *given) {
         return Err(in_file(Error::invalid(format!("a rig file: {option} is for reading a map"))));
     }
     let rig = Rig::from_json(&bytes).map_err(in_file)?;
-    print!("{}", report::rig_info(&rig, &args.map, args.spots));
+    let measured = match &args.against {
+        Some(map) => {
+            let bytes = stdio::read(map)?;
+            // Read as the rig's map was, unless told otherwise; a layer only of an OpenEXR file.
+            let is_exr = input::Format::sniff(&bytes).is_ok_and(|f| f == input::Format::Exr);
+            let options = LoadOptions {
+                projection: m.projection.or(Some(rig.source.projection)),
+                layer: m.layer.clone().or(rig.source.layer.clone().filter(|_| is_exr)),
+                ..load_options(m)
+            };
+            let loaded = input::load_bytes(&bytes, &map.to_string_lossy(), &options).map_err(|e| e.in_file(stdio::input_name(map)))?;
+            let metrics = lightrig::metrics::Reference::new(&loaded.map).measure(&rig);
+            Some(report::measured(map, loaded.source.sha256 == rig.source.sha256, &metrics))
+        }
+        None => None,
+    };
+    print!("{}{}", report::rig_info(&rig, &args.map, args.spots), measured.unwrap_or_default());
     Ok(())
 }

@@ -357,7 +357,9 @@ impl Reference {
         let r = &rig.residual;
         let ambient = |n: DVec3| luminance(crate::sh::irradiance(r.sh_order, &r.coefficients, n));
         let (unshadowed, occlusion) = self.errors(&sources, &ambient);
-        let total = |c: usize| rig.energy.lights[c] + rig.energy.residual[c];
+        // From the lights as they are, not `energy.lights` as extract wrote it: an edited rig
+        // may have dimmed or deleted some.
+        let total = |c: usize| rig.lights.iter().map(|l| l.irradiance[c]).sum::<f64>() + rig.residual.energy[c];
         Metrics {
             unshadowed,
             occlusion,

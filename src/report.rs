@@ -3,6 +3,7 @@
 use crate::components;
 use crate::input::{Clamped, Loaded};
 use crate::lights::Light;
+use crate::metrics::Metrics;
 use crate::rig::{Rig, RigLight};
 use crate::threshold::Threshold;
 use crate::units::luminance;
@@ -193,6 +194,23 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
     if !shown.is_empty() {
         light_table(&mut s, brightest.into_iter().take(spots), map_y);
     }
+    s
+}
+
+/// What `info RIG --map MAP` adds: the rig's errors against `map` as `compare` measures them,
+/// and whether `map` is the very file the rig was made from (`same_file`, by SHA-256).
+pub fn measured(map: &std::path::Path, same_file: bool, metrics: &Metrics) -> String {
+    let which = if same_file { "the file the rig was made from" } else { "not the file the rig was made from: its SHA-256 differs" };
+    let e = metrics.energy_ratio.map(|r| 100.0 * r);
+    let mut s = String::new();
+    let _ = writeln!(s, "against     {} ({which})", crate::stdio::input_name(map).display());
+    let _ = writeln!(
+        s,
+        "errors      unshadowed {:.3}%  occlusion {:.3}%  (relative RMSE)",
+        100.0 * metrics.unshadowed,
+        100.0 * metrics.occlusion
+    );
+    let _ = writeln!(s, "kept        R {:.2}%  G {:.2}%  B {:.2}% of the map's energy (lights + residual)", e[0], e[1], e[2]);
     s
 }
 

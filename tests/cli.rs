@@ -339,6 +339,68 @@ fn info_describes_a_rig_by_what_its_lights_hold_now() {
 }
 
 #[test]
+fn info_measures_a_rig_against_its_map_as_compare_does() {
+    // How good is the rig I have, edited or not? The errors compare reports for the same rig.
+    let dir = tempfile::tempdir().unwrap();
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let (rig_path, report) = (dir.path().join("rig.json"), dir.path().join("compare"));
+    assert!(lightrig(&["-q", "extract", path(&map), "--lights", "8", "-o", path(&rig_path)]).status.success());
+    assert!(lightrig(&["-q", "compare", path(&map), "--lights", "8", "--methods", "sis", "-o", path(&report)]).status.success());
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(report.join("report.json")).unwrap()).unwrap();
+    let compared = &report["rows"][0]["metrics"];
+    let measure = |rig: &Path, against: &Path| {
+        let out = lightrig(&["info", path(rig), "--spots", "0", "--map", path(against)]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let errors = |text: &str| -> Vec<f64> {
+        let line = text.lines().find(|l| l.starts_with("errors")).unwrap();
+        line.split_whitespace().filter_map(|w| w.strip_suffix('%')?.parse().ok()).collect()
+    };
+    let text = measure(&rig_path, &map);
+    let said = [
+        format!("\nagainst     {} (the file the rig was made from)\n", map.display()),
+        format!(
+            "\nerrors      unshadowed {:.3}%  occlusion {:.3}%  (relative RMSE)\n",
+            100.0 * compared["unshadowed"].as_f64().unwrap(),
+            100.0 * compared["occlusion"].as_f64().unwrap()
+        ),
+        "\nkept        R 100.00%  G 100.00%  B 100.00% of the map's energy (lights + residual)\n".to_owned(),
+    ];
+    for line in said {
+        assert!(text.contains(&line), "no {line:?} in\n{text}");
+    }
+    // The brightest light deleted: what is kept is counted from the lights left, and the
+    // errors grow.
+    let mut rig: serde_json::Value = serde_json::from_slice(&std::fs::read(&rig_path).unwrap()).unwrap();
+    rig["lights"].as_array_mut().unwrap().remove(0);
+    let kept = |c: usize| {
+        let lights: f64 = rig["lights"].as_array().unwrap().iter().map(|l| l["irradiance"][c].as_f64().unwrap()).sum();
+        100.0 * (lights + rig["residual"]["energy"][c].as_f64().unwrap()) / rig["energy"]["map"][c].as_f64().unwrap()
+    };
+    let edited = dir.path().join("edited.json");
+    std::fs::write(&edited, serde_json::to_vec(&rig).unwrap()).unwrap();
+    let text_edited = measure(&edited, &map);
+    let kept_line = format!("\nkept        R {:.2}%  G {:.2}%  B {:.2}% of the map's energy", kept(0), kept(1), kept(2));
+    assert!(kept(0) < 90.0 && text_edited.contains(&kept_line), "no {kept_line:?} in\n{text_edited}");
+    let (before, after) = (errors(&text), errors(&text_edited));
+    assert!(after[0] > 2.0 * before[0] && after[1] > 2.0 * before[1], "{before:?} → {after:?}");
+    // A probe is read as its rig says it was, without --projection again.
+    let (probe, probe_rig) = (dir.path().join("probe.pfm"), dir.path().join("probe.json"));
+    let pixels: Vec<[f32; 3]> = (0..64 * 64).map(|i| if (i % 64, i / 64) == (40, 20) { [500.0; 3] } else { [1.0; 3] }).collect();
+    std::fs::write(&probe, lightrig::input::pfm::encode(64, 64, &pixels)).unwrap();
+    assert!(lightrig(&["-q", "extract", path(&probe), "--projection", "angular", "--lights", "4", "-o", path(&probe_rig)])
+        .status
+        .success());
+    assert!(measure(&probe_rig, &probe).contains("(the file the rig was made from)"));
+    // Another map is measured, and said to be another.
+    let other = shared_hdri("blender-data_studio.exr");
+    assert!(measure(&rig_path, &other).contains("(not the file the rig was made from: its SHA-256 differs)"));
+    let out = lightrig(&["info", path(&map), "--map", path(&map)]);
+    assert!(!out.status.success() && stderr(&out).contains("a map: --map measures a rig file against its map"), "{}", stderr(&out));
+}
+
+#[test]
 fn a_rig_given_for_a_map_or_a_map_for_a_rig_says_which_command_reads_it() {
     let dir = tempfile::tempdir().unwrap();
     let (rig, out) = (Path::new("samples/sunrise.rig.json"), dir.path().join("out.json"));
