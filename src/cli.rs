@@ -267,8 +267,8 @@ pub struct InfoArgs {
     #[arg(long, value_name = "N", default_value_t = 5)]
     pub spots: usize,
     /// With a rig file: the map to measure it against, with the errors `compare` reports
-    /// (unshadowed irradiance, occlusion, energy kept). The map is read with the projection and
-    /// layer the rig records unless --projection or --layer say otherwise.
+    /// (unshadowed irradiance, occlusion, preview render, energy kept). The map is read with the
+    /// projection and layer the rig records unless --projection or --layer say otherwise.
     #[arg(long = "map", value_name = "MAP")]
     pub against: Option<PathBuf>,
     /// Threshold of the bright spots, τ = μ + λσ. The default 0 is the original method's τ = μ,

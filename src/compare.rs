@@ -121,6 +121,16 @@ pub fn compare(
     Ok(Report { map: loaded.source.path.clone(), reference_seconds, shared_seconds, soft, cases, rows, renders, overlays })
 }
 
+/// What `compare` measures of each of its rigs, for one rig of any making (`info RIG --map`):
+/// its metrics against `map` over the published cases, and its point-light preview's render
+/// error.
+pub fn measure(map: &crate::input::EnvMap, rig: &crate::rig::Rig) -> (Metrics, f64) {
+    let (w, h) = PREVIEW;
+    let (metrics, reference_image) =
+        rayon::join(|| Reference::new(map).measure(rig), || preview::render_reference(&preview::PooledMap::new(map), w, h));
+    (metrics, preview::relative_error(&preview::render_rig(rig, w, h), &reference_image))
+}
+
 impl Report {
     /// The report as Markdown: one table per metric, methods down, light counts across.
     pub fn markdown(&self) -> String {

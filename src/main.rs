@@ -378,8 +378,8 @@ fn info(args: &InfoArgs) -> Result<()> {
                 ..load_options(m)
             };
             let loaded = input::load_bytes(&bytes, &map.to_string_lossy(), &options).map_err(|e| e.in_file(stdio::input_name(map)))?;
-            let metrics = lightrig::metrics::Reference::new(&loaded.map).measure(&rig);
-            Some(report::measured(map, loaded.source.sha256 == rig.source.sha256, &metrics))
+            let (metrics, render_error) = lightrig::compare::measure(&loaded.map, &rig);
+            Some(report::measured(map, loaded.source.sha256 == rig.source.sha256, &metrics, render_error))
         }
         None => None,
     };

@@ -197,18 +197,20 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
     s
 }
 
-/// What `info RIG --map MAP` adds: the rig's errors against `map` as `compare` measures them,
-/// and whether `map` is the very file the rig was made from (`same_file`, by SHA-256).
-pub fn measured(map: &std::path::Path, same_file: bool, metrics: &Metrics) -> String {
+/// What `info RIG --map MAP` adds: the rig's errors against `map` as `compare` measures them
+/// (`render_error` its preview's), and whether `map` is the very file the rig was made from
+/// (`same_file`, by SHA-256).
+pub fn measured(map: &std::path::Path, same_file: bool, metrics: &Metrics, render_error: f64) -> String {
     let which = if same_file { "the file the rig was made from" } else { "not the file the rig was made from: its SHA-256 differs" };
     let e = metrics.energy_ratio.map(|r| 100.0 * r);
     let mut s = String::new();
     let _ = writeln!(s, "against     {} ({which})", crate::stdio::input_name(map).display());
     let _ = writeln!(
         s,
-        "errors      unshadowed {:.3}%  occlusion {:.3}%  (relative RMSE)",
+        "errors      unshadowed {:.3}%  occlusion {:.3}%  preview render {:.2}%  (as compare measures them)",
         100.0 * metrics.unshadowed,
-        100.0 * metrics.occlusion
+        100.0 * metrics.occlusion,
+        100.0 * render_error
     );
     let _ = writeln!(s, "kept        R {:.2}%  G {:.2}%  B {:.2}% of the map's energy (lights + residual)", e[0], e[1], e[2]);
     s

@@ -361,9 +361,10 @@ fn info_measures_a_rig_against_its_map_as_compare_does() {
     let said = [
         format!("\nagainst     {} (the file the rig was made from)\n", map.display()),
         format!(
-            "\nerrors      unshadowed {:.3}%  occlusion {:.3}%  (relative RMSE)\n",
+            "\nerrors      unshadowed {:.3}%  occlusion {:.3}%  preview render {:.2}%  (as compare measures them)\n",
             100.0 * compared["unshadowed"].as_f64().unwrap(),
-            100.0 * compared["occlusion"].as_f64().unwrap()
+            100.0 * compared["occlusion"].as_f64().unwrap(),
+            100.0 * report["rows"][0]["render_error"].as_f64().unwrap()
         ),
         "\nkept        R 100.00%  G 100.00%  B 100.00% of the map's energy (lights + residual)\n".to_owned(),
     ];
@@ -384,7 +385,7 @@ fn info_measures_a_rig_against_its_map_as_compare_does() {
     let kept_line = format!("\nkept        R {:.2}%  G {:.2}%  B {:.2}% of the map's energy", kept(0), kept(1), kept(2));
     assert!(kept(0) < 90.0 && text_edited.contains(&kept_line), "no {kept_line:?} in\n{text_edited}");
     let (before, after) = (errors(&text), errors(&text_edited));
-    assert!(after[0] > 2.0 * before[0] && after[1] > 2.0 * before[1], "{before:?} → {after:?}");
+    assert!(after.len() == 3 && (0..3).all(|k| after[k] > 2.0 * before[k]), "{before:?} → {after:?}");
     // A probe is read as its rig says it was, without --projection again.
     let (probe, probe_rig) = (dir.path().join("probe.pfm"), dir.path().join("probe.json"));
     let pixels: Vec<[f32; 3]> = (0..64 * 64).map(|i| if (i % 64, i / 64) == (40, 20) { [500.0; 3] } else { [1.0; 3] }).collect();
