@@ -271,6 +271,10 @@ pub struct InfoArgs {
     /// projection and layer the rig records unless --projection or --layer say otherwise.
     #[arg(long = "map", value_name = "MAP")]
     pub against: Option<PathBuf>,
+    /// With --map: also draw the rig against the map as a PNG, a row of compare's contact sheet:
+    /// the map's preview render, the rig's, and their error heatmap.
+    #[arg(long, value_name = "FILE.png", requires = "against")]
+    pub preview: Option<PathBuf>,
     /// Threshold of the bright spots, τ = μ + λσ. The default 0 is the original method's τ = μ,
     /// which sets suns, lamps and windows apart; extract's default −1 makes the whole map one
     /// region.

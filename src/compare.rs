@@ -121,14 +121,71 @@ pub fn compare(
     Ok(Report { map: loaded.source.path.clone(), reference_seconds, shared_seconds, soft, cases, rows, renders, overlays })
 }
 
-/// What `compare` measures of each of its rigs, for one rig of any making (`info RIG --map`):
-/// its metrics against `map` over the published cases, and its point-light preview's render
-/// error.
-pub fn measure(map: &crate::input::EnvMap, rig: &crate::rig::Rig) -> (Metrics, f64) {
+/// One rig of any making measured as `compare` measures each of its rigs (`info RIG --map`).
+pub struct Measured {
+    /// Its metrics against the map over the published cases.
+    pub metrics: Metrics,
+    /// Its point-light preview's render error.
+    pub render_error: f64,
+    /// The map's reference render, then the rig's.
+    renders: [Image; 2],
+}
+
+/// Measures `rig` against `map`.
+pub fn measure(map: &crate::input::EnvMap, rig: &crate::rig::Rig) -> Measured {
     let (w, h) = PREVIEW;
-    let (metrics, reference_image) =
+    let (metrics, reference) =
         rayon::join(|| Reference::new(map).measure(rig), || preview::render_reference(&preview::PooledMap::new(map), w, h));
-    (metrics, preview::relative_error(&preview::render_rig(rig, w, h), &reference_image))
+    let render = preview::render_rig(rig, w, h);
+    Measured { metrics, render_error: preview::relative_error(&render, &reference), renders: [reference, render] }
+}
+
+impl Measured {
+    /// A row of compare's contact sheet for this rig of `lights` lights: the reference render,
+    /// the rig's (labelled with its occlusion error) and its error heatmap (labelled with the
+    /// render error), each [`PREVIEW`] scaled `zoom` times.
+    pub fn sheet(&self, lights: usize, zoom: usize) -> image::RgbImage {
+        let titles = [(0, 1, "reference".to_string()), (1, 1, "rig".to_string()), (2, 1, "error".to_string())];
+        let legend = format!("error: |render - reference|, {}", preview::heatmap_scale());
+        let cell = (PREVIEW.0 * zoom, PREVIEW.1 * zoom);
+        let mut sheet = Sheet::new(cell, 3, &titles, &row_titles(&[lights]), &legend);
+        let [reference, render] = &self.renders;
+        let white = white_of(reference);
+        let zoomed = |rgb: Vec<[u8; 3]>| -> Vec<[u8; 3]> {
+            (0..cell.0 * cell.1).map(|i| rgb[(i / cell.0 / zoom) * PREVIEW.0 + i % cell.0 / zoom]).collect()
+        };
+        sheet.put(0, 0, zoomed(grey(reference, white)));
+        let cells = RigCells { render: zoomed(grey(render, white)), heatmap: zoomed(preview::heatmap(render, reference)) };
+        cells.put(&mut sheet, 1, 0, self.metrics.occlusion, self.render_error);
+        sheet.image
+    }
+}
+
+/// The white point of a sheet's renders: twice the reference's mean.
+fn white_of(reference: &Image) -> f32 {
+    2.0 * reference.pixels.iter().sum::<f32>() / reference.pixels.len() as f32
+}
+
+/// A render as 8-bit sRGB grey, `white` at 1.
+fn grey(image: &Image, white: f32) -> Vec<[u8; 3]> {
+    preview::to_srgb(image, white).into_iter().map(|v| [v; 3]).collect()
+}
+
+/// A rig's two cells of a contact sheet: its render and its error heatmap.
+struct RigCells {
+    render: Vec<[u8; 3]>,
+    heatmap: Vec<[u8; 3]>,
+}
+
+impl RigCells {
+    /// Puts the render at column `col` labelled with the occlusion error, the heatmap beside it
+    /// labelled with the render error.
+    fn put(self, sheet: &mut Sheet, col: usize, row: usize, occlusion: f64, render_error: f64) {
+        sheet.put(col, row, self.render);
+        sheet.put(col + 1, row, self.heatmap);
+        sheet.label(col, row, &format!("occ {:.2}%", 100.0 * occlusion), [0; 3], [255; 3]);
+        sheet.label(col + 1, row, &format!("{:.2}%", 100.0 * render_error), [255; 3], [0; 3]);
+    }
 }
 
 impl Report {
@@ -243,23 +300,19 @@ impl Report {
         let counts = self.counts();
         let methods = self.methods();
         let reference = &self.renders[0];
-        let white = 2.0 * reference.pixels.iter().sum::<f32>() / reference.pixels.len() as f32;
+        let white = white_of(reference);
         let titles: Vec<(usize, usize, String)> = std::iter::once((0, 1, "reference".to_string()))
             .chain(methods.iter().enumerate().map(|(k, m)| (1 + 2 * k, 2, m.clone())))
             .collect();
         let legend = format!("heatmaps: |render - reference|, {}", preview::heatmap_scale());
         let mut sheet = Sheet::new(PREVIEW, 1 + 2 * methods.len(), &titles, &row_titles(&counts), &legend);
-        let grey = |img: &Image| preview::to_srgb(img, white).into_iter().map(|v| [v; 3]).collect::<Vec<_>>();
         for (row, &n) in counts.iter().enumerate() {
-            sheet.put(0, row, grey(reference));
+            sheet.put(0, row, grey(reference, white));
             for (k, m) in methods.iter().enumerate() {
                 if let Some(i) = self.position(m, n) {
                     let render = &self.renders[i + 1];
-                    sheet.put(1 + 2 * k, row, grey(render));
-                    sheet.put(2 + 2 * k, row, preview::heatmap(render, reference));
-                    let r = &self.rows[i];
-                    sheet.label(1 + 2 * k, row, &format!("occ {:.2}%", 100.0 * r.metrics.occlusion), [0; 3], [255; 3]);
-                    sheet.label(2 + 2 * k, row, &format!("{:.2}%", 100.0 * r.render_error), [255; 3], [0; 3]);
+                    let cells = RigCells { render: grey(render, white), heatmap: preview::heatmap(render, reference) };
+                    cells.put(&mut sheet, 1 + 2 * k, row, self.rows[i].metrics.occlusion, self.rows[i].render_error);
                 }
             }
         }

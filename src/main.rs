@@ -105,6 +105,15 @@ fn png(picture: &image::RgbImage, path: &Path) -> Result<Vec<u8>> {
     Ok(bytes.into_inner())
 }
 
+/// Refuses a picture's `path` (given with `option`) that does not end in .png.
+fn png_named(option: &str, path: &Path) -> Result<()> {
+    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
+        Ok(())
+    } else {
+        Err(Error::invalid(format!("{option} {}: the picture is a PNG (FILE.png)", path.display())))
+    }
+}
+
 /// The rig drawn on its map (`--overlay`, batch mode's `png`), encoded for `path`.
 fn overlay_png(loaded: &Loaded, rig: &Rig, texels: &[Vec<u32>], path: &Path) -> Result<Vec<u8>> {
     png(&lightrig::overlay::draw(&loaded.map, rig, texels, lightrig::overlay::MAX_WIDTH), path)
@@ -160,9 +169,7 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     };
     let targets = args.export.targets(&args.output)?;
     if let Some(path) = &args.overlay {
-        if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
-            return Err(Error::invalid(format!("--overlay {}: the overlay is a PNG (FILE.png)", path.display())));
-        }
+        png_named("--overlay", path)?;
     }
     // Where the outputs cannot go is known before the work.
     for path in targets.iter().map(|(path, _)| path).chain(&args.overlay) {
@@ -344,6 +351,9 @@ fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
     Ok(())
 }
 
+/// How many times compare's preview size `info --preview` draws its one rig.
+const PREVIEW_ZOOM: usize = 3;
+
 fn info(args: &InfoArgs) -> Result<()> {
     let bytes = stdio::read(&args.map)?;
     let in_file = |e: Error| e.in_file(stdio::input_name(&args.map));
@@ -369,6 +379,11 @@ fn info(args: &InfoArgs) -> Result<()> {
     let rig = Rig::from_json(&bytes).map_err(in_file)?;
     let measured = match &args.against {
         Some(map) => {
+            // Where the picture cannot go is known before the work.
+            if let Some(path) = &args.preview {
+                png_named("--preview", path)?;
+                lightrig::output::check_target(path, &[map, &args.map])?;
+            }
             let bytes = stdio::read(map)?;
             // Read as the rig's map was, unless told otherwise; a layer only of an OpenEXR file.
             let is_exr = input::Format::sniff(&bytes).is_ok_and(|f| f == input::Format::Exr);
@@ -378,8 +393,13 @@ fn info(args: &InfoArgs) -> Result<()> {
                 ..load_options(m)
             };
             let loaded = input::load_bytes(&bytes, &map.to_string_lossy(), &options).map_err(|e| e.in_file(stdio::input_name(map)))?;
-            let (metrics, render_error) = lightrig::compare::measure(&loaded.map, &rig);
-            Some(report::measured(map, loaded.source.sha256 == rig.source.sha256, &metrics, render_error))
+            let measured = lightrig::compare::measure(&loaded.map, &rig);
+            if let Some(path) = &args.preview {
+                let mut files = FileSet::reading(&[map, &args.map]);
+                files.add(path, png(&measured.sheet(rig.lights.len(), PREVIEW_ZOOM), path)?);
+                report_written(&files.commit()?);
+            }
+            Some(report::measured(map, loaded.source.sha256 == rig.source.sha256, &measured.metrics, measured.render_error))
         }
         None => None,
     };

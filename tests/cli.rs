@@ -386,6 +386,21 @@ fn info_measures_a_rig_against_its_map_as_compare_does() {
     assert!(kept(0) < 90.0 && text_edited.contains(&kept_line), "no {kept_line:?} in\n{text_edited}");
     let (before, after) = (errors(&text), errors(&text_edited));
     assert!(after.len() == 3 && (0..3).all(|k| after[k] > 2.0 * before[k]), "{before:?} → {after:?}");
+    // And as a picture: the map's preview, the rig's and their error heatmap, which turns
+    // yellow (10% of the reference's mean) where the deleted light's shadow is missing.
+    let yellow = |rig: &Path| {
+        let picture = dir.path().join("preview.png");
+        let out = lightrig(&["info", path(rig), "--map", path(&map), "--preview", path(&picture)]);
+        assert!(out.status.success() && stderr(&out).contains(&format!("wrote {}", picture.display())), "{}", stderr(&out));
+        let picture = image::open(&picture).unwrap().to_rgb8();
+        assert!(picture.width() > 3 * 3 * 96 && picture.height() > 3 * 72, "{:?}", picture.dimensions());
+        picture.pixels().filter(|p| p.0 == [255, 255, 0]).count()
+    };
+    let (made, edited_yellow) = (yellow(&rig_path), yellow(&edited));
+    assert!(edited_yellow > 20 * made.max(100), "{made} → {edited_yellow} yellow pixels");
+    let refused = lightrig(&["info", path(&rig_path), "--map", path(&map), "--preview", path(&dir.path().join("p.jpg"))]);
+    assert!(stderr(&refused).contains("--preview") && !dir.path().join("p.jpg").exists(), "{}", stderr(&refused));
+    assert_eq!(lightrig(&["info", path(&rig_path), "--preview", "p.png"]).status.code(), Some(2), "--preview needs --map");
     // A probe is read as its rig says it was, without --projection again.
     let (probe, probe_rig) = (dir.path().join("probe.pfm"), dir.path().join("probe.json"));
     let pixels: Vec<[f32; 3]> = (0..64 * 64).map(|i| if (i % 64, i / 64) == (40, 20) { [500.0; 3] } else { [1.0; 3] }).collect();
