@@ -357,14 +357,19 @@ const PREVIEW_ZOOM: usize = 3;
 fn info(args: &InfoArgs) -> Result<()> {
     let bytes = stdio::read(&args.map)?;
     let in_file = |e: Error| e.in_file(stdio::input_name(&args.map));
-    if !input::is_json(&bytes) {
-        if args.against.is_some() {
-            return Err(in_file(Error::invalid("a map: --map measures a rig file against its map")));
-        }
-        let loaded = input::load_bytes(&bytes, &args.map.to_string_lossy(), &load_options(&args.map_options)).map_err(in_file)?;
-        print!("{}", report::info(&loaded, args.lambda, args.spots));
-        return Ok(());
+    if input::is_json(&bytes) {
+        return info_of_rig(args, &bytes);
     }
+    if args.against.is_some() {
+        return Err(in_file(Error::invalid("a map: --map measures a rig file against its map")));
+    }
+    let loaded = input::load_bytes(&bytes, &args.map.to_string_lossy(), &load_options(&args.map_options)).map_err(in_file)?;
+    print!("{}", report::info(&loaded, args.lambda, args.spots));
+    Ok(())
+}
+
+/// `info RIG.json`: the rig, and with `--map` its errors.
+fn info_of_rig(args: &InfoArgs, bytes: &[u8]) -> Result<()> {
     let m = &args.map_options;
     let reads_a_map = args.against.is_some();
     let map_only = [
@@ -373,36 +378,38 @@ fn info(args: &InfoArgs) -> Result<()> {
         (m.primaries != Primaries::File && !reads_a_map, "--primaries"),
         (args.lambda != 0.0, "--lambda"),
     ];
+    let in_file = |e: Error| e.in_file(stdio::input_name(&args.map));
     if let Some((_, option)) = map_only.iter().find(|(given, _)| *given) {
         return Err(in_file(Error::invalid(format!("a rig file: {option} is for reading a map"))));
     }
-    let rig = Rig::from_json(&bytes).map_err(in_file)?;
-    let measured = match &args.against {
-        Some(map) => {
-            // Where the picture cannot go is known before the work.
-            if let Some(path) = &args.preview {
-                png_named("--preview", path)?;
-                lightrig::output::check_target(path, &[map, &args.map])?;
-            }
-            let bytes = stdio::read(map)?;
-            // Read as the rig's map was, unless told otherwise; a layer only of an OpenEXR file.
-            let is_exr = input::Format::sniff(&bytes).is_ok_and(|f| f == input::Format::Exr);
-            let options = LoadOptions {
-                projection: m.projection.or(Some(rig.source.projection)),
-                layer: m.layer.clone().or(rig.source.layer.clone().filter(|_| is_exr)),
-                ..load_options(m)
-            };
-            let loaded = input::load_bytes(&bytes, &map.to_string_lossy(), &options).map_err(|e| e.in_file(stdio::input_name(map)))?;
-            let measured = lightrig::compare::measure(&loaded.map, &rig);
-            if let Some(path) = &args.preview {
-                let mut files = FileSet::reading(&[map, &args.map]);
-                files.add(path, png(&measured.sheet(rig.lights.len(), PREVIEW_ZOOM), path)?);
-                report_written(&files.commit()?);
-            }
-            Some(report::measured(map, loaded.source.sha256 == rig.source.sha256, &measured.metrics, measured.render_error))
-        }
-        None => None,
-    };
+    let rig = Rig::from_json(bytes).map_err(in_file)?;
+    let measured = args.against.as_deref().map(|map| measure_rig(args, &rig, map)).transpose()?;
     print!("{}{}", report::rig_info(&rig, &args.map, args.spots), measured.unwrap_or_default());
     Ok(())
+}
+
+/// What `info RIG --map MAP` adds, once `--preview`'s picture is written.
+fn measure_rig(args: &InfoArgs, rig: &Rig, map: &Path) -> Result<String> {
+    // Where the picture cannot go is known before the work.
+    if let Some(path) = &args.preview {
+        png_named("--preview", path)?;
+        lightrig::output::check_target(path, &[map, &args.map])?;
+    }
+    let bytes = stdio::read(map)?;
+    // Read as the rig's map was, unless told otherwise; a layer only of an OpenEXR file.
+    let is_exr = input::Format::sniff(&bytes).is_ok_and(|f| f == input::Format::Exr);
+    let m = &args.map_options;
+    let options = LoadOptions {
+        projection: m.projection.or(Some(rig.source.projection)),
+        layer: m.layer.clone().or(rig.source.layer.clone().filter(|_| is_exr)),
+        ..load_options(m)
+    };
+    let loaded = input::load_bytes(&bytes, &map.to_string_lossy(), &options).map_err(|e| e.in_file(stdio::input_name(map)))?;
+    let measured = lightrig::compare::measure(&loaded.map, rig);
+    if let Some(path) = &args.preview {
+        let mut files = FileSet::reading(&[map, &args.map]);
+        files.add(path, png(&measured.sheet(rig.lights.len(), PREVIEW_ZOOM), path)?);
+        report_written(&files.commit()?);
+    }
+    Ok(report::measured(map, loaded.source.sha256 == rig.source.sha256, &measured.metrics, measured.render_error))
 }
