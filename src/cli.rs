@@ -150,6 +150,11 @@ pub struct ExtractArgs {
     /// png).
     #[arg(long, value_name = "FILE.png", conflicts_with = "out_dir")]
     pub overlay: Option<PathBuf>,
+    /// Also measure the rig against its map as `compare` does (unshadowed, occlusion and preview
+    /// render errors, the energy kept) and say the errors; in batch mode, as columns of the
+    /// table. About as long again as the extraction of a 1K map.
+    #[arg(long)]
+    pub measure: bool,
     /// Batch mode: the formats to write for each map, by extension (json, gltf, glb, usda, inc,
     /// py, xml), and png for the rig drawn on its map, as --overlay draws it.
     #[arg(long, value_name = "EXT,...", value_delimiter = ',', default_value = "json", conflicts_with = "output")]

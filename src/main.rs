@@ -9,8 +9,9 @@ use lightrig::input::{self, primaries::Primaries, LoadOptions, Loaded};
 use lightrig::metrics::Cases;
 use lightrig::output::FileSet;
 use lightrig::pipeline::{self, Budget, Params};
+use lightrig::report::{self, BatchMap};
 use lightrig::rig::Rig;
-use lightrig::{report, stdio, Error, Result};
+use lightrig::{stdio, Error, Result};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -105,6 +106,12 @@ fn png(picture: &image::RgbImage, path: &Path) -> Result<Vec<u8>> {
     Ok(bytes.into_inner())
 }
 
+/// `extract --measure`: the rig's metrics and preview render error against the map it came from.
+fn errors_of(loaded: &Loaded, rig: &Rig) -> (lightrig::metrics::Metrics, f64) {
+    let measured = lightrig::compare::measure(&loaded.map, rig);
+    (measured.metrics, measured.render_error)
+}
+
 /// Refuses a picture's `path` (given with `option`) that does not end in .png.
 fn png_named(option: &str, path: &Path) -> Result<()> {
     if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
@@ -185,6 +192,10 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         }
         None => None,
     };
+    let measured = args.measure.then(|| {
+        progress.stage("measuring");
+        errors_of(&loaded, &rig)
+    });
     progress.stage("writing");
     let mut files = args.export.files(&rig, &targets, &[map])?;
     if let Some((path, png)) = overlay {
@@ -196,6 +207,9 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         eprint!("{}", report::summary(&rig, cli.verbose));
         if let Some(found) = found {
             eprintln!("{found}");
+        }
+        if let Some((metrics, render_error)) = &measured {
+            eprint!("{}", report::errors(metrics, *render_error));
         }
         report_written(&written);
         report_notes(&notes(map, &loaded, &rig, &args.export, &targets));
@@ -250,7 +264,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let workers = args.jobs.or_else(|| std::thread::available_parallelism().ok()).map_or(1, std::num::NonZeroUsize::get);
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let progress = Progress::of_maps(cli, args.maps.len());
-    let work = |map: &Path| -> Result<(Rig, Vec<String>)> {
+    let work = |map: &Path| -> Result<BatchMap> {
         let (targets, overlay) = &targets_of[map];
         let converted = rig_of(map, args, &|_| {}).and_then(|(loaded, rig, texels, found)| {
             let mut files = args.export.files(&rig, targets, &maps)?;
@@ -260,8 +274,9 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
             files.commit()?;
             // What --target-error found, then the notes, after the table as extract says them.
             let searched = found.iter().map(|f| format!("{}: {f}", map.display()));
-            let said = searched.chain(notes(map, &loaded, &rig, &args.export, targets)).collect();
-            Ok(((rig, said), found))
+            let notes = searched.chain(notes(map, &loaded, &rig, &args.export, targets)).collect();
+            let errors = args.measure.then(|| errors_of(&loaded, &rig));
+            Ok((BatchMap { rig, notes, errors }, found))
         });
         progress.done(|| match &converted {
             Ok((_, found)) => format!("lightrig: done {}{}", map.display(), found.as_ref().map(|f| format!(" ({f})")).unwrap_or_default()),
@@ -279,8 +294,8 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     }
     if !cli.quiet {
         eprint!("{}", report::batch_table(&outcomes));
-        for (_, notes) in outcomes.iter().filter_map(|o| o.result.as_ref().ok()) {
-            report_notes(notes);
+        for converted in outcomes.iter().filter_map(|o| o.result.as_ref().ok()) {
+            report_notes(&converted.notes);
         }
     }
     if failed > 0 {

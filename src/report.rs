@@ -30,6 +30,17 @@ pub fn left_out(rig: &Rig, file: &std::path::Path, option: &str) -> Option<Strin
         .then(|| format!("note: {} leaves out the residual, {:.2}% of the map's light ({option})", file.display(), percent(residual, map)))
 }
 
+/// One map converted in batch mode: its rig, the notes to say after the table and, measured,
+/// its metrics and preview render error.
+pub struct BatchMap {
+    /// The rig.
+    pub rig: Rig,
+    /// What to say of its outputs.
+    pub notes: Vec<String>,
+    /// With `--measure`: its errors against its map.
+    pub errors: Option<(Metrics, f64)>,
+}
+
 /// "1 light", "2 lights": `n` and `noun`, plural but for one.
 pub fn count(n: usize, noun: &str) -> String {
     if n == 1 {
@@ -197,14 +208,18 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
     s
 }
 
-/// What `info RIG --map MAP` adds: the rig's errors against `map` as `compare` measures them
-/// (`render_error` its preview's), and whether `map` is the very file the rig was made from
-/// (`same_file`, by SHA-256).
+/// What `info RIG --map MAP` adds: where the rig was measured (whether `map` is the very file
+/// the rig was made from, `same_file` by SHA-256), then its [`errors`].
 pub fn measured(map: &std::path::Path, same_file: bool, metrics: &Metrics, render_error: f64) -> String {
     let which = if same_file { "the file the rig was made from" } else { "not the file the rig was made from: its SHA-256 differs" };
+    format!("against     {} ({which})\n{}", crate::stdio::input_name(map).display(), errors(metrics, render_error))
+}
+
+/// A rig's errors against its map as `compare` measures them (`render_error` its preview's),
+/// and the energy it keeps.
+pub fn errors(metrics: &Metrics, render_error: f64) -> String {
     let e = metrics.energy_ratio.map(|r| 100.0 * r);
     let mut s = String::new();
-    let _ = writeln!(s, "against     {} ({which})", crate::stdio::input_name(map).display());
     let _ = writeln!(
         s,
         "errors      unshadowed {:.3}%  occlusion {:.3}%  preview render {:.2}%  (as compare measures them)",
@@ -281,18 +296,26 @@ pub fn edited_lights(ids: &[&str]) -> String {
 
 /// The table `extract --out-dir` prints at the end: one row per map, from each map's rig (and
 /// its notes, not shown here).
-pub fn batch_table(outcomes: &[crate::batch::Outcome<(Rig, Vec<String>)>]) -> String {
+pub fn batch_table(outcomes: &[crate::batch::Outcome<BatchMap>]) -> String {
     let mut s = String::new();
     let width = outcomes.iter().map(|o| o.map.display().to_string().chars().count()).max().unwrap_or(3).max(3);
-    let _ = writeln!(s, "{:<width$} {:>7} {:>8} {:>9} {:>8}  status", "map", "lights", "lights%", "residual%", "seconds");
+    // Measured maps (`extract --measure`) get their errors as three more columns.
+    let measured = outcomes.iter().any(|o| o.result.as_ref().is_ok_and(|c| c.errors.is_some()));
+    let heads = if measured { format!(" {:>8} {:>8} {:>8}", "unshad.%", "occl.%", "render%") } else { String::new() };
+    let _ = writeln!(s, "{:<width$} {:>7} {:>8} {:>9}{heads} {:>8}  status", "map", "lights", "lights%", "residual%", "seconds");
     for o in outcomes {
         let name = o.map.display().to_string();
         match &o.result {
-            Ok((rig, _)) => {
+            Ok(BatchMap { rig, errors, .. }) => {
                 let e = &rig.energy;
+                let errors = match errors {
+                    Some((m, render)) => format!(" {:>7.3}% {:>7.3}% {:>7.2}%", 100.0 * m.unshadowed, 100.0 * m.occlusion, 100.0 * render),
+                    None if measured => format!(" {:>8} {:>8} {:>8}", "-", "-", "-"),
+                    None => String::new(),
+                };
                 let _ = writeln!(
                     s,
-                    "{:<width$} {:>7} {:>7.2}% {:>8.2}% {:>8.2}  ok",
+                    "{:<width$} {:>7} {:>7.2}% {:>8.2}%{errors} {:>8.2}  ok",
                     name,
                     rig.lights.len(),
                     percent(luminance(e.lights), luminance(e.map)),
@@ -301,7 +324,8 @@ pub fn batch_table(outcomes: &[crate::batch::Outcome<(Rig, Vec<String>)>]) -> St
                 );
             }
             Err(_) => {
-                let _ = writeln!(s, "{:<width$} {:>7} {:>8} {:>9} {:>8.2}  FAILED", name, "-", "-", "-", o.seconds);
+                let errors = if measured { format!(" {:>8} {:>8} {:>8}", "-", "-", "-") } else { String::new() };
+                let _ = writeln!(s, "{:<width$} {:>7} {:>8} {:>9}{errors} {:>8.2}  FAILED", name, "-", "-", "-", o.seconds);
             }
         }
     }

@@ -417,6 +417,34 @@ fn info_measures_a_rig_against_its_map_as_compare_does() {
 }
 
 #[test]
+fn extract_measure_says_what_info_map_says_in_both_modes() {
+    let dir = tempfile::tempdir().unwrap();
+    let (sky, studio, rig) = (shared_hdri("pmndrs-assets_sky.exr"), shared_hdri("blender-data_studio.exr"), dir.path().join("sky.json"));
+    let said = |text: &str| -> Vec<String> {
+        text.lines().filter(|l| l.starts_with("errors") || l.starts_with("kept")).map(str::to_owned).collect()
+    };
+    let extracted = lightrig(&["extract", path(&sky), "--lights", "16", "--measure", "-o", path(&rig)]);
+    assert!(extracted.status.success(), "{}", stderr(&extracted));
+    let info = lightrig(&["info", path(&rig), "--map", path(&sky), "--spots", "0"]);
+    let measured = said(&String::from_utf8(info.stdout).unwrap());
+    assert_eq!(measured.len(), 2);
+    assert_eq!(said(&stderr(&extracted)), measured);
+    // Batch mode: the same three errors as columns of each map's row; none without --measure.
+    let out = dir.path().join("out");
+    std::fs::create_dir(&out).unwrap();
+    let batch = lightrig(&["extract", path(&sky), path(&studio), "--lights", "16", "--measure", "--out-dir", path(&out)]);
+    assert!(batch.status.success(), "{}", stderr(&batch));
+    let table = stderr(&batch);
+    let header = table.lines().find(|l| l.starts_with("map")).unwrap();
+    assert!(header.contains("unshad.%   occl.%  render%"), "{table}");
+    let errors: Vec<&str> = measured[0].split_whitespace().filter(|w| w.ends_with('%')).collect();
+    let row = table.lines().find(|l| l.starts_with(&sky.display().to_string())).unwrap();
+    assert!(row.split_whitespace().collect::<Vec<_>>().windows(3).any(|w| w == errors), "{errors:?} not in {row}");
+    let plain = lightrig(&["extract", path(&sky), "--lights", "16", "--out-dir", path(&out)]);
+    assert!(plain.status.success() && !stderr(&plain).contains("occl.%"), "{}", stderr(&plain));
+}
+
+#[test]
 fn a_rig_given_for_a_map_or_a_map_for_a_rig_says_which_command_reads_it() {
     let dir = tempfile::tempdir().unwrap();
     let (rig, out) = (Path::new("samples/sunrise.rig.json"), dir.path().join("out.json"));
