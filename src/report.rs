@@ -301,7 +301,8 @@ pub fn batch_table(outcomes: &[crate::batch::Outcome<BatchMap>]) -> String {
     let width = outcomes.iter().map(|o| o.map.display().to_string().chars().count()).max().unwrap_or(3).max(3);
     // Measured maps (`extract --measure`) get their errors as three more columns.
     let measured = outcomes.iter().any(|o| o.result.as_ref().is_ok_and(|c| c.errors.is_some()));
-    let heads = if measured { format!(" {:>8} {:>8} {:>8}", "unshad.%", "occl.%", "render%") } else { String::new() };
+    let columns = |a: &str, b: &str, c: &str| if measured { format!(" {a:>8} {b:>8} {c:>8}") } else { String::new() };
+    let (heads, blank) = (columns("unshad.%", "occl.%", "render%"), columns("-", "-", "-"));
     let _ = writeln!(s, "{:<width$} {:>7} {:>8} {:>9}{heads} {:>8}  status", "map", "lights", "lights%", "residual%", "seconds");
     for o in outcomes {
         let name = o.map.display().to_string();
@@ -310,8 +311,7 @@ pub fn batch_table(outcomes: &[crate::batch::Outcome<BatchMap>]) -> String {
                 let e = &rig.energy;
                 let errors = match errors {
                     Some((m, render)) => format!(" {:>7.3}% {:>7.3}% {:>7.2}%", 100.0 * m.unshadowed, 100.0 * m.occlusion, 100.0 * render),
-                    None if measured => format!(" {:>8} {:>8} {:>8}", "-", "-", "-"),
-                    None => String::new(),
+                    None => blank.clone(),
                 };
                 let _ = writeln!(
                     s,
@@ -324,8 +324,7 @@ pub fn batch_table(outcomes: &[crate::batch::Outcome<BatchMap>]) -> String {
                 );
             }
             Err(_) => {
-                let errors = if measured { format!(" {:>8} {:>8} {:>8}", "-", "-", "-") } else { String::new() };
-                let _ = writeln!(s, "{:<width$} {:>7} {:>8} {:>9}{errors} {:>8.2}  FAILED", name, "-", "-", "-", o.seconds);
+                let _ = writeln!(s, "{:<width$} {:>7} {:>8} {:>9}{blank} {:>8.2}  FAILED", name, "-", "-", "-", o.seconds);
             }
         }
     }
