@@ -65,6 +65,7 @@ pub struct Parameters {
 
 /// One distant light.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "LightFields")]
 pub struct RigLight {
     /// Stable id, `light-NNN` by rank of power.
     pub id: String,
@@ -82,6 +83,39 @@ pub struct RigLight {
     pub component: usize,
     /// Number of map texels it stands for.
     pub texels: usize,
+}
+
+/// A light as a rig file may give it: one added by hand (or by another tool) needs only its id,
+/// direction, irradiance and angular diameter; the rest is what lightrig would write for a disk
+/// of that size, and `texels` 0 says it stands for no texel of the map.
+#[derive(Deserialize)]
+struct LightFields {
+    id: String,
+    direction: [f64; 3],
+    irradiance: [f64; 3],
+    solid_angle: Option<f64>,
+    angular_diameter: f64,
+    radiance: Option<[f64; 3]>,
+    #[serde(default)]
+    component: usize,
+    #[serde(default)]
+    texels: usize,
+}
+
+impl From<LightFields> for RigLight {
+    fn from(f: LightFields) -> Self {
+        let solid_angle = f.solid_angle.unwrap_or_else(|| crate::sphere::cap_solid_angle(f.angular_diameter));
+        RigLight {
+            id: f.id,
+            direction: f.direction,
+            irradiance: f.irradiance,
+            solid_angle,
+            angular_diameter: f.angular_diameter,
+            radiance: f.radiance.unwrap_or(f.irradiance.map(|e| e / solid_angle)),
+            component: f.component,
+            texels: f.texels,
+        }
+    }
 }
 
 /// The residual illumination.

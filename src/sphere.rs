@@ -37,6 +37,13 @@ pub fn angular_diameter(solid_angle: f64) -> f64 {
     2.0 * (1.0 - solid_angle / TAU).clamp(-1.0, 1.0).acos()
 }
 
+/// Solid angle Ω = 2π(1 − cos(θ/2)) of a disk (spherical cap) of angular diameter θ: the inverse
+/// of [`angular_diameter`].
+#[must_use]
+pub fn cap_solid_angle(angular_diameter: f64) -> f64 {
+    TAU * (1.0 - (0.5 * angular_diameter).cos())
+}
+
 /// Solid angle of the patch between polar angles `polar0 < polar1` spanning `dphi` radians of
 /// longitude: dφ·(cos θ0 − cos θ1).
 #[must_use]
@@ -335,7 +342,7 @@ mod tests {
     fn angular_diameter_of_a_hemisphere_is_pi() {
         assert!((angular_diameter(TAU) - PI).abs() < 1e-12);
         let theta = 0.01_f64;
-        let cap = TAU * (1.0 - (theta / 2.0).cos());
-        assert!((angular_diameter(cap) - theta).abs() < 1e-12);
+        assert!((angular_diameter(cap_solid_angle(theta)) - theta).abs() < 1e-12);
+        assert!((cap_solid_angle(PI) - TAU).abs() < 1e-12 && (cap_solid_angle(TAU) - 2.0 * TAU).abs() < 1e-12);
     }
 }

@@ -98,6 +98,37 @@ fn an_edit_the_writers_do_not_read_is_pointed_out() {
 }
 
 #[test]
+fn a_light_added_by_hand_is_written_by_every_writer() {
+    // An artist adds a rim light by its id, direction, irradiance and size alone.
+    let dir = tempfile::tempdir().unwrap();
+    let mut rig: serde_json::Value = serde_json::from_slice(&std::fs::read("samples/sunrise.rig.json").unwrap()).unwrap();
+    let rim = serde_json::json!({"id": "rim", "direction": [0.0, 0.6, 0.8], "irradiance": [0.5, 0.5, 0.6], "angular_diameter": 0.1});
+    rig["lights"].as_array_mut().unwrap().push(rim);
+    let added = dir.path().join("edited.json");
+    std::fs::write(&added, serde_json::to_vec(&rig).unwrap()).unwrap();
+    let outputs = ["gltf", "usda", "inc", "py", "xml", "json"].map(|ext| dir.path().join(format!("added.{ext}")).display().to_string());
+    let args: Vec<&str> = ["export", path(&added)].into_iter().chain(outputs.iter().flat_map(|o| ["-o", o.as_str()])).collect();
+    let out = lightrig(&args);
+    assert!(out.status.success() && !stderr(&out).contains("note:"), "{}", stderr(&out));
+    let gltf: serde_json::Value = serde_json::from_slice(&std::fs::read(&outputs[0]).unwrap()).unwrap();
+    let lights = gltf["extensions"]["KHR_lights_punctual"]["lights"].as_array().unwrap();
+    let rim = lights.iter().find(|l| l["name"] == "rim").expect("the rim light in the glTF");
+    // lux = 683 × E per channel: the colour times the intensity.
+    for (c, e) in [0.5, 0.5, 0.6].into_iter().enumerate() {
+        let lux = rim["color"][c].as_f64().unwrap() * rim["intensity"].as_f64().unwrap();
+        assert!((lux - 683.0 * e).abs() < 1e-3 * 683.0 * e, "{rim}");
+    }
+    for other in &outputs[1..5] {
+        assert!(std::fs::read_to_string(other).unwrap().contains("rim"), "{other} has no rim light");
+    }
+    // Written back, the rig has every field, as lightrig writes them.
+    let written: serde_json::Value = serde_json::from_slice(&std::fs::read(&outputs[5]).unwrap()).unwrap();
+    let rim = written["lights"].as_array().unwrap().last().unwrap();
+    assert_eq!((rim["texels"].as_u64(), rim["component"].as_u64()), (Some(0), Some(0)));
+    assert!((rim["solid_angle"].as_f64().unwrap() - 2.0 * std::f64::consts::PI * (1.0 - 0.05f64.cos())).abs() < 1e-15);
+}
+
+#[test]
 fn an_output_that_leaves_the_residual_out_says_so() {
     // Asked to (no fill lights, no POV-Ray residual, the Blender world kept), a file carries
     // the lights alone: the run says which, and how much of the map's light that leaves out.

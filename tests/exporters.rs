@@ -169,7 +169,7 @@ fn rig_files_are_validated_on_read() {
     let broken = [
         (good.replacen("\"lightrig/1\"", "\"lightrig/9\"", 1), "not supported"),
         (good.replacen("\"schema\": \"lightrig/1\",", "", 1), "no \"schema\""),
-        (good.replacen("\"solid_angle\":", "\"solid_angel\":", 1), "solid_angle"),
+        (good.replacen("\"angular_diameter\":", "\"angular_diametre\":", 1), "missing field `angular_diameter`"),
         (good.replacen("\"irradiance\": [\n        1.", "\"irradiance\": [\n        -1.", 1), "irradiance"),
         (good.replacen("\"direction\": [\n        0.8", "\"direction\": [\n        1.8", 1), "unit vector"),
         (good.replacen("\"energy\": {", "\"energy\": NaN, \"x\": {", 1), "JSON"),
@@ -187,6 +187,17 @@ fn rig_files_are_validated_on_read() {
     typed["lights"][0]["direction"] = serde_json::json!([0.707, 0.707, 0.0]);
     let read = Rig::from_json(&serde_json::to_vec(&typed).unwrap()).unwrap();
     assert_eq!(read.lights[0].direction, DVec3::new(1.0, 1.0, 0.0).normalize().to_array());
+    // A light added by hand needs its id, direction, irradiance and size alone: the rest is
+    // what lightrig writes for a disk of that size, standing for no texel of the map.
+    let mut added: serde_json::Value = serde_json::from_str(&good).unwrap();
+    let rim = serde_json::json!({"id": "rim", "direction": [0.0, 0.6, 0.8], "irradiance": [0.5, 0.5, 0.6], "angular_diameter": 0.1});
+    added["lights"].as_array_mut().unwrap().push(rim);
+    let read = Rig::from_json(&serde_json::to_vec(&added).unwrap()).unwrap();
+    let rim = read.lights.last().unwrap();
+    let omega = 2.0 * std::f64::consts::PI * (1.0 - 0.05f64.cos());
+    assert!((rim.solid_angle - omega).abs() < 1e-15 && (lightrig::sphere::angular_diameter(rim.solid_angle) - 0.1).abs() < 1e-12);
+    assert_eq!((rim.radiance, rim.component, rim.texels), ([0.5 / omega, 0.5 / omega, 0.6 / omega], 0, 0));
+    assert!(read.edited_lights().is_empty(), "its radiance is its irradiance over its solid angle");
     for (text, needle) in broken {
         assert_ne!(text, good, "the edit for {needle:?} applied");
         let err = Rig::from_json(text.as_bytes()).unwrap_err().to_string();

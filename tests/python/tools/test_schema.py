@@ -24,6 +24,17 @@ def test_rigs_validate_against_the_schema(exported):
     jsonschema.validate(converted, SCHEMA)
 
 
+def test_a_light_added_by_hand_validates_with_four_fields(exported):
+    """An artist adds a light by its id, direction, irradiance and size; lightrig derives the rest."""
+    need(jsonschema is not None, "jsonschema (pip)")
+    rig = copy.deepcopy(exported["rig"])
+    rig["lights"].append({"id": "rim", "direction": [0.0, 0.6, 0.8], "irradiance": [0.5, 0.5, 0.6], "angular_diameter": 0.1})
+    jsonschema.validate(rig, SCHEMA)
+    rig["lights"][-1].pop("irradiance")
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(rig, SCHEMA)
+
+
 def test_renamed_lights_validate_against_the_schema(renamed):
     need(jsonschema is not None, "jsonschema (pip)")
     jsonschema.validate(renamed["rig"], SCHEMA)
@@ -35,7 +46,7 @@ def test_renamed_lights_validate_against_the_schema(renamed):
         lambda r: r.update(schema="lightrig/2"),
         lambda r: r.pop("lights"),
         lambda r: r["lights"][0].update(irradiance=[-1, 0, 0]),
-        lambda r: r["lights"][0].pop("solid_angle"),
+        lambda r: r["lights"][0].pop("angular_diameter"),
         lambda r: r["lights"][0].update(angular_diameter=7.0),
         lambda r: r["lights"][0].update(id=""),
         lambda r: r["lights"][0].update(id="sun\nlight_source { 0 }"),
