@@ -941,6 +941,14 @@ def test_file_import_reads_an_edited_rig_as_the_command_line_does(addon, tmp_pat
     share = sum(luminance(light["irradiance"]) for light in kept["lights"]) / luminance(rig["energy"]["map"])
     assert "imported 11 lights, %.1f%% of the energy in lights" % (100 * share) in capfd.readouterr().out
     assert share < 0.95
+    # A light added by hand, by its id, direction, irradiance and size alone, is a sun too.
+    rim = {"id": "rim", "direction": [0.0, 0.6, 0.8], "irradiance": [0.5, 0.5, 0.6], "angular_diameter": 0.1}
+    edited.write_text(json.dumps(dict(rig, lights=rig["lights"] + [rim])))
+    empty_scene()
+    assert bpy.ops.lightrig.import_rig(filepath=str(edited)) == {"FINISHED"}
+    sun = next(o for o in rig_suns() if o.name == "rim")
+    assert towards(sun) == pytest.approx((0.0, 0.6, 0.8), abs=1e-6)
+    assert sun.data.angle == pytest.approx(0.1, rel=1e-6) and sun.data.energy == pytest.approx(luminance(rim["irradiance"]), rel=1e-6)
     rig["lights"][2]["id"] = rig["lights"][3]["id"]
     edited.write_text(json.dumps(rig))
     empty_scene()
