@@ -237,15 +237,16 @@ impl Rig {
             if (len - 1.0).abs() > 1e-6 {
                 return bad(format!("light {id}: direction is not a unit vector (length {len}; within 1% is read as one)"));
             }
+            // A disk on the sphere is at most the whole sphere, 2π across. Checked first: a light
+            // added without a solid angle has one, and a radiance, from this.
+            if !(light.angular_diameter > 0.0 && light.angular_diameter <= 2.0 * std::f64::consts::PI) {
+                return bad(format!("light {id}: angular_diameter must be in (0, 2π] radians"));
+            }
             if !finite_non_negative(&light.irradiance) || !finite_non_negative(&light.radiance) {
                 return bad(format!("light {id}: irradiance and radiance must be finite and >= 0"));
             }
             if !(light.solid_angle.is_finite() && light.solid_angle > 0.0 && light.solid_angle <= 4.0 * std::f64::consts::PI) {
                 return bad(format!("light {id}: solid_angle must be in (0, 4π]"));
-            }
-            // A disk on the sphere is at most the whole sphere, 2π across.
-            if !(light.angular_diameter > 0.0 && light.angular_diameter <= 2.0 * std::f64::consts::PI) {
-                return bad(format!("light {id}: angular_diameter must be in (0, 2π] radians"));
             }
         }
         let r = &self.residual;

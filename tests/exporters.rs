@@ -198,6 +198,9 @@ fn rig_files_are_validated_on_read() {
     assert!((rim.solid_angle - omega).abs() < 1e-15 && (lightrig::sphere::angular_diameter(rim.solid_angle) - 0.1).abs() < 1e-12);
     assert_eq!((rim.radiance, rim.component, rim.texels), ([0.5 / omega, 0.5 / omega, 0.6 / omega], 0, 0));
     assert!(read.edited_lights().is_empty(), "its radiance is its irradiance over its solid angle");
+    added["lights"].as_array_mut().unwrap().last_mut().unwrap()["angular_diameter"] = serde_json::json!(0.0);
+    let err = Rig::from_json(&serde_json::to_vec(&added).unwrap()).unwrap_err().to_string();
+    assert!(err.contains("light rim: angular_diameter must be in (0, 2π]"), "{err}");
     for (text, needle) in broken {
         assert_ne!(text, good, "the edit for {needle:?} applied");
         let err = Rig::from_json(text.as_bytes()).unwrap_err().to_string();
