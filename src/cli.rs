@@ -152,7 +152,7 @@ pub struct ExtractArgs {
     pub overlay: Option<PathBuf>,
     /// Also measure the rig against its map as `compare` does (unshadowed, occlusion and preview
     /// render errors, the energy kept) and say the errors; in batch mode, as columns of the
-    /// table. About as long again as the extraction of a 1K map.
+    /// table. It adds 0.8 s to a 1K map, and doubles an 8K one (5.5 s more).
     #[arg(long)]
     pub measure: bool,
     /// Batch mode: the formats to write for each map, by extension (json, gltf, glb, usda, inc,
