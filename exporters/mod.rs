@@ -201,13 +201,16 @@ pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter
     let names = || std::iter::once("rig").chain(REGISTRY.iter().map(|e| e.name())).collect::<Vec<_>>().join(", ");
     match format {
         Some(f) => by_name(f).ok_or_else(|| Error::invalid(format!("unknown format {f:?}; known: {}", names()))),
-        None => by_extension(path).ok_or_else(|| match path.extension() {
-            Some(e) if e.eq_ignore_ascii_case("png") => Error::invalid(format!(
-                "{}: a PNG of a rig is the rig drawn on its map, which `extract MAP --overlay FILE.png` writes \
-                 (`--formats png` in batch mode)",
-                path.display()
-            )),
-            _ => Error::invalid(format!("{}: cannot tell the format from the extension; use --format ({})", path.display(), names())),
+        None => by_extension(path).ok_or_else(|| {
+            if crate::output::is_png(path) {
+                Error::invalid(format!(
+                    "{}: a PNG of a rig is the rig drawn on its map, which `extract MAP --overlay FILE.png` writes \
+                     (`--formats png` in batch mode)",
+                    path.display()
+                ))
+            } else {
+                Error::invalid(format!("{}: cannot tell the format from the extension; use --format ({})", path.display(), names()))
+            }
         }),
     }
 }

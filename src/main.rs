@@ -114,7 +114,7 @@ fn errors_of(loaded: &Loaded, rig: &Rig) -> (lightrig::metrics::Metrics, f64) {
 
 /// Refuses a picture's `path` (given with `option`) that does not end in .png.
 fn png_named(option: &str, path: &Path) -> Result<()> {
-    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
+    if lightrig::output::is_png(path) {
         Ok(())
     } else {
         Err(Error::invalid(format!("{option} {}: the picture is a PNG (FILE.png)", path.display())))
@@ -246,7 +246,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         }
         // A PNG is the overlay, which is drawn here rather than by a writer.
         let (overlays, outputs): (Vec<PathBuf>, Vec<PathBuf>) =
-            outputs_of(map).into_iter().partition(|path| path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")));
+            outputs_of(map).into_iter().partition(|path| lightrig::output::is_png(path));
         let targets = args.export.targets(&outputs)?;
         for path in targets.iter().map(|(path, _)| path).chain(&overlays) {
             lightrig::output::check_target(path, &maps)?;

@@ -113,6 +113,11 @@ pub fn not_a_folder(path: &Path) -> Result<()> {
     Ok(())
 }
 
+/// Whether `path` names a PNG: the one picture format lightrig writes (overlay, preview).
+pub fn is_png(path: &Path) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"))
+}
+
 /// Whether `target` is `input`, or leads to the same file (through symbolic links, `..`).
 fn replaces(target: &Path, input: &Path) -> bool {
     !stdio::is_dash(input) && target.canonicalize().is_ok_and(|target| input.canonicalize().is_ok_and(|input| input == target))
