@@ -4,7 +4,7 @@ use crate::components;
 use crate::input::{Clamped, Loaded};
 use crate::lights::Light;
 use crate::metrics::Metrics;
-use crate::rig::{Rig, RigLight};
+use crate::rig::{Parameters, Rig, RigLight};
 use crate::threshold::Threshold;
 use crate::units::luminance;
 use std::fmt::Write;
@@ -92,12 +92,7 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     if let Some(primaries) = &src.primaries {
         let _ = writeln!(s, "  converted from {primaries} primaries to linear Rec. 709");
     }
-    let asked = match (p.lights_requested, p.epsilon) {
-        (Some(n), _) => format!("{n} requested"),
-        (_, Some(e)) => format!("ε = {e} sr"),
-        _ => String::new(),
-    };
-    let _ = writeln!(s, "{} ({asked}), residual: SH order {}", count(rig.lights.len(), "light"), p.sh_order);
+    let _ = writeln!(s, "{}{}, residual: SH order {}", count(rig.lights.len(), "light"), budget(p), p.sh_order);
     if let Some(n) = p.lights_requested {
         if rig.lights.is_empty() {
             let _ = writeln!(s, "  no texel is above τ: the whole map is the residual");
@@ -155,6 +150,16 @@ fn light_table<'a>(s: &mut String, lights: impl IntoIterator<Item = &'a RigLight
     }
 }
 
+/// The light budget `extract` was given, " (64 requested)" or " (ε = 0.01 sr)"; nothing for a
+/// rig that records neither.
+fn budget(p: &Parameters) -> String {
+    match (p.lights_requested, p.epsilon) {
+        (Some(n), _) => format!(" ({n} requested)"),
+        (_, Some(e)) => format!(" (ε = {e} sr)"),
+        _ => String::new(),
+    }
+}
+
 /// What `export -v` prints: every light of `rig`, as `extract -v` does.
 pub fn lights(rig: &Rig) -> String {
     let mut s = String::new();
@@ -180,12 +185,7 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
         let _ = writeln!(s, "primaries   {primaries}, converted to linear Rec. 709");
     }
     let _ = writeln!(s, "sha256      {}", src.sha256);
-    let asked = match (p.lights_requested, p.epsilon) {
-        (Some(n), _) => format!(", {} requested", count(n, "light")),
-        (_, Some(e)) => format!(", ε = {e} sr"),
-        _ => String::new(),
-    };
-    let _ = writeln!(s, "method      {}, λ {}{asked}; residual SH order {}", p.method, p.lambda, rig.residual.sh_order);
+    let _ = writeln!(s, "method      {}, λ {}; residual SH order {}", p.method, p.lambda, rig.residual.sh_order);
     let e = &rig.energy;
     let _ = writeln!(s, "energy      R {:.4}  G {:.4}  B {:.4}  (the map's, Σ L·Ω)", e.map[0], e.map[1], e.map[2]);
     clamped_line(&mut s, &rig.clamped);
@@ -201,7 +201,8 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
     if !edited.is_empty() {
         let _ = writeln!(s, "edited      {}", edited_lights(&edited));
     }
-    let _ = writeln!(s, "lights      {} holding {:.2}% of the map's light{since}{shown}", rig.lights.len(), percent(held, map_y));
+    let _ =
+        writeln!(s, "lights      {}{} holding {:.2}% of the map's light{since}{shown}", rig.lights.len(), budget(p), percent(held, map_y));
     if !shown.is_empty() {
         light_table(&mut s, brightest.into_iter().take(spots), map_y);
     }

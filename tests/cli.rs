@@ -337,9 +337,9 @@ fn info_describes_a_rig_by_what_its_lights_hold_now() {
     for line in [
         "rig         lightrig/1, by lightrig ".to_owned(),
         format!("\nmap         {} (OpenEXR 512x256, lat-long)\n", map.display()),
-        "\nmethod      sis, λ 0, 8 lights requested; residual SH order 2\n".to_owned(),
+        "\nmethod      sis, λ 0; residual SH order 2\n".to_owned(),
         format!("\nresidual    {residual:.2}% of the map's light\n"),
-        format!("\nlights      8 holding {made:.2}% of the map's light; the brightest:\n"),
+        format!("\nlights      8 (8 requested) holding {made:.2}% of the map's light; the brightest:\n"),
     ] {
         assert!(text.contains(&line), "no {line:?} in\n{text}");
     }
@@ -354,7 +354,10 @@ fn info_describes_a_rig_by_what_its_lights_hold_now() {
     let edited = dir.path().join("edited.json");
     std::fs::write(&edited, serde_json::to_vec(&rig).unwrap()).unwrap();
     let text = info(&edited, &["--spots", "100"]);
-    let now = format!("\nlights      7 holding {:.2}% of the map's light ({made:.2}% when it was made); the brightest:\n", held(&rig));
+    let now = format!(
+        "\nlights      7 (8 requested) holding {:.2}% of the map's light ({made:.2}% when it was made); the brightest:\n",
+        held(&rig)
+    );
     assert!(text.contains(&now) && text.contains("\nedited      light-001: radiance is not irradiance / solid_angle"), "{text}");
     let rows = light_rows(&text);
     assert_eq!(rows.len(), 7, "{text}");
