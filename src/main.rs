@@ -378,7 +378,7 @@ fn info(args: &InfoArgs) -> Result<()> {
     if args.against.is_some() {
         return Err(in_file(Error::invalid("a map: --map measures a rig file against its map")));
     }
-    let loaded = input::load_bytes(&bytes, &args.map.to_string_lossy(), &load_options(&args.map_options)).map_err(in_file)?;
+    let loaded = input::load_read(&args.map, &bytes, &load_options(&args.map_options))?;
     print!("{}", report::info(&loaded, args.lambda, args.spots));
     Ok(())
 }
@@ -419,7 +419,7 @@ fn measure_rig(args: &InfoArgs, rig: &Rig, map: &Path) -> Result<String> {
         layer: m.layer.clone().or(rig.source.layer.clone().filter(|_| is_exr)),
         ..load_options(m)
     };
-    let loaded = input::load_bytes(&bytes, &map.to_string_lossy(), &options).map_err(|e| e.in_file(stdio::input_name(map)))?;
+    let loaded = input::load_read(map, &bytes, &options)?;
     let measured = lightrig::compare::measure(&loaded.map, rig);
     if let Some(path) = &args.preview {
         let mut files = FileSet::reading(&[map, &args.map]);

@@ -322,8 +322,12 @@ pub fn dimensions(path: &Path, options: &LoadOptions) -> Result<(usize, usize)> 
 /// Reads, decodes, sanitises and (for probes) resamples the map at `path`, or on standard input
 /// for `-`. Errors name the file.
 pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded> {
-    let bytes = crate::stdio::read(path)?;
-    load_bytes(&bytes, &path.to_string_lossy(), options).map_err(|e| e.in_file(crate::stdio::input_name(path)))
+    load_read(path, &crate::stdio::read(path)?, options)
+}
+
+/// [`load`] of the `bytes` already read from `path` (by a command that looked at them first).
+pub fn load_read(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded> {
+    load_bytes(bytes, &path.to_string_lossy(), options).map_err(|e| e.in_file(crate::stdio::input_name(path)))
 }
 
 /// [`load`] from bytes in memory; `path` is only recorded.
