@@ -391,11 +391,15 @@ fn info_of_rig(args: &InfoArgs, bytes: &[u8]) -> Result<()> {
         (m.projection.is_some() && !reads_a_map, "--projection"),
         (m.layer.is_some() && !reads_a_map, "--layer"),
         (m.primaries != Primaries::File && !reads_a_map, "--primaries"),
+        (m.max_pixels != input::Limits::default().max_pixels && !reads_a_map, "--max-pixels"),
         (args.lambda != 0.0, "--lambda"),
     ];
     let in_file = |e: Error| e.in_file(stdio::input_name(&args.map));
     if let Some((_, option)) = map_only.iter().find(|(given, _)| *given) {
         return Err(in_file(Error::invalid(format!("a rig file: {option} is for reading a map"))));
+    }
+    if stdio::is_dash(&args.map) && args.against.as_deref().is_some_and(stdio::is_dash) {
+        return Err(in_file(Error::invalid("the rig came on standard input, so --map - has nothing left to read: give the map's path")));
     }
     let rig = Rig::from_json(bytes).map_err(in_file)?;
     let measured = args.against.as_deref().map(|map| measure_rig(args, &rig, map)).transpose()?;

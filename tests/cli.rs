@@ -367,6 +367,8 @@ fn info_describes_a_rig_by_what_its_lights_hold_now() {
     // How to read a map does not apply to a rig: said, not ignored.
     let out = lightrig(&["info", path(&rig_path), "--layer", "DiffCol"]);
     assert!(!out.status.success() && stderr(&out).contains("rig.json: a rig file: --layer is for reading a map"), "{}", stderr(&out));
+    let out = lightrig(&["info", path(&rig_path), "--max-pixels", "10"]);
+    assert!(!out.status.success() && stderr(&out).contains("rig.json: a rig file: --max-pixels is for reading a map"), "{}", stderr(&out));
     // export -v lists every light as extract -v does.
     let out = lightrig(&["-v", "export", path(&edited), "-o", path(&dir.path().join("e.gltf"))]);
     assert_eq!(light_rows(&stderr(&out)).len(), 7, "{}", stderr(&out));
@@ -448,6 +450,13 @@ fn info_measures_a_rig_against_its_map_as_compare_does() {
     assert!(measure(&rig_path, &other).contains("(not the file the rig was made from: its SHA-256 differs)"));
     let out = lightrig(&["info", path(&map), "--map", path(&map)]);
     assert!(!out.status.success() && stderr(&out).contains("a map: --map measures a rig file against its map"), "{}", stderr(&out));
+    // The map is read as a map is, within --max-pixels; standard input holds one file.
+    let out = lightrig(&["info", path(&rig_path), "--map", path(&map), "--max-pixels", "1000"]);
+    assert!(!out.status.success() && stderr(&out).contains("pixels"), "{}", stderr(&out));
+    let out = lightrig_in(dir.path(), &["info", "-", "--map", "-"], &std::fs::read(&rig_path).unwrap());
+    assert!(!out.status.success() && stderr(&out).contains("standard input: the rig came on standard input"), "{}", stderr(&out));
+    let out = lightrig_in(dir.path(), &["info", "-", "--map", path(&map), "--spots", "0"], &std::fs::read(&rig_path).unwrap());
+    assert!(out.status.success() && String::from_utf8_lossy(&out.stdout).contains("(the file the rig was made from)"), "{}", stderr(&out));
 }
 
 #[test]
