@@ -27,8 +27,9 @@ def scaled_rig(rig, strength):
     return rig
 
 
-# Scene properties of the last rig the button made: its picture (an image) and what it holds.
-PICTURE, SUMMARY = "lightrig_picture", "lightrig_summary"
+# Scene properties of the last rig the button made: its picture (an image), what it holds and,
+# if measured, its errors.
+PICTURE, SUMMARY, ERRORS = "lightrig_picture", "lightrig_summary", "lightrig_errors"
 
 
 def summary(rig):
@@ -39,6 +40,12 @@ def summary(rig):
     total = energy["map"] or 1.0
     return "%d lights, %.1f%% of the energy in lights, %.1f%% in the residual" % (
         len(rig["lights"]), 100 * energy["lights"] / total, 100 * energy["residual"] / total)
+
+
+def errors_line(errors):
+    """A measured rig's errors (binary.Run.errors), in a line: occlusion first, the error a
+    shadow edge sees."""
+    return "Error: occlusion %g%%, unshadowed %g%%, render %g%%" % (errors["occlusion"], errors["unshadowed"], errors["render"])
 
 
 def pack_residual(world, name):
@@ -57,7 +64,7 @@ class Extraction:
     so that the run, and a bake before it, can go on in the background while Blender stays
     responsive (`advance`, at each of LIGHTRIG_OT_extract.modal's timer events)."""
 
-    def __init__(self, context, lights, lambda_, source="AUTO", bake_size="1024"):
+    def __init__(self, context, lights, lambda_, source="AUTO", bake_size="1024", measure=True):
         self.original = rig_builder.source_world(context.scene.world)
         reading = world.plan(self.original, source)
         exe = binary.find(binary_preference(context))
@@ -92,6 +99,8 @@ class Extraction:
         self.picture_path = os.path.join(self.folder.name, "lights.png")
         self.command = [exe, "-v", "extract", self.map_path, "-o", self.rig_path, "-o", script, "--overlay", self.picture_path,
                         "--lights", str(lights), "--lambda", repr(lambda_)] + primaries + projection
+        if measure:
+            self.command.append("--measure")
 
     def advance(self):
         """Starts what comes next once what runs has ended: the bake, then the binary; whether
@@ -166,7 +175,7 @@ class Extraction:
     def _keep_picture(self, scene, rig):
         """Packs the binary's picture of the rig on its map (each light's texels outlined, a
         cross where it points) as the image "NAME lights", which the panel shows with `summary`
-        (scene[PICTURE], scene[SUMMARY])."""
+        and the errors measured, if they were (scene[PICTURE], scene[SUMMARY], scene[ERRORS])."""
         previous = scene.get(PICTURE)  # this scene's last picture, removed unless another scene shows it
         if previous is not None and all(other.get(PICTURE) != previous for other in bpy.data.scenes if other != scene):
             bpy.data.images.remove(previous)
@@ -175,6 +184,11 @@ class Extraction:
         picture.name = self.name + " lights"
         picture[rig_builder.TAG] = True
         scene[PICTURE], scene[SUMMARY] = picture, summary(rig)
+        errors = self.run.errors()
+        if errors is not None:
+            scene[ERRORS] = errors_line(errors)
+        elif ERRORS in scene:  # an earlier rig's, which this one's picture replaces
+            del scene[ERRORS]
 
     def close(self, context):
         """Stops the run if it still goes, and removes its timer, status text and files."""
@@ -203,6 +217,12 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
     world_mode: bpy.props.EnumProperty(name="World", items=WORLD_MODES, default="camera")
     source: bpy.props.EnumProperty(name="Source", items=world.SOURCES, default="AUTO")
     bake_size: bpy.props.EnumProperty(name="Bake Size", items=bake.SIZES, default="1024")
+    measure: bpy.props.BoolProperty(
+        name="Measure",
+        description="Measure the rig's errors against the map as `lightrig compare` does (occlusion: what a shadow edge "
+        "sees; unshadowed irradiance; a preview render), shown with its picture. About 1 s more on a 1K map, 6 s at 8K",
+        default=True,
+    )
 
     def execute(self, context):
         """The whole run at once: for scripts and background Blender."""
@@ -241,7 +261,7 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
     def _start(self, context):
         """Starts the run; whether it started (else the reason is reported)."""
         try:
-            self._extraction = Extraction(context, self.lights, self.lambda_, self.source, self.bake_size)
+            self._extraction = Extraction(context, self.lights, self.lambda_, self.source, self.bake_size, self.measure)
         except (ValueError, binary.BinaryError) as e:
             self.report({"ERROR"}, str(e))
             return False
@@ -270,7 +290,8 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
         self._extraction.close(context)
         root, rig = built
         baked = " from the world baked by Cycles" if self._extraction.baked_because else ""
-        self.report({"INFO"}, "lightrig: %s%s (picture: image %r)" % (summary(rig), baked, context.scene[PICTURE].name))
+        errors = "; " + context.scene[ERRORS] if ERRORS in context.scene else ""
+        self.report({"INFO"}, "lightrig: %s%s%s (picture: image %r)" % (summary(rig), baked, errors, context.scene[PICTURE].name))
         if self._extraction.left_out:
             self.report({"WARNING"}, "lightrig: the lights leave out " + "; ".join(self._extraction.left_out))
         context.view_layer.objects.active = root

@@ -4,7 +4,7 @@ will give (or why it cannot), and a picture of the last rig made."""
 import bpy
 
 from . import rig_builder, world
-from .operators import PICTURE, SUMMARY, LIGHTRIG_OT_extract
+from .operators import ERRORS, PICTURE, SUMMARY, LIGHTRIG_OT_extract
 
 
 class LIGHTRIG_PT_world(bpy.types.Panel):
@@ -26,6 +26,7 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
         layout.prop(settings, "source")
         if settings.source != "IMAGE":
             layout.prop(settings, "bake_size")
+        layout.prop(settings, "measure")
         # The world as the button would read it, so that a problem shows before the click.
         try:
             reading = world.plan(rig_builder.source_world(context.scene.world), settings.source)
@@ -38,7 +39,7 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
         op.lights = settings.lights
         op.lambda_ = settings.lambda_
         op.world_mode = settings.world_mode
-        op.source, op.bake_size = settings.source, settings.bake_size
+        op.source, op.bake_size, op.measure = settings.source, settings.bake_size, settings.measure
         if reading is not None and reading.baked_because:
             box = layout.box()
             width = int(settings.bake_size)
@@ -54,6 +55,8 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
         if picture is not None:  # the last rig made: where its lights are, at a glance
             box = layout.box()
             box.label(text=context.scene.get(SUMMARY, ""), icon="LIGHT_SUN")
+            if ERRORS in context.scene:
+                box.label(text=context.scene[ERRORS], icon="INFO")
             picture.preview_ensure()
             box.template_icon(icon_value=picture.preview.icon_id, scale=10.0)
             box.label(text="Image Editor: %s" % picture.name, icon="IMAGE_DATA")
@@ -68,3 +71,4 @@ class LightRigSettings(bpy.types.PropertyGroup):
     world_mode: LIGHTRIG_OT_extract.__annotations__["world_mode"]
     source: LIGHTRIG_OT_extract.__annotations__["source"]
     bake_size: LIGHTRIG_OT_extract.__annotations__["bake_size"]
+    measure: LIGHTRIG_OT_extract.__annotations__["measure"]

@@ -10,6 +10,9 @@ import time
 # A stage line of `lightrig -v`: "lightrig:   2.531 s  descent".
 STAGE = re.compile(r"lightrig: +[0-9.]+ s  (.+)$")
 
+# The errors line of `lightrig extract --measure`.
+ERRORS = re.compile(r"errors +unshadowed ([0-9.]+)%  occlusion ([0-9.]+)%  preview render ([0-9.]+)%")
+
 BUNDLED = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bin", "lightrig")
 
 
@@ -69,6 +72,15 @@ class Run:
         """After it ended: what it noted of its work ("note: ..."), as it said it."""
         self._reader.join()
         return [line[len("lightrig: "):] for line in self._lines if line.startswith("lightrig: note: ")]
+
+    def errors(self):
+        """After it ended: the rig's errors in % that `extract --measure` printed, as `lightrig
+        compare` measures them ({"occlusion", "unshadowed", "render"}), or None if it printed none."""
+        self._reader.join()
+        found = next(filter(None, map(ERRORS.match, self._lines)), None)
+        if found is None:
+            return None
+        return dict(zip(("unshadowed", "occlusion", "render"), map(float, found.groups())))
 
     def seconds(self):
         return time.monotonic() - self.started

@@ -144,13 +144,24 @@ def test_the_panel_shows_the_rig_drawn_on_its_map(addon, tmp_path):
     made.pixels.foreach_get(pixels[1])
     assert np.array_equal(*pixels)
     bpy.data.images.remove(made)
+    # With the errors the command line measures for the same rig.
+    measured = lightrig("extract", SUNRISE, "-o", tmp_path / "m.json", "--lights", 16, "--measure").stderr
+    (line,) = [line for line in measured.splitlines() if line.startswith("errors")]
+    unshadowed, occlusion, render = re.findall(r"([0-9.]+)%", line)
+    errors = "Error: occlusion %s%%, unshadowed %s%%, render %s%%" % (occlusion, unshadowed, render)
     layout = draw_panel(addon)
-    assert "16 lights, 100.0% of the energy in lights, 0.0% in the residual" in labels(layout)
+    assert labels(layout)[-3:] == ["16 lights, 100.0% of the energy in lights, 0.0% in the residual", errors,
+                                   "Image Editor: LightRig sunrise lights"]
+    assert 1.0 < float(occlusion) < 10.0
     assert [kwargs["icon_value"] for kwargs, _ in layout.drawn("template_icon")] == [picture.preview.icon_id]
-    # A second run replaces the picture with its own.
-    assert bpy.ops.lightrig.extract_lights(lights=8) == {"FINISHED"}
+    # A second run replaces the picture with its own; unmeasured, it says no errors.
+    scene.lightrig.measure = False
+    _, op = the_button(draw_panel(addon))
+    assert op.measure is False
+    assert bpy.ops.lightrig.extract_lights(lights=8, measure=False) == {"FINISHED"}
     assert [i.name for i in bpy.data.images if "lights" in i.name] == ["LightRig sunrise lights"]
-    assert scene["lightrig_summary"].startswith("8 lights")
+    assert scene["lightrig_summary"].startswith("8 lights") and "lightrig_errors" not in scene
+    assert not any(label.startswith("Error") for label in labels(draw_panel(addon)))
 
 
 def the_button(layout):
@@ -199,7 +210,7 @@ def test_the_panel_names_before_the_click_what_the_lights_will_leave_out(addon):
 def test_the_panels_options_are_kept_with_the_scene_and_saved_with_the_file(addon, tmp_path):
     scene = world_with_hdri()
     scene.lightrig.lights, scene.lightrig.lambda_, scene.lightrig.world_mode = 7, 0.5, "keep"
-    scene.lightrig.source, scene.lightrig.bake_size = "BAKE", "4096"
+    scene.lightrig.source, scene.lightrig.bake_size, scene.lightrig.measure = "BAKE", "4096", False
     path = tmp_path / "options.blend"
     bpy.ops.wm.save_as_mainfile(filepath=str(path))
     empty_scene()
@@ -207,7 +218,7 @@ def test_the_panels_options_are_kept_with_the_scene_and_saved_with_the_file(addo
     bpy.ops.wm.open_mainfile(filepath=str(path))
     options = bpy.context.scene.lightrig
     assert (options.lights, options.lambda_, options.world_mode) == (7, 0.5, "keep")
-    assert (options.source, options.bake_size) == ("BAKE", "4096")
+    assert (options.source, options.bake_size, options.measure) == ("BAKE", "4096", False)
 
 
 def test_default_world_shows_the_hdri_to_the_camera_and_the_residual_to_the_rest(addon):
@@ -1086,7 +1097,7 @@ def test_a_failing_binary_shows_its_message(addon, tmp_path):
     assert rig_suns() == []
 
 
-def driven(addon, lights, world_mode="camera", lambda_=-1.0, source="AUTO", bake_size="1024"):
+def driven(addon, lights, world_mode="camera", lambda_=-1.0, source="AUTO", bake_size="1024", measure=True):
     """The button's operator as Blender's event loop drives it after invoke: headless bpy has no
     window, so no event loop, and an operator's Python class cannot be made outside one; its own
     modal methods are put on a plain object and given events by hand."""
@@ -1095,7 +1106,7 @@ def driven(addon, lights, world_mode="camera", lambda_=-1.0, source="AUTO", bake
     Driven = type("Driven", (), {**methods, "report": lambda self, kind, message: self.reports.append((kind, message))})
     op = Driven()
     op.lights, op.lambda_, op.world_mode, op.reports = lights, lambda_, world_mode, []
-    op.source, op.bake_size = source, bake_size
+    op.source, op.bake_size, op.measure = source, bake_size, measure
     assert op._start(bpy.context)
     return op
 
@@ -1121,10 +1132,11 @@ def test_the_button_runs_in_the_background_and_shows_what_it_does(addon):
     assert op.modal(bpy.context, event("MOUSEMOVE")) == {"PASS_THROUGH"}, "Blender stays usable"
     stages = set()
     assert until_done(op, stages) == {"FINISHED"}
-    assert {"refine", "descent"} <= stages, stages
+    assert {"refine", "descent", "measuring"} <= stages, stages
     assert op._extraction.status().startswith("lightrig: writing, ")
     assert len(rig_suns()) == 256
     assert op.reports[-1][0] == {"INFO"} and "256 lights" in op.reports[-1][1]
+    assert "; Error: occlusion " in op.reports[-1][1], op.reports
     assert not os.path.exists(op._extraction.folder.name), "the temporary folder is removed"
 
 
