@@ -181,10 +181,10 @@ pub struct ExtractArgs {
     #[arg(long, value_name = "N", default_value_t = DEFAULT_LIGHTS, conflicts_with = "epsilon", value_parser = light_count)]
     pub lights: usize,
     /// Instead of --lights: the smallest number of lights whose occlusion error (see
-    /// `lightrig compare`) is below X, a fraction (0.02 = 2%), found by doubling the count and
+    /// `lightrig compare`) is below X, a fraction or a percentage (0.02 or 2%), found by doubling the count and
     /// then narrowing the bracket: one light fewer misses X, though the error is not quite
     /// monotone in the count. Each count tried is logged with -v.
-    #[arg(long, value_name = "X", conflicts_with = "epsilon", allow_negative_numbers = true, value_parser = positive)]
+    #[arg(long, value_name = "X", conflicts_with = "epsilon", allow_negative_numbers = true, value_parser = error_fraction)]
     pub target_error: Option<f64>,
     /// Instead of --lights: split every bright region until each light covers less than E
     /// steradians (the seed method's ε).
@@ -380,7 +380,21 @@ fn finite(s: &str) -> Result<f64, String> {
     s.trim().parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| "not a finite number".to_string())
 }
 
-/// A finite number above zero (`--epsilon`, `--target-error`, `--distance`).
+/// A finite number above zero (`--epsilon`, `--distance`).
 fn positive(s: &str) -> Result<f64, String> {
     finite(s).ok().filter(|&x| x > 0.0).ok_or_else(|| "not a number above zero".to_string())
+}
+
+/// An error between 0 and 1, as a fraction or a percentage (`--target-error` 0.02 or 2%). A bare
+/// 1 or more is refused: one light meets an error of 100%, so "3" can only have meant 3%.
+fn error_fraction(s: &str) -> Result<f64, String> {
+    let error = match s.trim().strip_suffix('%') {
+        Some(percent) => positive(percent)? / 100.0,
+        None => positive(s)?,
+    };
+    if error >= 1.0 {
+        let hint = if s.trim().ends_with('%') { String::new() } else { format!(": {s}% is {}", error / 100.0) };
+        return Err(format!("not an error below 100% (a fraction, 0.03, or a percentage, 3%){hint}"));
+    }
+    Ok(error)
 }

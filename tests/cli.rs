@@ -535,6 +535,9 @@ fn bad_usage_exits_2() {
     for (option, value) in [
         ("--target-error", "0"),
         ("--target-error", "-0.02"),
+        ("--target-error", "3"),
+        ("--target-error", "100%"),
+        ("--target-error", "%"),
         ("--epsilon", "-1"),
         ("--epsilon", "0"),
         ("--lambda", "nan"),
@@ -772,7 +775,7 @@ fn batch_mode_finds_each_maps_light_count_for_a_target_error() {
     // Every map of a batch gets the count extract alone finds for it, and the run says each.
     let dir = tempfile::tempdir().unwrap();
     let maps = [shared_hdri("pmndrs-assets_sky.exr"), shared_hdri("blender-data_studio.exr")];
-    let search = ["--method", "median-cut", "--target-error", "0.05"];
+    let search = ["--method", "median-cut", "--target-error", "5%"];
     let batch = lightrig(&[&["extract", path(&maps[0]), path(&maps[1]), "--out-dir", path(dir.path())][..], &search].concat());
     let said = stderr(&batch);
     assert!(batch.status.success(), "{said}");
