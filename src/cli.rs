@@ -18,10 +18,10 @@ use std::path::PathBuf;
 #[command(name = "lightrig", version, max_term_width = 100)]
 pub struct Cli {
     /// Print nothing but errors.
-    #[arg(short, long, global = true, conflicts_with = "verbose")]
+    #[arg(short, long, global = true, conflicts_with = "verbose", display_order = 900)]
     pub quiet: bool,
     /// Print more: every light, and each stage as it runs.
-    #[arg(short, long, global = true)]
+    #[arg(short, long, global = true, display_order = 900)]
     pub verbose: bool,
     /// What to do.
     #[command(subcommand)]
@@ -67,9 +67,6 @@ pub struct CompareArgs {
     /// The environment map; `-` reads it from standard input.
     #[arg(value_name = "MAP")]
     pub map: PathBuf,
-    #[command(flatten)]
-    #[allow(missing_docs)]
-    pub map_options: MapArgs,
     /// Light counts to compare.
     #[arg(long, value_name = "N,...", value_delimiter = ',', default_value = "16,64,256", value_parser = light_count)]
     pub lights: Vec<usize>,
@@ -100,10 +97,14 @@ pub struct CompareArgs {
     /// The output folder (created if missing).
     #[arg(short, long, value_name = "DIR")]
     pub output: PathBuf,
+    #[command(flatten)]
+    #[allow(missing_docs)]
+    pub map_options: MapArgs,
 }
 
 /// How to read maps.
 #[derive(Debug, Args)]
+#[command(next_help_heading = "Reading the map")]
 pub struct MapArgs {
     /// How the image covers the sphere. By default an OpenEXR file's `envmap` attribute says
     /// (lat-long or cube), else a 2:1 image is lat-long; a square probe must be told (angular =
@@ -132,73 +133,80 @@ pub struct ExtractArgs {
     /// reads one from standard input.
     #[arg(value_name = "MAP", required = true, num_args = 1..)]
     pub maps: Vec<PathBuf>,
-    #[command(flatten)]
-    #[allow(missing_docs)]
-    pub map: MapArgs,
     /// Where to write: a rig file (.json) or any export format, chosen by extension (.gltf,
     /// .glb, .usda, .inc, .py, .xml). May be given several times. `-` is standard output (the
     /// rig file unless --format says otherwise).
-    #[arg(short, long, value_name = "OUT", required_unless_present = "out_dir", conflicts_with = "out_dir")]
+    #[arg(short, long, help_heading = "Output", value_name = "OUT", required_unless_present = "out_dir", conflicts_with = "out_dir")]
     pub output: Vec<PathBuf>,
-    /// Batch mode: write each map's outputs into DIR, named after the map (DIR/NAME.json ...).
-    /// Maps are processed in parallel; a bad map is reported and skipped, and the exit code is 1
-    /// if any failed.
-    #[arg(long, value_name = "DIR")]
-    pub out_dir: Option<PathBuf>,
     /// Also draw the rig on its map as a PNG: the map tone-mapped, each light's texels outlined,
     /// a cross where each light points, the residual's texels darkened (batch mode: --formats
     /// png).
-    #[arg(long, value_name = "FILE.png", conflicts_with = "out_dir")]
+    #[arg(long, help_heading = "Output", value_name = "FILE.png", conflicts_with = "out_dir")]
     pub overlay: Option<PathBuf>,
     /// Also measure the rig against its map as `compare` does (unshadowed, occlusion and preview
     /// render errors, the energy kept) and say the errors; in batch mode, as columns of the
     /// table. It adds 0.8 s to a 1K map, and doubles an 8K one (5.5 s more).
-    #[arg(long)]
+    #[arg(long, help_heading = "Output")]
     pub measure: bool,
-    /// Batch mode: the formats to write for each map, by extension (json, gltf, glb, usda, inc,
-    /// py, xml), and png for the rig drawn on its map, as --overlay draws it.
-    #[arg(long, value_name = "EXT,...", value_delimiter = ',', default_value = "json", conflicts_with = "output")]
-    pub formats: Vec<String>,
-    /// Batch mode: how many maps at once (default: the number of cores).
-    #[arg(long, value_name = "N", conflicts_with = "output")]
-    pub jobs: Option<std::num::NonZeroUsize>,
-    /// Batch mode: memory the maps in flight may use together, in MiB (estimated from each
-    /// header before decoding; a map larger than this runs alone).
-    #[arg(long, value_name = "MIB", default_value_t = 4096, conflicts_with = "output")]
-    pub max_memory: u64,
-    #[command(flatten)]
-    #[allow(missing_docs)]
-    pub export: WriterArgs,
     /// How to find the lights: sis (the default: the seed method, refined so the rig casts the
     /// map's shadows), median-cut, variance-min, kmeans or importance (the published
     /// alternatives, lights only).
-    #[arg(long, value_enum, value_name = "M", default_value = "sis")]
+    #[arg(long, help_heading = "Lights", value_enum, value_name = "M", default_value = "sis")]
     pub method: crate::methods::Method,
     /// Make exactly N lights (fewer when fewer texels are above the threshold): each next light
     /// goes where it removes the most energy² × radius, and the clusters are then refined (up to
     /// 1024 lights also by a descent on the fidelity metrics, the longest stage: half a minute at
     /// 1024).
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_LIGHTS, conflicts_with = "epsilon", value_parser = light_count)]
+    #[arg(long, help_heading = "Lights", value_name = "N", default_value_t = DEFAULT_LIGHTS, conflicts_with = "epsilon", value_parser = light_count)]
     pub lights: usize,
     /// Instead of --lights: the smallest number of lights whose occlusion error (see
-    /// `lightrig compare`) is below X, a fraction or a percentage (0.02 or 2%), found by doubling the count and
-    /// then narrowing the bracket: one light fewer misses X, though the error is not quite
-    /// monotone in the count. Each count tried is logged with -v.
-    #[arg(long, value_name = "X", conflicts_with = "epsilon", allow_negative_numbers = true, value_parser = error_fraction)]
+    /// `lightrig compare`) is below X, a fraction or a percentage (0.02 or 2%), found by doubling
+    /// the count and then narrowing the bracket: one light fewer misses X, though the error is
+    /// not quite monotone in the count. Each count tried is logged with -v.
+    #[arg(long, help_heading = "Lights", value_name = "X", conflicts_with = "epsilon", allow_negative_numbers = true, value_parser = error_fraction)]
     pub target_error: Option<f64>,
     /// Instead of --lights: split every bright region until each light covers less than E
     /// steradians (the seed method's ε).
-    #[arg(long, value_name = "E", allow_negative_numbers = true, value_parser = positive)]
+    #[arg(long, help_heading = "Lights", value_name = "E", allow_negative_numbers = true, value_parser = positive)]
     pub epsilon: Option<f64>,
     /// Threshold τ = μ + λσ: how many standard deviations above the mean luminance a texel must
     /// be to belong to a light. The default −1 puts every texel of a real map in a light; 0 is
     /// the original method's τ = μ, the rest left to the SH residual.
-    #[arg(long, value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true, value_parser = finite)]
+    #[arg(long, help_heading = "Lights", value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true, value_parser = finite)]
     pub lambda: f64,
     /// Order of the spherical-harmonic residual ((K+1)² coefficients per channel).
-    #[arg(long, value_name = "K", default_value_t = 2,
+    #[arg(long, help_heading = "Lights", value_name = "K", default_value_t = 2,
           value_parser = clap::value_parser!(u64).range(0..=crate::pipeline::MAX_SH_ORDER as u64))]
     pub sh_order: u64,
+    #[command(flatten)]
+    #[allow(missing_docs)]
+    pub map: MapArgs,
+    /// Batch mode: write each map's outputs into DIR, named after the map (DIR/NAME.json ...).
+    /// Maps are processed in parallel; a bad map is reported and skipped, and the exit code is 1
+    /// if any failed.
+    #[arg(long, help_heading = "Batch mode", value_name = "DIR")]
+    pub out_dir: Option<PathBuf>,
+    /// The formats to write for each map, by extension (json, gltf, glb, usda, inc, py, xml),
+    /// and png for the rig drawn on its map, as --overlay draws it.
+    #[arg(
+        long,
+        help_heading = "Batch mode",
+        value_name = "EXT,...",
+        value_delimiter = ',',
+        default_value = "json",
+        conflicts_with = "output"
+    )]
+    pub formats: Vec<String>,
+    /// How many maps at once (default: the number of cores).
+    #[arg(long, help_heading = "Batch mode", value_name = "N", conflicts_with = "output")]
+    pub jobs: Option<std::num::NonZeroUsize>,
+    /// Memory the maps in flight may use together, in MiB (estimated from each header before
+    /// decoding; a map larger than this runs alone).
+    #[arg(long, help_heading = "Batch mode", value_name = "MIB", default_value_t = 4096, conflicts_with = "output")]
+    pub max_memory: u64,
+    #[command(flatten)]
+    #[allow(missing_docs)]
+    pub export: WriterArgs,
 }
 
 /// Options of `export`.
@@ -221,6 +229,7 @@ pub struct ExportArgs {
 
 /// Options of the writers.
 #[derive(Debug, Args)]
+#[command(next_help_heading = "Writers")]
 pub struct WriterArgs {
     /// The output format, when the extension does not tell: gltf, glb, usda, povray, blender,
     /// mitsuba (or rig for the JSON rig file).
@@ -266,9 +275,6 @@ pub struct InfoArgs {
     /// standard input.
     #[arg(value_name = "MAP|RIG.json")]
     pub map: PathBuf,
-    #[command(flatten)]
-    #[allow(missing_docs)]
-    pub map_options: MapArgs,
     /// How many bright spots (of a map) or lights (of a rig, brightest first) to list.
     #[arg(long, value_name = "N", default_value_t = 5)]
     pub spots: usize,
@@ -286,6 +292,9 @@ pub struct InfoArgs {
     /// region.
     #[arg(long, value_name = "L", default_value_t = 0.0, allow_negative_numbers = true, value_parser = finite)]
     pub lambda: f64,
+    #[command(flatten)]
+    #[allow(missing_docs)]
+    pub map_options: MapArgs,
 }
 
 /// A destination: the rig file itself (`None`) or a writer.

@@ -692,14 +692,52 @@ fn outputs_are_written_all_or_none() {
     assert!(out.status.code() == Some(1) && said.contains("is a folder, not a file: -o takes a file name"), "{said}");
 }
 
-#[test]
-fn help_documents_every_option() {
-    let out = lightrig(&["extract", "--help"]);
-    let help = String::from_utf8(out.stdout).unwrap();
-    for flag in ["--lights", "--epsilon", "--lambda", "--sh-order", "--projection", "--max-pixels", "--output"] {
-        assert!(help.contains(flag), "{flag} missing from --help");
+/// `lightrig COMMAND --help` as its headed sections: each heading ("Options", "Lights") with the
+/// long flags listed under it, in order.
+fn help_sections(command: &str) -> Vec<(String, Vec<String>)> {
+    let out = lightrig(&[command, "--help"]);
+    let mut sections: Vec<(String, Vec<String>)> = Vec::new();
+    for line in String::from_utf8(out.stdout).unwrap().lines() {
+        if !line.starts_with(' ') && line.ends_with(':') {
+            sections.push((line.trim_end_matches(':').to_owned(), Vec::new()));
+        } else if line.starts_with("  -") || line.starts_with("      --") {
+            let flag = line.split_whitespace().find(|w| w.starts_with("--")).unwrap();
+            sections.last_mut().unwrap().1.push(flag.trim_end_matches(',').to_owned());
+        }
     }
-    assert!(Path::new(env!("CARGO_BIN_EXE_lightrig")).exists());
+    sections
+}
+
+#[test]
+fn help_documents_every_option_under_its_heading() {
+    use clap::CommandFactory;
+    // Every option clap knows is listed, so none is undocumented ...
+    let cli = lightrig::cli::Cli::command();
+    for command in ["extract", "export", "compare", "info"] {
+        let listed: Vec<String> = help_sections(command).into_iter().flat_map(|(_, flags)| flags).collect();
+        let known = cli.find_subcommand(command).unwrap().get_arguments().filter_map(|a| a.get_long().map(|l| format!("--{l}")));
+        for flag in known.chain(["--quiet".into(), "--verbose".into(), "--help".into()]) {
+            assert!(listed.contains(&flag), "`{command} --help` does not list {flag}: {listed:?}");
+        }
+    }
+    // ... and extract's thirty are grouped by what they are for, the map's reading options in
+    // every command that reads a map.
+    let flags = |list: &[&str]| list.iter().map(|f| f.to_string()).collect::<Vec<_>>();
+    let map = flags(&["--projection", "--max-pixels", "--layer", "--primaries"]);
+    let extract = help_sections("extract");
+    let headings: Vec<&str> = extract.iter().map(|(h, _)| h.as_str()).collect();
+    assert_eq!(headings, ["Arguments", "Options", "Output", "Lights", "Reading the map", "Batch mode", "Writers"]);
+    assert_eq!(extract[1].1, flags(&["--quiet", "--verbose", "--help"]));
+    assert_eq!(extract[2].1, flags(&["--output", "--overlay", "--measure"]));
+    assert_eq!(extract[3].1, flags(&["--method", "--lights", "--target-error", "--epsilon", "--lambda", "--sh-order"]));
+    assert_eq!(extract[4].1, map);
+    assert_eq!(extract[5].1, flags(&["--out-dir", "--formats", "--jobs", "--max-memory"]));
+    assert_eq!(help_sections("export")[2], ("Writers".to_owned(), extract[6].1.clone()));
+    for command in ["compare", "info"] {
+        let sections = help_sections(command);
+        assert_eq!(sections.last().unwrap(), &("Reading the map".to_owned(), map.clone()), "{command}");
+        assert!(!sections[1].1.iter().any(|f| map.contains(f)), "{command}: {:?}", sections[1]);
+    }
 }
 
 #[test]
@@ -961,7 +999,7 @@ fn the_bash_completion_script_completes_subcommands_options_and_their_values() {
         String::from_utf8(out.stdout).unwrap().trim().to_owned()
     };
     assert_eq!(offered(&["lightrig", "ex"]), "extract export");
-    assert_eq!(offered(&["lightrig", "extract", "--la"]), "--layer --lambda");
+    assert_eq!(offered(&["lightrig", "extract", "--la"]), "--lambda --layer");
     assert_eq!(offered(&["lightrig", "extract", "--method", ""]), "sis median-cut variance-min kmeans importance");
     assert_eq!(offered(&["lightrig", "export", "--usd-lights", ""]), "sphere distant");
     for shell in ["zsh", "fish", "powershell", "elvish"] {
