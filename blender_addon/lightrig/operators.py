@@ -64,7 +64,7 @@ class Extraction:
     so that the run, and a bake before it, can go on in the background while Blender stays
     responsive (`advance`, at each of LIGHTRIG_OT_extract.modal's timer events)."""
 
-    def __init__(self, context, lights, lambda_, source="AUTO", bake_size="1024", measure=True):
+    def __init__(self, context, lights, lambda_, source="AUTO", bake_size="1024", measure=True, target_error=None):
         self.original = rig_builder.source_world(context.scene.world)
         reading = world.plan(self.original, source)
         exe = binary.find(binary_preference(context))
@@ -97,8 +97,10 @@ class Extraction:
         self.rig_path = os.path.join(self.folder.name, "rig.json")
         script = os.path.join(self.folder.name, "rig.py")  # its side file is the residual image
         self.picture_path = os.path.join(self.folder.name, "lights.png")
+        # A target error (in %) picks the light count, each count tried a stage of its own.
+        count = ["--lights", str(lights)] if target_error is None else ["--target-error", "%r%%" % target_error]
         self.command = [exe, "-v", "extract", self.map_path, "-o", self.rig_path, "-o", script, "--overlay", self.picture_path,
-                        "--lights", str(lights), "--lambda", repr(lambda_)] + primaries + projection
+                        "--lambda", repr(lambda_)] + count + primaries + projection
         if measure:
             self.command.append("--measure")
 
@@ -208,6 +210,16 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
     bl_options = {"REGISTER", "UNDO"}
 
     lights: bpy.props.IntProperty(name="Lights", description="Number of lights to make", default=64, min=1, max=4096)
+    use_target_error: bpy.props.BoolProperty(
+        name="Target Error",
+        description="Instead of a number of lights, make the fewest whose occlusion error (what a shadow edge sees, as "
+        "`lightrig compare` measures it) is below Target Error; the status bar shows each count tried",
+        default=False,
+    )
+    target_error: bpy.props.FloatProperty(
+        name="Target Error", description="The occlusion error to get below", subtype="PERCENTAGE",
+        default=5.0, min=0.1, max=99.0, precision=1,
+    )
     lambda_: bpy.props.FloatProperty(
         name="λ",
         description="Threshold τ = μ + λσ of luminance. The default, -1, puts every texel of a real map in a light; "
@@ -261,7 +273,8 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
     def _start(self, context):
         """Starts the run; whether it started (else the reason is reported)."""
         try:
-            self._extraction = Extraction(context, self.lights, self.lambda_, self.source, self.bake_size, self.measure)
+            target = self.target_error if self.use_target_error else None
+            self._extraction = Extraction(context, self.lights, self.lambda_, self.source, self.bake_size, self.measure, target)
         except (ValueError, binary.BinaryError) as e:
             self.report({"ERROR"}, str(e))
             return False

@@ -20,7 +20,14 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         settings = context.scene.lightrig
-        layout.prop(settings, "lights")
+        lights = layout.row()
+        lights.enabled = not settings.use_target_error  # the target picks the count
+        lights.prop(settings, "lights")
+        target = layout.row(heading="Target Error")
+        target.prop(settings, "use_target_error", text="")
+        field = target.row()
+        field.enabled = settings.use_target_error
+        field.prop(settings, "target_error", text="")
         layout.prop(settings, "lambda_")
         layout.prop(settings, "world_mode")
         layout.prop(settings, "source")
@@ -37,6 +44,7 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
         row.enabled = reading is not None
         op = row.operator(LIGHTRIG_OT_extract.bl_idname, icon="LIGHT_SUN")
         op.lights = settings.lights
+        op.use_target_error, op.target_error = settings.use_target_error, settings.target_error
         op.lambda_ = settings.lambda_
         op.world_mode = settings.world_mode
         op.source, op.bake_size, op.measure = settings.source, settings.bake_size, settings.measure
@@ -67,6 +75,8 @@ class LightRigSettings(bpy.types.PropertyGroup):
     operator."""
 
     lights: LIGHTRIG_OT_extract.__annotations__["lights"]
+    use_target_error: LIGHTRIG_OT_extract.__annotations__["use_target_error"]
+    target_error: LIGHTRIG_OT_extract.__annotations__["target_error"]
     lambda_: LIGHTRIG_OT_extract.__annotations__["lambda_"]
     world_mode: LIGHTRIG_OT_extract.__annotations__["world_mode"]
     source: LIGHTRIG_OT_extract.__annotations__["source"]

@@ -95,8 +95,9 @@ def test_button_builds_the_rig_the_binary_finds(addon, tmp_path):
 
 
 class Layout:
-    """Stands in for a panel's UILayout, which only a window has: records what is drawn, each
-    call's result (a row, a box, an operator's properties) a Layout of its own."""
+    """Stands in for a panel's UILayout, which only a window has: records what is drawn (its
+    keyword arguments, the positional ones under "args"), each call's result (a row, a box, an
+    operator's properties) a Layout of its own."""
 
     def __init__(self):
         self.calls = []
@@ -104,7 +105,7 @@ class Layout:
     def __getattr__(self, name):
         def draw(*args, **kwargs):
             child = Layout()
-            self.calls.append((name, kwargs, child))
+            self.calls.append((name, {**kwargs, "args": args}, child))
             return child
 
         return draw
@@ -166,7 +167,7 @@ def test_the_panel_shows_the_rig_drawn_on_its_map(addon, tmp_path):
 
 def the_button(layout):
     """(the button's row, its operator's properties) in a drawn panel."""
-    (row,) = [child for name, _, child in layout.calls if name == "row"]
+    (row,) = [child for name, _, child in layout.calls if name == "row" and any(child.drawn("operator"))]
     (_, op), = row.drawn("operator")
     return row, op
 
@@ -211,6 +212,7 @@ def test_the_panels_options_are_kept_with_the_scene_and_saved_with_the_file(addo
     scene = world_with_hdri()
     scene.lightrig.lights, scene.lightrig.lambda_, scene.lightrig.world_mode = 7, 0.5, "keep"
     scene.lightrig.source, scene.lightrig.bake_size, scene.lightrig.measure = "BAKE", "4096", False
+    scene.lightrig.use_target_error, scene.lightrig.target_error = True, 7.5
     path = tmp_path / "options.blend"
     bpy.ops.wm.save_as_mainfile(filepath=str(path))
     empty_scene()
@@ -219,6 +221,7 @@ def test_the_panels_options_are_kept_with_the_scene_and_saved_with_the_file(addo
     options = bpy.context.scene.lightrig
     assert (options.lights, options.lambda_, options.world_mode) == (7, 0.5, "keep")
     assert (options.source, options.bake_size, options.measure) == ("BAKE", "4096", False)
+    assert (options.use_target_error, options.target_error) == (True, 7.5)
 
 
 def test_default_world_shows_the_hdri_to_the_camera_and_the_residual_to_the_rest(addon):
@@ -1097,7 +1100,7 @@ def test_a_failing_binary_shows_its_message(addon, tmp_path):
     assert rig_suns() == []
 
 
-def driven(addon, lights, world_mode="camera", lambda_=-1.0, source="AUTO", bake_size="1024", measure=True):
+def driven(addon, lights, world_mode="camera", lambda_=-1.0, source="AUTO", bake_size="1024", measure=True, target_error=None):
     """The button's operator as Blender's event loop drives it after invoke: headless bpy has no
     window, so no event loop, and an operator's Python class cannot be made outside one; its own
     modal methods are put on a plain object and given events by hand."""
@@ -1107,6 +1110,7 @@ def driven(addon, lights, world_mode="camera", lambda_=-1.0, source="AUTO", bake
     op = Driven()
     op.lights, op.lambda_, op.world_mode, op.reports = lights, lambda_, world_mode, []
     op.source, op.bake_size, op.measure = source, bake_size, measure
+    op.use_target_error, op.target_error = target_error is not None, target_error
     assert op._start(bpy.context)
     return op
 
@@ -1138,6 +1142,33 @@ def test_the_button_runs_in_the_background_and_shows_what_it_does(addon):
     assert op.reports[-1][0] == {"INFO"} and "256 lights" in op.reports[-1][1]
     assert "; Error: occlusion " in op.reports[-1][1], op.reports
     assert not os.path.exists(op._extraction.folder.name), "the temporary folder is removed"
+
+
+def test_a_target_error_makes_the_fewest_lights_that_meet_it(addon, tmp_path):
+    # The panel hands the target over, and the count it no longer sets is greyed out.
+    scene = world_with_hdri()
+    scene.lightrig.use_target_error, scene.lightrig.target_error = True, 2.5
+    layout = draw_panel(addon)
+    _, op = the_button(layout)
+    assert (op.use_target_error, op.target_error) == (True, 2.5)
+    def row_of(prop):
+        """The row that draws `prop` itself."""
+        (row,) = [row for _, row in layout.drawn("row") if any(
+            name == "prop" and kwargs["args"][1:] == (prop,) for name, kwargs, _ in row.calls)]
+        return row
+
+    assert row_of("lights").enabled is False and row_of("target_error").enabled is True
+    # The count the command line finds for 5%, each count tried shown in the status bar.
+    op = driven(addon, 64, target_error=5.0)
+    stages = set()
+    assert until_done(op, stages) == {"FINISHED"}
+    assert {"trying 1 light", "trying 2 lights"} <= stages, stages
+    found = lightrig("extract", SUNRISE, "-o", tmp_path / "rig.json", "--target-error", "5%").stderr
+    n = len(json.loads((tmp_path / "rig.json").read_text())["lights"])
+    assert ("%d lights: occlusion error " % n) in found and 1 < n < 64
+    assert len(rig_suns()) == n
+    occlusion = float(re.search(r"occlusion ([0-9.]+)%", scene["lightrig_errors"]).group(1))
+    assert occlusion < 5.0 and "%d lights" % n in op.reports[-1][1]
 
 
 def test_esc_stops_the_run_and_makes_nothing(addon):
