@@ -386,16 +386,16 @@ fn info(args: &InfoArgs) -> Result<()> {
 /// `info RIG.json`: the rig, and with `--map` its errors.
 fn info_of_rig(args: &InfoArgs, bytes: &[u8]) -> Result<()> {
     let m = &args.map_options;
-    let reads_a_map = args.against.is_some();
-    let map_only = [
-        (m.projection.is_some() && !reads_a_map, "--projection"),
-        (m.layer.is_some() && !reads_a_map, "--layer"),
-        (m.primaries != Primaries::File && !reads_a_map, "--primaries"),
-        (m.max_pixels != input::Limits::default().max_pixels && !reads_a_map, "--max-pixels"),
-        (args.lambda != 0.0, "--lambda"),
+    // How to read a map applies to the one --map names, if any; --lambda to none.
+    let reading = [
+        (m.projection.is_some(), "--projection"),
+        (m.layer.is_some(), "--layer"),
+        (m.primaries != Primaries::File, "--primaries"),
+        (m.max_pixels != input::Limits::default().max_pixels, "--max-pixels"),
     ];
+    let (reads_a_map, lambda) = (args.against.is_some(), [(args.lambda != 0.0, "--lambda")]);
     let in_file = |e: Error| e.in_file(stdio::input_name(&args.map));
-    if let Some((_, option)) = map_only.iter().find(|(given, _)| *given) {
+    if let Some((_, option)) = reading.iter().filter(|_| !reads_a_map).chain(&lambda).find(|(given, _)| *given) {
         return Err(in_file(Error::invalid(format!("a rig file: {option} is for reading a map"))));
     }
     if stdio::is_dash(&args.map) && args.against.as_deref().is_some_and(stdio::is_dash) {
