@@ -1,62 +1,126 @@
 //! samples/ holds the rigs made from samples/sunrise.exr in every format, their picture on the
-//! map and `compare`'s contact sheet of the map; these tests fail when they are stale.
+//! map and `compare`'s contact sheet of the map, and README.md shows the command that makes
+//! them, what it prints and the rig it writes; these tests fail when any of them is stale.
 //! Regenerate them with the commands in README.md ("Two commands", "Measuring fidelity").
 
-use std::path::PathBuf;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 const OUTPUTS: [&str; 7] = ["sunrise.rig.json", "sunrise.gltf", "sunrise.glb", "sunrise.usda", "sunrise.inc", "sunrise.py", "sunrise.xml"];
-/// The picture of the rig on its map (`--overlay`).
-const OVERLAY: &str = "sunrise.lights.png";
 /// `lightrig compare`'s contact sheet of the sample (its contact.png).
 const CONTACT_SHEET: &str = "sunrise.contact.png";
 
-/// Runs `lightrig -q ARGS` from the repository's root with an `-o` into `dir` for each of
-/// [`OUTPUTS`].
-fn write_outputs(args: &[&str], dir: &std::path::Path) {
-    let mut command = Command::new(env!("CARGO_BIN_EXE_lightrig"));
-    command.current_dir(env!("CARGO_MANIFEST_DIR")).arg("-q").args(args);
-    for name in OUTPUTS {
-        command.arg("-o").arg(dir.join(name));
-    }
-    let out = command.output().unwrap();
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn readme() -> String {
+    std::fs::read_to_string(root().join("README.md")).unwrap()
+}
+
+/// The lines of README.md's fenced block that follows the line `after`.
+fn readme_block(readme: &str, after: &str) -> String {
+    let rest = &readme[readme.find(after).unwrap_or_else(|| panic!("README.md has no {after:?}")) + after.len()..];
+    let body = &rest[rest.find("```").unwrap()..];
+    let body = &body[body.find('\n').unwrap() + 1..];
+    body[..body.find("```").unwrap()].to_string()
+}
+
+/// Runs `lightrig ARGS` from the repository's root.
+fn lightrig(args: &[&str]) -> std::process::Output {
+    let out = Command::new(env!("CARGO_BIN_EXE_lightrig")).current_dir(root()).args(args).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    out
+}
+
+fn names(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    names.sort();
+    names
 }
 
 #[test]
-fn samples_are_up_to_date() {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+fn the_readmes_main_command_writes_the_samples_and_prints_what_the_readme_shows() {
+    // The command of "Two commands", each file it writes into samples/ written into a folder of
+    // its own instead.
+    let readme = readme();
+    let mut lines = readme.lines().skip_while(|line| !line.starts_with("# The main job:"));
+    let command = lines.nth(1).expect("README.md's main command follows \"# The main job:\"");
+    let command = command.strip_prefix("cargo run --release -- ").expect("the main command is a cargo run");
     let dir = tempfile::tempdir().unwrap();
-    write_outputs(&["extract", "samples/sunrise.exr", "--overlay", &dir.path().join(OVERLAY).to_string_lossy()], dir.path());
-    // Whatever the command writes (the outputs, and the residual image if the residual holds
-    // light) is in samples/, byte for byte, and samples/ holds no output it no longer writes.
-    let names = |dir: &std::path::Path| -> Vec<String> {
-        let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
-        names.sort();
-        names
-    };
+    let fresh_dir = format!("{}/", dir.path().display());
+    let mut args: Vec<String> = Vec::new();
+    for arg in command.split_whitespace() {
+        let written = matches!(args.last().map(String::as_str), Some("-o" | "--overlay"));
+        args.push(if written { arg.replacen("samples/", &fresh_dir, 1) } else { arg.to_string() });
+    }
+    let out = lightrig(&args.iter().map(String::as_str).collect::<Vec<_>>());
+
+    // Whatever it writes (the outputs, its picture, and the residual image if the residual
+    // holds light) is in samples/, byte for byte, and samples/ holds no output it no longer writes.
     let fresh = names(dir.path());
     let inputs = ["scene.pov", "sunrise.LICENSE.txt", "sunrise.exr", CONTACT_SHEET];
-    let committed: Vec<String> = names(&root.join("samples")).into_iter().filter(|n| !inputs.contains(&n.as_str())).collect();
+    let committed: Vec<String> = names(&root().join("samples")).into_iter().filter(|n| !inputs.contains(&n.as_str())).collect();
     assert_eq!(fresh, committed, "samples/ is stale: regenerate the samples (README.md)");
     for name in &fresh {
-        let same = std::fs::read(dir.path().join(name)).unwrap() == std::fs::read(root.join("samples").join(name)).unwrap();
+        let same = std::fs::read(dir.path().join(name)).unwrap() == std::fs::read(root().join("samples").join(name)).unwrap();
         assert!(same, "samples/{name} is stale: regenerate the samples (README.md)");
     }
+
+    let printed = String::from_utf8(out.stderr).unwrap().replace(&fresh_dir, "samples/");
+    assert_eq!(
+        readme_block(&readme, "A run on the sample prints:"),
+        printed,
+        "README.md shows another run of the main command than it makes"
+    );
+}
+
+/// Whether `shown`, README.md's excerpt of a rig, is `rig` as far as it goes: an object's keys
+/// are some of the rig's, an array the first of its items (`…` ends an array the README
+/// shortens), a string the same but for a `…` standing for its middle, and a number the rig's
+/// rounded to the digits shown.
+fn excerpt_of(shown: &Value, rig: &Value, at: &str) {
+    match (shown, rig) {
+        (Value::Object(shown), Value::Object(rig)) => {
+            for (key, value) in shown {
+                excerpt_of(value, rig.get(key).unwrap_or_else(|| panic!("the rig has no {at}.{key}")), &format!("{at}.{key}"));
+            }
+        }
+        (Value::Array(shown), Value::Array(rig)) => {
+            assert!(shown.len() <= rig.len(), "{at}: the README shows more items than the rig has");
+            for (i, (shown, rig)) in shown.iter().zip(rig).enumerate() {
+                excerpt_of(shown, rig, &format!("{at}[{i}]"));
+            }
+        }
+        (Value::String(shown), Value::String(rig)) => match shown.split_once('…') {
+            Some((start, end)) => assert!(rig.starts_with(start) && rig.ends_with(end), "{at}: {shown:?} is not {rig:?} shortened"),
+            None => assert_eq!(shown, rig, "{at}"),
+        },
+        (Value::Number(shown), Value::Number(rig)) => {
+            let (shown, rig) = (shown.as_f64().unwrap(), rig.as_f64().unwrap());
+            // The digits shown: those of the shortest text that reads back as the same number.
+            let shown = format!("{shown:e}");
+            let digits = shown.split('e').next().unwrap().chars().filter(char::is_ascii_digit).count();
+            assert_eq!(shown, format!("{rig:.*e}", digits - 1), "{at}: the rig's {rig} is not {shown} to the digits shown");
+        }
+        _ => assert_eq!(shown, rig, "{at}"),
+    }
+}
+
+#[test]
+fn the_readmes_rig_is_the_samples_rig() {
+    let shown = readme_block(&readme(), "`\"frame\": \"blender-z-up\"`).");
+    let shown: Value = serde_json::from_str(&shown.replace(", …", "")).expect("README.md's rig is JSON but for its `, …`");
+    let rig: Value = serde_json::from_slice(&std::fs::read(root().join("samples/sunrise.rig.json")).unwrap()).unwrap();
+    excerpt_of(&shown, &rig, "rig");
 }
 
 #[test]
 fn contact_sheet_is_up_to_date() {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let dir = tempfile::tempdir().unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_lightrig"))
-        .current_dir(&root)
-        .args(["-q", "compare", "samples/sunrise.exr", "-o"])
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let same = std::fs::read(dir.path().join("contact.png")).unwrap() == std::fs::read(root.join("samples").join(CONTACT_SHEET)).unwrap();
+    lightrig(&["-q", "compare", "samples/sunrise.exr", "-o", &dir.path().to_string_lossy()]);
+    let same = std::fs::read(dir.path().join("contact.png")).unwrap() == std::fs::read(root().join("samples").join(CONTACT_SHEET)).unwrap();
     assert!(same, "samples/{CONTACT_SHEET} is stale: regenerate it (README.md, \"Measuring fidelity\")");
 }
 
@@ -64,11 +128,14 @@ fn contact_sheet_is_up_to_date() {
 fn the_sample_rig_exports_what_extract_wrote() {
     // A rig read back from its file is the rig extract had, to the bit: export of
     // samples/sunrise.rig.json writes every sample byte for byte.
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let dir = tempfile::tempdir().unwrap();
-    write_outputs(&["export", "samples/sunrise.rig.json"], dir.path());
+    let mut args = vec!["-q".to_string(), "export".into(), "samples/sunrise.rig.json".into()];
     for name in OUTPUTS {
-        let same = std::fs::read(dir.path().join(name)).unwrap() == std::fs::read(root.join("samples").join(name)).unwrap();
+        args.extend(["-o".to_string(), dir.path().join(name).to_string_lossy().into_owned()]);
+    }
+    lightrig(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    for name in OUTPUTS {
+        let same = std::fs::read(dir.path().join(name)).unwrap() == std::fs::read(root().join("samples").join(name)).unwrap();
         assert!(same, "export wrote another {name} than extract");
     }
 }
