@@ -1,6 +1,7 @@
 //! samples/ holds the rigs made from samples/sunrise.exr in every format, their picture on the
 //! map and `compare`'s contact sheet of the map, and README.md shows the command that makes
-//! them, what it prints and the rig it writes; these tests fail when any of them is stale.
+//! them, what it prints, the rig it writes and compare's figures on the map; these tests fail
+//! when any of them is stale.
 //! Regenerate them with the commands in README.md ("Two commands", "Measuring fidelity").
 
 use serde_json::Value;
@@ -117,11 +118,48 @@ fn the_readmes_rig_is_the_samples_rig() {
 }
 
 #[test]
-fn contact_sheet_is_up_to_date() {
+fn compares_contact_sheet_and_the_readmes_table_of_it_are_up_to_date() {
     let dir = tempfile::tempdir().unwrap();
     lightrig(&["-q", "compare", "samples/sunrise.exr", "-o", &dir.path().to_string_lossy()]);
     let same = std::fs::read(dir.path().join("contact.png")).unwrap() == std::fs::read(root().join("samples").join(CONTACT_SHEET)).unwrap();
     assert!(same, "samples/{CONTACT_SHEET} is stale: regenerate it (README.md, \"Measuring fidelity\")");
+
+    // README's table of the same run: a row per method ("sis (default)" for sis), a cell per
+    // light count, "occlusion / unshadowed" in % to the decimals shown.
+    let report: Value = serde_json::from_slice(&std::fs::read(dir.path().join("report.json")).unwrap()).unwrap();
+    let rows = report["rows"].as_array().unwrap();
+    let readme = readme();
+    let table = &readme[readme.find("Measured on blender-data_sunrise (occlusion / unshadowed, %, `lightrig compare`):").unwrap()..];
+    let counts: Vec<&str> =
+        table.lines().nth(2).unwrap().trim_matches('|').split('|').skip(1).map(|cell| cell.trim().trim_start_matches("N = ")).collect();
+    let mut methods_shown = Vec::new();
+    let mut sis_cells = Vec::new();
+    for line in table.lines().skip(4).take_while(|line| line.starts_with('|')) {
+        let cells: Vec<&str> = line.trim_matches('|').split('|').map(|cell| cell.trim().trim_matches('*')).collect();
+        let method = cells[0].strip_suffix(" (default)").unwrap_or(cells[0]);
+        let of_method: Vec<&Value> = rows.iter().filter(|row| row["method"] == method).collect();
+        if of_method.is_empty() {
+            continue; // a form compare does not run, such as the seed's --lambda 0
+        }
+        let of_counts: Vec<String> = of_method.iter().map(|row| row["lights_requested"].to_string()).collect();
+        assert_eq!(counts, of_counts, "README.md's table has a column per light count compare measures");
+        for (cell, row) in cells[1..].iter().zip(&of_method) {
+            for (shown, metric) in cell.split(" / ").zip(["occlusion", "unshadowed"]) {
+                let decimals = shown.split_once('.').map_or(0, |(_, d)| d.len());
+                let measured = format!("{:.*}", decimals, 100.0 * row["metrics"][metric].as_f64().unwrap());
+                assert_eq!(shown, measured, "README.md's {method} at {} lights, {metric}", row["lights_requested"]);
+            }
+        }
+        assert_eq!(cells.len() - 1, counts.len(), "README.md's {method} row has a cell per light count");
+        methods_shown.push(method);
+        if method == "sis" {
+            sis_cells = cells[1..].to_vec();
+        }
+    }
+    assert_eq!(methods_shown, ["sis", "median-cut", "variance-min", "kmeans", "importance"]);
+    // And the sample's row of the table against the fidelity issue's bar.
+    let against_the_bar = table.lines().find(|line| line.starts_with("| sunrise (bar")).unwrap();
+    assert_eq!(against_the_bar.trim_matches('|').split('|').skip(1).map(str::trim).collect::<Vec<_>>(), sis_cells);
 }
 
 #[test]
