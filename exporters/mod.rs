@@ -151,6 +151,9 @@ pub struct FormatInfo {
     pub extensions: &'static [&'static str],
     /// One line for `--help`.
     pub description: &'static str,
+    /// What every file it writes begins with, whatever the rig and options: how [`wrote`]
+    /// knows one handed back to lightrig.
+    pub begins_with: &'static [u8],
 }
 
 /// A writer of one target format.
@@ -187,6 +190,12 @@ pub static REGISTRY: &[&dyn Exporter] = &[
 /// The writer named `name`.
 pub fn by_name(name: &str) -> Option<&'static dyn Exporter> {
     REGISTRY.iter().copied().find(|e| e.name() == name)
+}
+
+/// The writer whose file `bytes` are, by how its files begin: what a user may hand `export` or
+/// `info` in place of the rig file it was written from.
+pub fn wrote(bytes: &[u8]) -> Option<&'static dyn Exporter> {
+    REGISTRY.iter().copied().find(|e| bytes.starts_with(e.info().begins_with))
 }
 
 /// The writer for `path`'s extension.

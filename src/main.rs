@@ -11,7 +11,7 @@ use lightrig::output::FileSet;
 use lightrig::pipeline::{self, Budget, Params};
 use lightrig::report::{self, BatchMap};
 use lightrig::rig::Rig;
-use lightrig::{stdio, Error, Result};
+use lightrig::{exporters, stdio, Error, Result};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -306,7 +306,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
 
 fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     let bytes = stdio::read(&args.rig)?;
-    let rig = Rig::from_json(&bytes).map_err(|e| e.in_file(stdio::input_name(&args.rig)))?;
+    let rig = not_written(&bytes).and_then(|()| Rig::from_json(&bytes)).map_err(|e| e.in_file(stdio::input_name(&args.rig)))?;
     let targets = args.export.targets(&args.output)?;
     let written = args.export.files(&rig, &targets, &[&args.rig])?.commit()?;
     if !cli.quiet {
@@ -320,6 +320,20 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
         report_notes(&args.export.notes(&rig, &targets).into_iter().chain(edits).collect::<Vec<_>>());
     }
     Ok(())
+}
+
+/// Refuses a file lightrig wrote in a tool's format, what `export` and `info` are handed in place
+/// of the rig file it was written from, saying so: read as a rig or a map, it would be "not JSON"
+/// or "unknown magic bytes".
+fn not_written(bytes: &[u8]) -> Result<()> {
+    match exporters::wrote(bytes) {
+        Some(writer) => Err(Error::invalid(format!(
+            "a file in lightrig's {0} format (--format {0}), which it writes but does not read back: give the rig file \
+             it was written from (extract -o NAME.json writes one)",
+            writer.name()
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// Notes on what was written ([`notes`], or the writers' alone for a rig), after it.
@@ -372,6 +386,7 @@ const PREVIEW_ZOOM: usize = 3;
 fn info(args: &InfoArgs) -> Result<()> {
     let bytes = stdio::read(&args.map)?;
     let in_file = |e: Error| e.in_file(stdio::input_name(&args.map));
+    not_written(&bytes).map_err(in_file)?;
     if input::is_json(&bytes) {
         return info_of_rig(args, &bytes);
     }
