@@ -505,7 +505,7 @@ fn a_rig_given_for_a_map_or_a_map_for_a_rig_says_which_command_reads_it() {
 }
 
 #[test]
-fn a_file_a_writer_wrote_given_for_a_rig_or_a_map_says_to_give_the_rig_file() {
+fn a_file_a_writer_wrote_given_for_a_rig_or_a_map_says_which_file_to_give() {
     // Every format, as written by default and with the options that change a file's opening
     // (from a rig with a residual, so that each writes it).
     let dir = tempfile::tempdir().unwrap();
@@ -552,6 +552,12 @@ fn a_file_a_writer_wrote_given_for_a_rig_or_a_map_says_to_give_the_rig_file() {
             assert_eq!(out.status.code(), Some(1), "{command:?}");
             assert!(stderr(&out).contains(&said), "{command:?}: {}", stderr(&out));
         }
+        let extracted = lightrig(&["extract", path(file), "-o", path(&dir.path().join("again.json"))]);
+        let said = format!(
+            "{}: a file in lightrig's {format} format (--format {format}), not a map: give the map it was written from",
+            file.display()
+        );
+        assert!(extracted.status.code() == Some(1) && stderr(&extracted).contains(&said), "{}", stderr(&extracted));
     }
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), files_before, "nothing written");
 }
