@@ -508,56 +508,51 @@ fn a_rig_given_for_a_map_or_a_map_for_a_rig_says_which_command_reads_it() {
 fn a_file_a_writer_wrote_given_for_a_rig_or_a_map_says_which_file_to_give() {
     // Every format, as written by default and with the options that change a file's opening
     // (from a rig with a residual, so that each writes it).
+    const OPTIONS: [&str; 11] = [
+        "--lambda",
+        "0",
+        "--gltf-units",
+        "unitless",
+        "--usd-lights",
+        "distant",
+        "--usd-up-axis",
+        "z",
+        "--pov-residual",
+        "sky",
+        "--keep-world",
+    ];
+    let formats = [("gltf", "gltf"), ("glb", "glb"), ("usda", "usda"), ("inc", "povray"), ("py", "blender"), ("xml", "mitsuba")];
     let dir = tempfile::tempdir().unwrap();
-    let formats = ["gltf", "glb", "usda", "inc", "py", "xml"];
-    let mut written: Vec<(String, std::path::PathBuf)> = Vec::new();
-    for (variant, options) in [
-        ("default", &[][..]),
-        (
-            "options",
-            &[
-                "--lambda",
-                "0",
-                "--gltf-units",
-                "unitless",
-                "--usd-lights",
-                "distant",
-                "--usd-up-axis",
-                "z",
-                "--pov-residual",
-                "sky",
-                "--keep-world",
-            ][..],
-        ),
-    ] {
+    let mut written = Vec::new();
+    for (variant, options) in [("default", &[][..]), ("options", &OPTIONS[..])] {
         let mut args = vec!["-q", "extract", "samples/sunrise.exr"];
         args.extend(options);
-        let outputs: Vec<std::path::PathBuf> = formats.iter().map(|ext| dir.path().join(format!("{variant}.{ext}"))).collect();
-        for output in &outputs {
-            args.extend(["-o", path(output)]);
+        let files: Vec<_> = formats.iter().map(|(ext, format)| (*format, dir.path().join(format!("{variant}.{ext}")))).collect();
+        for (_, file) in &files {
+            args.extend(["-o", path(file)]);
         }
         assert!(lightrig(&args).status.success());
-        written.extend(formats.iter().zip(outputs).map(|(ext, output)| (ext.to_string(), output)));
+        written.extend(files);
     }
     let files_before = std::fs::read_dir(dir.path()).unwrap().count();
-    for (ext, file) in &written {
-        let format =
-            [("inc", "povray"), ("py", "blender"), ("xml", "mitsuba")].iter().find(|(e, _)| e == ext).map_or(ext.as_str(), |(_, f)| f);
-        let said = format!(
+    for (format, file) in &written {
+        let again = dir.path().join("again.json");
+        let as_rig = format!(
             "{}: a file in lightrig's {format} format (--format {format}), which it writes but does not read back: give the rig file it was written from",
             file.display()
         );
-        for command in [&["export", path(file), "-o", path(&dir.path().join("again.json"))][..], &["info", path(file)][..]] {
-            let out = lightrig(command);
-            assert_eq!(out.status.code(), Some(1), "{command:?}");
-            assert!(stderr(&out).contains(&said), "{command:?}: {}", stderr(&out));
-        }
-        let extracted = lightrig(&["extract", path(file), "-o", path(&dir.path().join("again.json"))]);
-        let said = format!(
+        let as_map = format!(
             "{}: a file in lightrig's {format} format (--format {format}), not a map: give the map it was written from",
             file.display()
         );
-        assert!(extracted.status.code() == Some(1) && stderr(&extracted).contains(&said), "{}", stderr(&extracted));
+        for (command, said) in [
+            (&["export", path(file), "-o", path(&again)][..], &as_rig),
+            (&["info", path(file)], &as_rig),
+            (&["extract", path(file), "-o", path(&again)], &as_map),
+        ] {
+            let out = lightrig(command);
+            assert!(out.status.code() == Some(1) && stderr(&out).contains(said.as_str()), "{command:?}: {}", stderr(&out));
+        }
     }
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), files_before, "nothing written");
 }
