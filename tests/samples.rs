@@ -77,7 +77,7 @@ fn the_readmes_main_command_writes_the_samples_and_prints_what_the_readme_shows(
     );
 }
 
-/// Whether `shown`, README.md's excerpt of a rig, is `rig` as far as it goes: an object's keys
+/// Asserts that `shown`, README.md's excerpt of a rig, is `rig` as far as it goes: an object's keys
 /// are some of the rig's, an array the first of its items (`…` ends an array the README
 /// shortens), a string the same but for a `…` standing for its middle, and a number the rig's
 /// rounded to the digits shown.
