@@ -151,7 +151,7 @@ pub struct FormatInfo {
     pub extensions: &'static [&'static str],
     /// One line for `--help`.
     pub description: &'static str,
-    /// What every file it writes begins with, whatever the rig and options: how [`wrote`]
+    /// What every file it writes begins with, whatever the rig and options: how [`written_by`]
     /// knows one handed back to lightrig.
     pub begins_with: &'static [u8],
 }
@@ -192,10 +192,12 @@ pub fn by_name(name: &str) -> Option<&'static dyn Exporter> {
     REGISTRY.iter().copied().find(|e| e.name() == name)
 }
 
-/// The writer whose file `bytes` are, by how its files begin: what a user may hand `export` or
-/// `info` in place of the rig file it was written from.
-pub fn wrote(bytes: &[u8]) -> Option<&'static dyn Exporter> {
-    REGISTRY.iter().copied().find(|e| bytes.starts_with(e.info().begins_with))
+/// What `bytes` are, "a file in lightrig's gltf format (--format gltf)", if one of the writers
+/// wrote them, by how its files begin: what a user may hand `export`, `info` or `extract` in
+/// place of the rig file or map it was written from.
+pub fn written_by(bytes: &[u8]) -> Option<String> {
+    let writer = REGISTRY.iter().find(|e| bytes.starts_with(e.info().begins_with))?;
+    Some(format!("a file in lightrig's {0} format (--format {0})", writer.name()))
 }
 
 /// The writer for `path`'s extension.

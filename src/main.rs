@@ -326,11 +326,10 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
 /// of the rig file it was written from, saying so: read as a rig or a map, it would be "not JSON"
 /// or "unknown magic bytes".
 fn not_written(bytes: &[u8]) -> Result<()> {
-    match exporters::wrote(bytes) {
-        Some(writer) => Err(Error::invalid(format!(
-            "a file in lightrig's {0} format (--format {0}), which it writes but does not read back: give the rig file \
-             it was written from (extract -o NAME.json writes one)",
-            writer.name()
+    match exporters::written_by(bytes) {
+        Some(written) => Err(Error::invalid(format!(
+            "{written}, which it writes but does not read back: give the rig file it was written from (extract -o NAME.json \
+             writes one)"
         ))),
         None => Ok(()),
     }
