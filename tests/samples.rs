@@ -35,6 +35,16 @@ fn lightrig(args: &[&str]) -> std::process::Output {
     out
 }
 
+/// Whether `file` holds the bytes of samples/`name`.
+fn same_as_sample(file: &Path, name: &str) -> bool {
+    std::fs::read(file).unwrap() == std::fs::read(root().join("samples").join(name)).unwrap()
+}
+
+/// The cells of a Markdown table's row, trimmed.
+fn table_cells(line: &str) -> Vec<&str> {
+    line.trim_matches('|').split('|').map(str::trim).collect()
+}
+
 fn names(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
     names.sort();
@@ -65,8 +75,7 @@ fn the_readmes_main_command_writes_the_samples_and_prints_what_the_readme_shows(
     let committed: Vec<String> = names(&root().join("samples")).into_iter().filter(|n| !inputs.contains(&n.as_str())).collect();
     assert_eq!(fresh, committed, "samples/ is stale: regenerate the samples (README.md)");
     for name in &fresh {
-        let same = std::fs::read(dir.path().join(name)).unwrap() == std::fs::read(root().join("samples").join(name)).unwrap();
-        assert!(same, "samples/{name} is stale: regenerate the samples (README.md)");
+        assert!(same_as_sample(&dir.path().join(name), name), "samples/{name} is stale: regenerate the samples (README.md)");
     }
 
     let printed = String::from_utf8(out.stderr).unwrap().replace(&fresh_dir, "samples/");
@@ -121,7 +130,7 @@ fn the_readmes_rig_is_the_samples_rig() {
 fn compares_contact_sheet_and_the_readmes_table_of_it_are_up_to_date() {
     let dir = tempfile::tempdir().unwrap();
     lightrig(&["-q", "compare", "samples/sunrise.exr", "-o", &dir.path().to_string_lossy()]);
-    let same = std::fs::read(dir.path().join("contact.png")).unwrap() == std::fs::read(root().join("samples").join(CONTACT_SHEET)).unwrap();
+    let same = same_as_sample(&dir.path().join("contact.png"), CONTACT_SHEET);
     assert!(same, "samples/{CONTACT_SHEET} is stale: regenerate it (README.md, \"Measuring fidelity\")");
 
     // README's table of the same run: a row per method ("sis (default)" for sis), a cell per
@@ -130,12 +139,11 @@ fn compares_contact_sheet_and_the_readmes_table_of_it_are_up_to_date() {
     let rows = report["rows"].as_array().unwrap();
     let readme = readme();
     let table = &readme[readme.find("Measured on blender-data_sunrise (occlusion / unshadowed, %, `lightrig compare`):").unwrap()..];
-    let counts: Vec<&str> =
-        table.lines().nth(2).unwrap().trim_matches('|').split('|').skip(1).map(|cell| cell.trim().trim_start_matches("N = ")).collect();
+    let counts: Vec<&str> = table_cells(table.lines().nth(2).unwrap())[1..].iter().map(|cell| cell.trim_start_matches("N = ")).collect();
     let mut methods_shown = Vec::new();
     let mut sis_cells = Vec::new();
     for line in table.lines().skip(4).take_while(|line| line.starts_with('|')) {
-        let cells: Vec<&str> = line.trim_matches('|').split('|').map(|cell| cell.trim().trim_matches('*')).collect();
+        let cells: Vec<&str> = table_cells(line).into_iter().map(|cell| cell.trim_matches('*')).collect();
         let method = cells[0].strip_suffix(" (default)").unwrap_or(cells[0]);
         let of_method: Vec<&Value> = rows.iter().filter(|row| row["method"] == method).collect();
         if of_method.is_empty() {
@@ -159,7 +167,7 @@ fn compares_contact_sheet_and_the_readmes_table_of_it_are_up_to_date() {
     assert_eq!(methods_shown, ["sis", "median-cut", "variance-min", "kmeans", "importance"]);
     // And the sample's row of the table against the fidelity issue's bar.
     let against_the_bar = table.lines().find(|line| line.starts_with("| sunrise (bar")).unwrap();
-    assert_eq!(against_the_bar.trim_matches('|').split('|').skip(1).map(str::trim).collect::<Vec<_>>(), sis_cells);
+    assert_eq!(table_cells(against_the_bar)[1..], sis_cells);
 }
 
 #[test]
@@ -173,7 +181,6 @@ fn the_sample_rig_exports_what_extract_wrote() {
     }
     lightrig(&args.iter().map(String::as_str).collect::<Vec<_>>());
     for name in OUTPUTS {
-        let same = std::fs::read(dir.path().join(name)).unwrap() == std::fs::read(root().join("samples").join(name)).unwrap();
-        assert!(same, "export wrote another {name} than extract");
+        assert!(same_as_sample(&dir.path().join(name), name), "export wrote another {name} than extract");
     }
 }
