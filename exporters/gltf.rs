@@ -11,7 +11,7 @@
 use super::residual::fill_lights;
 use super::{Exporter, FormatInfo, GltfUnits, Options, Written};
 use crate::error::{Error, Result};
-use crate::rig::Rig;
+use crate::rig::{Rig, GENERATOR};
 use crate::units::{gltf_directional, gltf_from_rig, orientation_towards};
 use glam::DVec3;
 use gltf_json::extensions::scene::khr_lights_punctual as khr;
@@ -102,16 +102,17 @@ fn document(rig: &Rig, options: &Options) -> gltf_json::Root {
         });
     }
     let children: Vec<Index<gltf_json::Node>> = (0..nodes.len() as u32).map(Index::new).collect();
-    let provenance = serde_json::json!({
-        "lightrig": {
-            "schema": rig.schema,
-            "source": rig.source.path,
-            "sha256": rig.source.sha256,
-            "lights": rig.lights.len(),
-            "fill_lights": fills.len(),
-            "units": if unitless { "unitless" } else { "lux = 683 x irradiance" },
-        }
+    let mut provenance = serde_json::json!({
+        "schema": rig.schema,
+        "lights": rig.lights.len(),
+        "fill_lights": fills.len(),
+        "units": if unitless { "unitless" } else { "lux = 683 x irradiance" },
     });
+    if let Some(source) = &rig.source {
+        provenance["source"] = source.path.clone().into();
+        provenance["sha256"] = source.sha256.clone().into();
+    }
+    let provenance = serde_json::json!({ "lightrig": provenance });
     nodes.push(gltf_json::Node {
         name: Some("LightRig".into()),
         children: Some(children),
@@ -119,7 +120,7 @@ fn document(rig: &Rig, options: &Options) -> gltf_json::Root {
         ..Default::default()
     });
     gltf_json::Root {
-        asset: gltf_json::Asset { generator: Some(rig.generator.clone()), version: "2.0".into(), ..Default::default() },
+        asset: gltf_json::Asset { generator: Some(GENERATOR.into()), version: "2.0".into(), ..Default::default() },
         scene: Some(Index::new(0)),
         scenes: vec![gltf_json::Scene {
             name: Some("LightRig".into()),

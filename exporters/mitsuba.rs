@@ -9,7 +9,7 @@
 
 use super::{light_names, num, residual, Exporter, FormatInfo, Options, Written};
 use crate::error::{Error, Result};
-use crate::rig::Rig;
+use crate::rig::{Rig, GENERATOR};
 use crate::units::mitsuba_travel_from_rig;
 use glam::DVec3;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
@@ -47,10 +47,8 @@ const RESIDUAL_ID: &str = "residual";
 fn scene(rig: &Rig, residual_image: Option<&str>, stem: &str) -> std::io::Result<Vec<u8>> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 4);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("utf-8"), None)))?;
-    w.write_event(Event::Comment(BytesText::from_escaped(comment_safe(&format!(
-        " Light rig written by {} from {} (sha256 {}) ",
-        rig.generator, rig.source.path, rig.source.sha256
-    )))))?;
+    let from = rig.source.as_ref().map(|s| format!(" from {} (sha256 {})", s.path, s.sha256)).unwrap_or_default();
+    w.write_event(Event::Comment(BytesText::from_escaped(comment_safe(&format!(" Light rig written by {GENERATOR}{from} ")))))?;
     w.write_event(Event::Start(BytesStart::new("scene").with_attributes([("version", "3.0.0")])))?;
     for (light, name) in rig.lights.iter().zip(light_names(rig, RESIDUAL_ID, str::to_owned)) {
         let travel = mitsuba_travel_from_rig(DVec3::from_array(light.direction));

@@ -12,7 +12,7 @@
 
 use super::{num, residual, Exporter, FormatInfo, Options, PovResidual, Written};
 use crate::error::Result;
-use crate::rig::Rig;
+use crate::rig::{Rig, GENERATOR};
 use crate::units::{disk_diameter_subtending, pov_colour_from_irradiance, pov_from_rig};
 use glam::DVec3;
 use sha2::{Digest, Sha256};
@@ -48,7 +48,9 @@ impl Exporter for PovRay {
         let _ = writeln!(s, "#local LightRig_Version = version;");
         let _ = writeln!(s, "#version 3.7;");
         let _ = writeln!(s);
-        let _ = writeln!(s, "#declare LightRig_Source = {};", pov_string(&rig.source.path));
+        if let Some(source) = &rig.source {
+            let _ = writeln!(s, "#declare LightRig_Source = {};", pov_string(&source.path));
+        }
         // POV-Ray shadows a parallel light only with what lies nearer the origin than the
         // light does (measured: a blocker 3000 units out casts nothing at 1000), so a larger
         // scene must be able to move the lights out; area lights are sized per unit of it.
@@ -108,7 +110,7 @@ impl Exporter for PovRay {
         let digest = Sha256::digest(s.as_bytes());
         let guard = format!("LightRig_{:016x}", u64::from_be_bytes(digest[..8].try_into().expect("8 of 32 bytes")));
         let mut file = String::new();
-        let _ = writeln!(file, "// Light rig for POV-Ray 3.7, written by {}.", ascii_only(&rig.generator));
+        let _ = writeln!(file, "// Light rig for POV-Ray 3.7, written by {}.", ascii_only(GENERATOR));
         let _ = writeln!(file, "// Use with finish {{ diffuse 1 ambient 0 }}: light colours are E/pi.");
         let _ = writeln!(file, "#ifndef ({guard})");
         let _ = writeln!(file, "#declare {guard} = 1;");

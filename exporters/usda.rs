@@ -15,7 +15,7 @@
 
 use super::{light_names, num, residual, Exporter, FormatInfo, Options, UsdLights, Written};
 use crate::error::Result;
-use crate::rig::Rig;
+use crate::rig::{Rig, GENERATOR};
 use crate::units::{
     luminance_and_colour, orientation_towards, sphere_light_radiance, sphere_radius_subtending, usd_from_rig, usd_sphere_diameter, UpAxis,
 };
@@ -44,11 +44,13 @@ impl Exporter for Usda {
         let _ = writeln!(s, "(");
         let _ = writeln!(s, "    customLayerData = {{");
         let _ = writeln!(s, "        string lightrig_schema = {}", usd_string(&rig.schema));
-        let _ = writeln!(s, "        string lightrig_source = {}", usd_string(&rig.source.path));
-        let _ = writeln!(s, "        string lightrig_sha256 = {}", usd_string(&rig.source.sha256));
+        if let Some(source) = &rig.source {
+            let _ = writeln!(s, "        string lightrig_source = {}", usd_string(&source.path));
+            let _ = writeln!(s, "        string lightrig_sha256 = {}", usd_string(&source.sha256));
+        }
         let _ = writeln!(s, "    }}");
         let _ = writeln!(s, "    defaultPrim = \"LightRig\"");
-        let _ = writeln!(s, "    doc = {}", usd_string(&format!("Light rig written by {}", rig.generator)));
+        let _ = writeln!(s, "    doc = {}", usd_string(&format!("Light rig written by {GENERATOR}")));
         let _ = writeln!(s, "    metersPerUnit = 1");
         let up = options.usd_up_axis;
         // The stage's upAxis token and the DomeLight turn that faces its image centre to +X

@@ -433,8 +433,8 @@ fn measure_rig(args: &InfoArgs, rig: &Rig, map: &Path) -> Result<String> {
     let is_exr = input::Format::sniff(&bytes).is_ok_and(|f| f == input::Format::Exr);
     let m = &args.map_options;
     let options = LoadOptions {
-        projection: m.projection.or(Some(rig.source.projection)),
-        layer: m.layer.clone().or(rig.source.layer.clone().filter(|_| is_exr)),
+        projection: m.projection.or(rig.source.as_ref().map(|s| s.projection)),
+        layer: m.layer.clone().or(rig.source.as_ref().and_then(|s| s.layer.clone()).filter(|_| is_exr)),
         ..load_options(m)
     };
     let loaded = input::load_read(map, &bytes, &options)?;
@@ -444,5 +444,6 @@ fn measure_rig(args: &InfoArgs, rig: &Rig, map: &Path) -> Result<String> {
         files.add(path, png(&measured.sheet(rig.lights.len(), PREVIEW_ZOOM), path)?);
         report_written(&files.commit()?);
     }
-    Ok(report::measured(map, loaded.source.sha256 == rig.source.sha256, &measured.metrics, measured.render_error))
+    let same_file = rig.source.as_ref().map(|s| s.sha256 == loaded.source.sha256);
+    Ok(report::measured(map, same_file, &measured.metrics, measured.render_error))
 }

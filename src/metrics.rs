@@ -359,11 +359,11 @@ impl Reference {
         let (unshadowed, occlusion) = self.errors(&sources, &ambient);
         // From the lights as they are, not `energy.lights` as extract wrote it: an edited rig
         // may have dimmed or deleted some.
-        let total = |c: usize| rig.lights.iter().map(|l| l.irradiance[c]).sum::<f64>() + rig.residual.energy[c];
+        let lights = rig.light_energy();
         Metrics {
             unshadowed,
             occlusion,
-            energy_ratio: std::array::from_fn(|c| if self.energy[c] > 0.0 { total(c) / self.energy[c] } else { 1.0 }),
+            energy_ratio: std::array::from_fn(|c| if self.energy[c] > 0.0 { (lights[c] + r.energy[c]) / self.energy[c] } else { 1.0 }),
         }
     }
 

@@ -10,7 +10,7 @@ use crate::methods::{self, Method};
 use crate::metrics::Validation;
 use crate::partition::{self, Point, Stop};
 use crate::refine;
-use crate::rig::{Energy, Parameters, Residual, Rig, RigLight, FRAME, SCHEMA, SH_BASIS};
+use crate::rig::{Energy, Parameters, Residual, Rig, RigLight, FRAME, GENERATOR, SCHEMA, SH_BASIS};
 use crate::sh;
 use crate::threshold::Threshold;
 use glam::{DVec3, Vec3};
@@ -181,10 +181,10 @@ fn make_rig(prepared: &Prepared, params: &Params, stage: &(dyn Fn(&str) + Sync))
     };
     let rig = Rig {
         schema: SCHEMA.into(),
-        generator: concat!("lightrig ", env!("CARGO_PKG_VERSION")).into(),
+        generator: Some(GENERATOR.into()),
         frame: FRAME.into(),
-        source: loaded.source.clone(),
-        parameters: Parameters {
+        source: Some(loaded.source.clone()),
+        parameters: Some(Parameters {
             method: params.method.name().into(),
             lambda: params.lambda,
             lights_requested,
@@ -193,7 +193,7 @@ fn make_rig(prepared: &Prepared, params: &Params, stage: &(dyn Fn(&str) + Sync))
             threshold,
             components,
             components_in_residual,
-        },
+        }),
         lights: lights
             .iter()
             .enumerate()
@@ -210,7 +210,7 @@ fn make_rig(prepared: &Prepared, params: &Params, stage: &(dyn Fn(&str) + Sync))
             .collect(),
         residual: Residual { sh_order: params.sh_order, basis: SH_BASIS.into(), coefficients, energy: residual_energy },
         energy: Energy { map: map_energy, lights: light_energy, residual: residual_energy },
-        clamped: loaded.clamped,
+        clamped: Some(loaded.clamped),
     };
     Ok((rig, lights.into_iter().map(|l| l.texels).collect()))
 }

@@ -68,39 +68,47 @@ pub fn search_result(n: usize, occlusion: f64, target: f64) -> String {
     format!("{}{fewer}", against_target(n, occlusion, target))
 }
 
-/// The summary `extract` prints: sizes, threshold, lights, the energy split and what was clamped.
+/// The summary `extract` prints: the map's size and threshold (of a rig that names its map and
+/// how it was made, as extract's do), the lights, the energy split and what was clamped.
 pub fn summary(rig: &Rig, verbose: bool) -> String {
     let mut s = String::new();
-    let p = &rig.parameters;
-    let src = &rig.source;
-    let t = &p.threshold;
+    let p = rig.parameters.as_ref();
+    if let (Some(src), Some(p)) = (&rig.source, p) {
+        let t = &p.threshold;
+        let _ = writeln!(
+            s,
+            "{}: {}x{} {}{}, {}; τ = {:.4} (μ {:.4} + λ {} × σ {:.4}), {}",
+            src.path,
+            src.width,
+            src.height,
+            src.format.name(),
+            src.layer.as_ref().map(|l| format!(" layer {l}")).unwrap_or_default(),
+            src.projection.name(),
+            t.tau,
+            t.mean,
+            t.lambda,
+            t.sigma,
+            count(p.components, "bright component")
+        );
+        if let Some(primaries) = &src.primaries {
+            let _ = writeln!(s, "  converted from {primaries} primaries to linear Rec. 709");
+        }
+    }
     let _ = writeln!(
         s,
-        "{}: {}x{} {}{}, {}; τ = {:.4} (μ {:.4} + λ {} × σ {:.4}), {}",
-        src.path,
-        src.width,
-        src.height,
-        src.format.name(),
-        src.layer.as_ref().map(|l| format!(" layer {l}")).unwrap_or_default(),
-        src.projection.name(),
-        t.tau,
-        t.mean,
-        t.lambda,
-        t.sigma,
-        count(p.components, "bright component")
+        "{}{}, residual: SH order {}",
+        count(rig.lights.len(), "light"),
+        p.map(budget).unwrap_or_default(),
+        rig.residual.sh_order
     );
-    if let Some(primaries) = &src.primaries {
-        let _ = writeln!(s, "  converted from {primaries} primaries to linear Rec. 709");
-    }
-    let _ = writeln!(s, "{}{}, residual: SH order {}", count(rig.lights.len(), "light"), budget(p), p.sh_order);
-    if let Some(n) = p.lights_requested {
+    if let Some(n) = p.and_then(|p| p.lights_requested) {
         if rig.lights.is_empty() {
             let _ = writeln!(s, "  no texel is above τ: the whole map is the residual");
         } else if rig.lights.len() < n {
             let _ = writeln!(s, "  fewer lights than requested: too few texels above τ give light to cut into more");
         }
     }
-    if p.components_in_residual > 0 {
+    if let Some(p) = p.filter(|p| p.components_in_residual > 0) {
         let _ = writeln!(s, "  {} of {} bright components got no light and stay in the residual", p.components_in_residual, p.components);
     }
     let e = &rig.energy;
@@ -115,8 +123,7 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
         percent(residual_y, map_y),
         (0..3).map(|c| ((e.lights[c] + e.residual[c] - e.map[c]) / e.map[c].max(f64::MIN_POSITIVE)).abs()).fold(0.0, f64::max)
     );
-    let c = &rig.clamped;
-    if c.pixels > 0 {
+    if let Some(c) = rig.clamped.filter(|c| c.pixels > 0) {
         let _ = writeln!(
             s,
             "clamped {} pixels to zero ({} non-finite), {:.4}% of the energy",
@@ -176,22 +183,41 @@ fn clamped_line(s: &mut String, c: &Clamped) {
 /// was written) and its `spots` brightest lights.
 pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
     let mut s = String::new();
-    let (src, p) = (&rig.source, &rig.parameters);
     let _ = writeln!(s, "file        {}", crate::stdio::input_name(file).display());
-    let _ = writeln!(s, "rig         {}, by {}", rig.schema, rig.generator);
-    let layer = src.layer.as_ref().map(|l| format!(", layer {l}")).unwrap_or_default();
-    let _ = writeln!(s, "map         {} ({} {}x{}, {}{layer})", src.path, src.format.name(), src.width, src.height, src.projection.name());
-    if let Some(primaries) = &src.primaries {
-        let _ = writeln!(s, "primaries   {primaries}, converted to linear Rec. 709");
+    let by = rig.generator.as_ref().map_or_else(|| "no generator named".to_owned(), |g| format!("by {g}"));
+    let _ = writeln!(s, "rig         {}, {by}", rig.schema);
+    match &rig.source {
+        Some(src) => {
+            let layer = src.layer.as_ref().map(|l| format!(", layer {l}")).unwrap_or_default();
+            let _ = writeln!(
+                s,
+                "map         {} ({} {}x{}, {}{layer})",
+                src.path,
+                src.format.name(),
+                src.width,
+                src.height,
+                src.projection.name()
+            );
+            if let Some(primaries) = &src.primaries {
+                let _ = writeln!(s, "primaries   {primaries}, converted to linear Rec. 709");
+            }
+            let _ = writeln!(s, "sha256      {}", src.sha256);
+        }
+        None => {
+            let _ = writeln!(s, "map         none named (a rig written by hand): \"the map\" below is its lights and residual");
+        }
     }
-    let _ = writeln!(s, "sha256      {}", src.sha256);
-    let _ = writeln!(s, "method      {}, λ {}; residual SH order {}", p.method, p.lambda, rig.residual.sh_order);
+    let p = rig.parameters.as_ref();
+    let method = p.map(|p| format!("{}, λ {}", p.method, p.lambda)).unwrap_or_else(|| "none named".into());
+    let _ = writeln!(s, "method      {method}; residual SH order {}", rig.residual.sh_order);
     let e = &rig.energy;
     let _ = writeln!(s, "energy      R {:.4}  G {:.4}  B {:.4}  (the map's, Σ L·Ω)", e.map[0], e.map[1], e.map[2]);
-    clamped_line(&mut s, &rig.clamped);
+    if let Some(clamped) = &rig.clamped {
+        clamped_line(&mut s, clamped);
+    }
     let map_y = luminance(e.map);
     let _ = writeln!(s, "residual    {:.2}% of the map's light", percent(luminance(rig.residual.energy), map_y));
-    let held: f64 = rig.lights.iter().map(|l| luminance(l.irradiance)).sum();
+    let held = luminance(rig.light_energy());
     let made = luminance(e.lights);
     let since = if (held - made).abs() > 1e-9 * made { format!(" ({:.2}% when it was made)", percent(made, map_y)) } else { String::new() };
     let mut brightest: Vec<&RigLight> = rig.lights.iter().collect();
@@ -201,8 +227,13 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
     if !edited.is_empty() {
         let _ = writeln!(s, "edited      {}", edited_lights(&edited));
     }
-    let _ =
-        writeln!(s, "lights      {}{} holding {:.2}% of the map's light{since}{shown}", rig.lights.len(), budget(p), percent(held, map_y));
+    let _ = writeln!(
+        s,
+        "lights      {}{} holding {:.2}% of the map's light{since}{shown}",
+        rig.lights.len(),
+        p.map(budget).unwrap_or_default(),
+        percent(held, map_y)
+    );
     if !shown.is_empty() {
         light_table(&mut s, brightest.into_iter().take(spots), map_y);
     }
@@ -210,9 +241,14 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
 }
 
 /// What `info RIG --map MAP` adds: where the rig was measured (whether `map` is the very file
-/// the rig was made from, `same_file` by SHA-256), then its [`errors`].
-pub fn measured(map: &std::path::Path, same_file: bool, metrics: &Metrics, render_error: f64) -> String {
-    let which = if same_file { "the file the rig was made from" } else { "not the file the rig was made from: its SHA-256 differs" };
+/// the rig was made from, `same_file` by SHA-256; `None` for a rig that names no map), then its
+/// [`errors`].
+pub fn measured(map: &std::path::Path, same_file: Option<bool>, metrics: &Metrics, render_error: f64) -> String {
+    let which = match same_file {
+        Some(true) => "the file the rig was made from",
+        Some(false) => "not the file the rig was made from: its SHA-256 differs",
+        None => "the rig names no map to check it against",
+    };
     format!("against     {} ({which})\n{}", crate::stdio::input_name(map).display(), errors(metrics, render_error))
 }
 

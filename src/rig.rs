@@ -3,7 +3,9 @@
 //! `src/rig.schema.json`).
 //!
 //! Reading a rig validates it: wrong schema, missing fields, non-finite or negative values and
-//! non-unit directions are refused with a message that says which field is wrong.
+//! non-unit directions are refused with a message that says which field is wrong. A rig written
+//! by hand or by another tool needs only `schema`, `frame` and `lights`: what says where it came
+//! from is then absent, its residual empty and its energy the sum of its lights.
 
 use crate::error::{Error, Result};
 use crate::input::{Clamped, Format, Source};
@@ -16,6 +18,9 @@ pub const SCHEMA: &str = "lightrig/1";
 /// The rig frame's tag: Blender's world frame (crate::sphere).
 pub const FRAME: &str = "blender-z-up";
 
+/// The program, as rigs and every writer's files name it.
+pub const GENERATOR: &str = concat!("lightrig ", env!("CARGO_PKG_VERSION"));
+
 /// Name of the residual's SH basis (crate::sh).
 pub const SH_BASIS: &str = "real-orthonormal-no-condon-shortley, z-up, index l*(l+1)+m";
 
@@ -24,22 +29,30 @@ pub const SH_BASIS: &str = "real-orthonormal-no-condon-shortley, z-up, index l*(
 pub struct Rig {
     /// Always [`SCHEMA`].
     pub schema: String,
-    /// The program that wrote the file.
-    pub generator: String,
+    /// The program that wrote the file ([`GENERATOR`]); none in a rig written by hand.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub generator: Option<String>,
     /// Always [`FRAME`]: right-handed, +Z up, lat-long centre along +X, u = ¼ along +Y.
     pub frame: String,
-    /// The map the rig was made from.
-    pub source: Source,
-    /// How it was made.
-    pub parameters: Parameters,
+    /// The map the rig was made from; none in a rig written by hand.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<Source>,
+    /// How it was made; none in a rig written by hand.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parameters: Option<Parameters>,
     /// Distant lights, brightest first.
     pub lights: Vec<RigLight>,
-    /// What the lights leave, as spherical harmonics of radiance.
+    /// What the lights leave, as spherical harmonics of radiance; [`Residual::none`] when a rig
+    /// file gives none.
+    #[serde(default = "Residual::none")]
     pub residual: Residual,
-    /// Energy bookkeeping: map = lights + residual per channel.
+    /// Energy bookkeeping: map = lights + residual per channel; computed so when a rig file
+    /// gives none.
+    #[serde(default)]
     pub energy: Energy,
-    /// What sanitising the map changed.
-    pub clamped: Clamped,
+    /// What sanitising the map changed; none in a rig written by hand.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clamped: Option<Clamped>,
 }
 
 /// The options a rig was made with and the statistics they led to.
@@ -132,6 +145,11 @@ pub struct Residual {
 }
 
 impl Residual {
+    /// No residual: order 0, its one coefficient zero.
+    pub fn none() -> Self {
+        Residual { sh_order: 0, basis: SH_BASIS.into(), coefficients: vec![[0.0; 3]], energy: [0.0; 3] }
+    }
+
     /// True when the residual holds no light (the default puts every texel in a light): writers
     /// then leave out its environment light and image rather than ship a black one.
     pub fn is_empty(&self) -> bool {
@@ -140,7 +158,7 @@ impl Residual {
 }
 
 /// Energy per channel, Σ L·Ω.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Energy {
     /// The whole map.
     pub map: [f64; 3],
@@ -155,6 +173,12 @@ pub struct Energy {
 const DIRECTION_LENGTH_TOLERANCE: f64 = 1e-2;
 
 impl Rig {
+    /// Σ E of the lights as they are now, per channel (an edit may have changed them since
+    /// `energy.lights` was written).
+    pub fn light_energy(&self) -> [f64; 3] {
+        std::array::from_fn(|c| self.lights.iter().map(|l| l.irradiance[c]).sum())
+    }
+
     /// Ids of the lights whose `radiance` is not `irradiance / solid_angle` (to 1e-9): an edit
     /// changed one and not the other, and may have meant a change the writers do not see, as
     /// they read a light's direction, irradiance and angular_diameter alone.
@@ -179,6 +203,7 @@ impl Rig {
         #[derive(Deserialize)]
         struct Tag {
             schema: Option<serde_json::Value>,
+            energy: Option<serde::de::IgnoredAny>,
         }
         let tag: Tag = serde_json::from_slice(bytes).map_err(|e| match Format::sniff(bytes) {
             Ok(format) => Error::invalid(format!(
@@ -197,6 +222,11 @@ impl Rig {
             None => return Err(Error::invalid("not a rig file: no \"schema\" field")),
         }
         let mut rig: Rig = serde_json::from_slice(bytes).map_err(|e| Error::invalid(format!("invalid rig file: {e}")))?;
+        if tag.energy.is_none() {
+            // A rig written by hand holds what its lights and residual hold, and no more.
+            let (lights, residual) = (rig.light_energy(), rig.residual.energy);
+            rig.energy = Energy { map: std::array::from_fn(|c| lights[c] + residual[c]), lights, residual };
+        }
         // A direction as lightrig writes it is kept to the bit, so that export gives what
         // extract gave.
         for light in &mut rig.lights {

@@ -129,6 +129,75 @@ fn a_light_added_by_hand_is_written_by_every_writer() {
 }
 
 #[test]
+fn a_rig_written_by_hand_needs_only_its_schema_frame_and_lights() {
+    // A pipeline engineer types two lights, with no map behind them, for every tool at once.
+    let dir = tempfile::tempdir().unwrap();
+    let hand = dir.path().join("typed.json");
+    let lights = serde_json::json!([
+        {"id": "key", "direction": [0.0, 0.6, 0.8], "irradiance": [3.0, 2.5, 2.0], "angular_diameter": 0.02},
+        {"id": "fill", "direction": [0.6, -0.8, 0.0], "irradiance": [0.5, 0.5, 0.625], "angular_diameter": 0.3}
+    ]);
+    let rig = serde_json::json!({"schema": "lightrig/1", "frame": "blender-z-up", "lights": lights});
+    std::fs::write(&hand, serde_json::to_vec_pretty(&rig).unwrap()).unwrap();
+    let outputs = ["gltf", "usda", "inc", "py", "xml", "json"].map(|ext| dir.path().join(format!("hand.{ext}")).display().to_string());
+    let args: Vec<&str> = ["export", path(&hand)].into_iter().chain(outputs.iter().flat_map(|o| ["-o", o.as_str()])).collect();
+    let out = lightrig(&args);
+    assert_eq!(wrote(&out).len(), outputs.len(), "{}", stderr(&out));
+    assert!(!stderr(&out).contains("note:"), "no residual, so none left out: {}", stderr(&out));
+    let [gltf, usda, inc, _, xml, json] = outputs.each_ref().map(|o| std::fs::read_to_string(o).unwrap());
+
+    // Written back: no residual, and the energy its lights hold; nothing said of a map.
+    let written: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(written["energy"], serde_json::json!({"map": [3.5, 3.0, 2.625], "lights": [3.5, 3.0, 2.625], "residual": [0.0, 0.0, 0.0]}));
+    assert_eq!(
+        (written["residual"]["sh_order"].as_u64(), &written["residual"]["coefficients"]),
+        (Some(0), &serde_json::json!([[0.0, 0.0, 0.0]]))
+    );
+    for absent in ["generator", "source", "parameters", "clamped"] {
+        assert!(written.get(absent).is_none(), "{absent} in {json}");
+    }
+    let again = dir.path().join("again.json");
+    assert!(lightrig(&["export", &outputs[5], "-o", path(&again)]).status.success());
+    assert_eq!(std::fs::read_to_string(&again).unwrap(), json, "read and written again, the same file");
+
+    // Each file names lightrig as its writer and no map.
+    let gltf: serde_json::Value = serde_json::from_str(&gltf).unwrap();
+    assert_eq!(gltf["asset"]["generator"], concat!("lightrig ", env!("CARGO_PKG_VERSION")));
+    let lights = gltf["extensions"]["KHR_lights_punctual"]["lights"].as_array().unwrap();
+    assert_eq!(lights.iter().map(|l| l["name"].as_str().unwrap()).collect::<Vec<_>>(), ["key", "fill"], "no fill lights: {gltf}");
+    let provenance = &gltf["nodes"].as_array().unwrap().last().unwrap()["extras"]["lightrig"];
+    assert!(provenance.get("source").is_none() && provenance["lights"] == 2, "{provenance}");
+    assert!(!usda.contains("lightrig_source") && !usda.contains("lightrig_sha256") && usda.contains("string lightrig_schema"), "{usda}");
+    assert!(!inc.contains("LightRig_Source") && inc.contains("key"), "{inc}");
+    assert!(xml.contains(concat!("<!-- Light rig written by lightrig ", env!("CARGO_PKG_VERSION"), " -->")), "{xml}");
+
+    let out = lightrig(&["info", path(&hand)]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    for line in [
+        "\nrig         lightrig/1, no generator named\n",
+        "\nmap         none named (a rig written by hand): \"the map\" below is its lights and residual\n",
+        "\nmethod      none named; residual SH order 0\n",
+        "\nresidual    0.00% of the map's light\n",
+        "\nlights      2 holding 100.00% of the map's light; the brightest:\n",
+    ] {
+        assert!(text.contains(line), "no {line:?} in\n{text}");
+    }
+    assert!(!text.contains("sha256") && !text.contains("clamped"), "{text}");
+    let out = lightrig(&["info", path(&hand), "--map", "samples/sunrise.exr"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("against     samples/sunrise.exr (the rig names no map to check it against)\nerrors "), "{text}");
+
+    // The frame says which way the directions point: it is never guessed.
+    let mut frameless = rig.clone();
+    frameless.as_object_mut().unwrap().remove("frame");
+    std::fs::write(&hand, serde_json::to_vec(&frameless).unwrap()).unwrap();
+    let gone = dir.path().join("frameless.gltf");
+    let out = lightrig(&["export", path(&hand), "-o", path(&gone)]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("invalid rig file: missing field `frame`") && !gone.exists(), "{}", stderr(&out));
+}
+
+#[test]
 fn an_output_that_leaves_the_residual_out_says_so() {
     // Asked to (no fill lights, no POV-Ray residual, the Blender world kept), a file carries
     // the lights alone: the run says which, and how much of the map's light that leaves out.
@@ -260,7 +329,7 @@ fn a_map_in_other_primaries_says_it_was_converted_and_the_rig_records_it() {
     let out = lightrig(&["extract", path(&map), "-o", path(&rig_path)]);
     assert!(stderr(&out).contains("converted from ACEScg (AP1) primaries to linear Rec. 709"), "{}", stderr(&out));
     let rig = lightrig::rig::Rig::from_json(&std::fs::read(&rig_path).unwrap()).unwrap();
-    assert_eq!(rig.source.primaries.as_deref(), Some("ACEScg (AP1)"));
+    assert_eq!(rig.source.unwrap().primaries.as_deref(), Some("ACEScg (AP1)"));
     let info = lightrig(&["info", path(&map)]);
     assert!(
         String::from_utf8_lossy(&info.stdout).contains("primaries   ACEScg (AP1), converted to linear Rec. 709\n"),
@@ -917,7 +986,8 @@ fn a_dash_reads_standard_input_and_writes_standard_output() {
     assert!(piped.status.success() && piped.stderr.is_empty(), "{}", stderr(&piped));
     let (a, b) = (lightrig::rig::Rig::from_json(&out.stdout).unwrap(), lightrig::rig::Rig::from_json(&piped.stdout).unwrap());
     assert_eq!(serde_json::to_value(&a.lights).unwrap(), serde_json::to_value(&b.lights).unwrap());
-    assert_eq!((a.source.sha256, b.source.path.as_str()), (b.source.sha256, "-"));
+    let (a, b) = (a.source.unwrap(), b.source.unwrap());
+    assert_eq!((a.sha256, b.path.as_str()), (b.sha256.clone(), "-"));
     let info = lightrig_in(dir.path(), &["info", "-"], &std::fs::read(&map).unwrap());
     assert!(String::from_utf8_lossy(&info.stdout).starts_with("file        standard input\n"), "{}", stderr(&info));
 

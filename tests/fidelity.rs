@@ -20,7 +20,7 @@ fn every_method_makes_a_rig_every_writer_can_write() {
     let loaded = sky();
     for method in Method::ALL {
         let rig = extract(&loaded, &Params { method, budget: Budget::Lights(32), ..Params::default() }, &|_| {}).unwrap();
-        assert_eq!(rig.parameters.method, method.name());
+        assert_eq!(rig.parameters.as_ref().unwrap().method, method.name());
         assert_eq!(rig.lights.len(), 32, "{method:?}");
         rig.validate().unwrap();
         let total = luminance(rig.energy.lights) + luminance(rig.energy.residual);

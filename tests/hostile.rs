@@ -60,8 +60,8 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
         assert!(out.status.success(), "{name}: {}", stderr(&out));
         let rig = lightrig::rig::Rig::from_json(&std::fs::read(&rig_path).unwrap()).unwrap();
         if name == "weird" {
-            assert_eq!(rig.clamped.pixels, 3);
-            assert_eq!(rig.clamped.non_finite, 3);
+            let clamped = rig.clamped.expect("extract says what it clamped");
+            assert_eq!((clamped.pixels, clamped.non_finite), (3, 3));
             assert!(stderr(&out).contains("clamped 3 pixels"), "{}", stderr(&out));
             // The 1e30 texel outweighs the rest of the map by 1e29: the first light is it.
             assert!(rig.lights[0].irradiance[0] / rig.energy.map[0] > 1.0 - 1e-12);

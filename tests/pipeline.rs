@@ -80,7 +80,7 @@ fn a_sun_on_the_seam_is_one_component() {
     let centre = dir_az_el(180.0, 10.0); // the left/right edge of the image
     let loaded = loaded(sun_on_sky(512, centre, 3.0, 800.0, 1.0));
     let rig = seed(&loaded, Budget::Lights(1));
-    assert_eq!(rig.parameters.components, 1);
+    assert_eq!(rig.parameters.as_ref().unwrap().components, 1);
     assert!(degrees_between(light_dir(&rig, 0), centre) < 0.1);
 }
 
@@ -90,7 +90,7 @@ fn a_light_over_the_pole_is_one_component() {
         let centre = dir_az_el(40.0, el);
         let loaded = loaded(sun_on_sky(512, centre, 3.0, 800.0, 1.0));
         let rig = seed(&loaded, Budget::Lights(1));
-        assert_eq!(rig.parameters.components, 1, "elevation {el}");
+        assert_eq!(rig.parameters.as_ref().unwrap().components, 1, "elevation {el}");
         assert!(degrees_between(light_dir(&rig, 0), centre) < 0.1, "elevation {el}");
     }
 }
@@ -203,7 +203,7 @@ fn by_default_every_texel_of_a_real_map_is_in_a_light() {
     let loaded = load(&shared_hdri("blender-data_sunrise.exr"), &LoadOptions::default()).unwrap();
     let rig = run(&loaded, Budget::Lights(64));
     assert_eq!(rig.lights.len(), 64);
-    assert_eq!(rig.parameters.components, 1);
+    assert_eq!(rig.parameters.as_ref().unwrap().components, 1);
     assert_eq!(rig.lights.iter().map(|l| l.texels).sum::<usize>(), 1024 * 512);
     assert_eq!(rig.energy.residual, [0.0; 3]);
     for c in 0..3 {

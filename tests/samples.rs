@@ -127,6 +127,25 @@ fn the_readmes_rig_is_the_samples_rig() {
 }
 
 #[test]
+fn the_readmes_rig_written_by_hand_is_written_by_every_writer() {
+    let shown = readme_block(&readme(), "point) and `lights`:");
+    let dir = tempfile::tempdir().unwrap();
+    let typed = dir.path().join("typed.json");
+    std::fs::write(&typed, &shown).unwrap();
+    let mut args = vec!["-q".to_string(), "export".into(), typed.display().to_string()];
+    for ext in ["json", "gltf", "glb", "usda", "inc", "py", "xml"] {
+        args.extend(["-o".into(), dir.path().join(format!("hand.{ext}")).display().to_string()]);
+    }
+    lightrig(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let (shown, written): (Value, Value) =
+        (serde_json::from_str(&shown).unwrap(), serde_json::from_slice(&std::fs::read(dir.path().join("hand.json")).unwrap()).unwrap());
+    let rgb = |v: &Value| -> Vec<f64> { v.as_array().unwrap().iter().map(|c| c.as_f64().unwrap()).collect() };
+    let irradiance = rgb(&shown["lights"][0]["irradiance"]);
+    assert_eq!(rgb(&written["lights"][0]["irradiance"]), irradiance);
+    assert_eq!(rgb(&written["energy"]["map"]), irradiance, "its energy is its one light's");
+}
+
+#[test]
 fn compares_contact_sheet_and_the_readmes_table_of_it_are_up_to_date() {
     let dir = tempfile::tempdir().unwrap();
     lightrig(&["-q", "compare", "samples/sunrise.exr", "-o", &dir.path().to_string_lossy()]);

@@ -190,8 +190,10 @@ def build_rig(
     if rig.get("schema") != "lightrig/1":
         raise ValueError("not a lightrig/1 rig file")
     scene = scene or bpy.context.scene
-    stem = rig["source"]["path"].replace("\\", "/").rsplit("/", 1)[-1]
-    name = name or "LightRig " + stem
+    if not name:
+        # Named after its map; a rig written by hand names none.
+        source = rig.get("source")
+        name = "LightRig " + source["path"].replace("\\", "/").rsplit("/", 1)[-1] if source else "LightRig"
     _remove_previous(name, scene)
 
     collection = bpy.data.collections.new(name)

@@ -48,10 +48,11 @@ def lightrig(*args, cwd=None):
     return done
 
 
-def export_all(map_path, folder, stem="sunrise", extra=()):
-    """Extracts `map_path` and writes every format into `folder`; returns {ext: path}."""
-    outputs = {ext: folder / f"{stem}.{ext}" for ext in FORMATS}
-    args = ["-q", "extract", map_path]
+def write_all(command, given, folder, stem="sunrise", extra=(), formats=FORMATS):
+    """Runs `lightrig command given` (extract a map, export a rig) writing each of `formats`
+    into `folder`; returns {ext: path}."""
+    outputs = {ext: folder / f"{stem}.{ext}" for ext in formats}
+    args = ["-q", command, given]
     for path in outputs.values():
         args += ["-o", path]
     lightrig(*args, *extra)
@@ -61,7 +62,7 @@ def export_all(map_path, folder, stem="sunrise", extra=()):
 @pytest.fixture(scope="session")
 def exported(tmp_path_factory):
     folder = tmp_path_factory.mktemp("exported")
-    outputs = export_all(SAMPLE, folder)
+    outputs = write_all("extract", SAMPLE, folder)
     outputs["rig"] = json.loads(outputs["json"].read_text())
     return outputs
 
@@ -71,7 +72,7 @@ def with_residual(tmp_path_factory):
     """Every format from the seed's threshold (λ = 0), which leaves a fifth of the sample's energy
     in the residual: the default puts every texel in a light and writes no residual image."""
     folder = tmp_path_factory.mktemp("with_residual")
-    outputs = export_all(SAMPLE, folder, extra=("--lambda", "0"))
+    outputs = write_all("extract", SAMPLE, folder, extra=("--lambda", "0"))
     outputs["rig"] = json.loads(outputs["json"].read_text())
     return outputs
 
@@ -82,7 +83,7 @@ def hostile(tmp_path_factory, request):
     folder = tmp_path_factory.mktemp("hostile")
     evil_map = folder / (HOSTILE_NAMES[request.param] + ".exr")
     shutil.copy(SAMPLE, evil_map)
-    outputs = export_all(evil_map, folder, stem="evil")
+    outputs = write_all("extract", evil_map, folder, stem="evil")
     outputs["map"] = evil_map
     # What the rig records: the path with invalid UTF-8 replaced, as Rust's to_string_lossy does.
     outputs["source"] = os.fsencode(str(evil_map)).decode("utf-8", "replace")
@@ -107,12 +108,33 @@ def renamed(tmp_path_factory, with_residual):
     assert len(rig["lights"]) > len(RENAMED_IDS)
     edited = folder / "edited.json"
     edited.write_text(json.dumps(rig, indent=2))
-    outputs = {ext: folder / f"renamed.{ext}" for ext in FORMATS if ext != "json"}
-    args = ["-q", "export", edited]
-    for path in outputs.values():
-        args += ["-o", path]
-    lightrig(*args)
+    outputs = write_all("export", edited, folder, stem="renamed", formats=[ext for ext in FORMATS if ext != "json"])
     outputs["rig"], outputs["folder"] = rig, folder
+    return outputs
+
+
+# A rig typed by hand, as README.md's "The rig file" allows: its schema, frame and lights alone,
+# no map behind it and no residual.
+HAND_WRITTEN = {
+    "schema": "lightrig/1",
+    "frame": "blender-z-up",
+    "lights": [
+        {"id": "key", "direction": [0.0, 0.6, 0.8], "irradiance": [3.0, 2.5, 2.0], "angular_diameter": 0.02},
+        {"id": "fill", "direction": [0.6, -0.8, 0.0], "irradiance": [0.5, 0.5, 0.625], "angular_diameter": 0.3},
+    ],
+}
+
+
+@pytest.fixture(scope="session")
+def hand_written(tmp_path_factory):
+    """Every format exported (lightrig export) from HAND_WRITTEN; "json" is the rig as lightrig
+    writes it back."""
+    folder = tmp_path_factory.mktemp("hand_written")
+    typed = folder / "typed.json"
+    typed.write_text(json.dumps(HAND_WRITTEN, indent=2))
+    outputs = write_all("export", typed, folder, stem="hand")
+    outputs["rig"] = json.loads(outputs["json"].read_text())
+    outputs["typed"], outputs["folder"] = typed, folder
     return outputs
 
 

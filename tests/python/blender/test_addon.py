@@ -19,7 +19,7 @@ import time
 import pytest
 
 import scene as canon  # tests/python/scene.py, beside conftest
-from conftest import LIGHTRIG, SAMPLE, angle_deg, lightrig, luminance
+from conftest import HAND_WRITTEN, LIGHTRIG, SAMPLE, angle_deg, lightrig, luminance
 
 try:
     import bpy
@@ -969,6 +969,25 @@ def test_file_import_reads_an_edited_rig_as_the_command_line_does(addon, tmp_pat
     with pytest.raises(RuntimeError, match="light-003: two lights have this id"):
         bpy.ops.lightrig.import_rig(filepath=str(edited))
     assert not rig_suns()
+
+
+def test_file_import_reads_a_rig_written_by_hand(addon, tmp_path, capfd):
+    """A rig typed by hand, its schema, frame and lights alone, is its suns and nothing else, in
+    a rig named for no map."""
+    typed = tmp_path / "typed.json"
+    typed.write_text(json.dumps(HAND_WRITTEN))
+    empty_scene()
+    capfd.readouterr()
+    assert bpy.ops.lightrig.import_rig(filepath=str(typed)) == {"FINISHED"}
+    assert "imported 2 lights, 100.0% of the energy in lights, 0.0% in the residual" in capfd.readouterr().out
+    suns = {sun.name: sun for sun in rig_suns()}
+    assert sorted(suns) == ["fill", "key"]
+    for light in HAND_WRITTEN["lights"]:
+        sun = suns[light["id"]]
+        assert towards(sun) == pytest.approx(tuple(light["direction"]), abs=1e-6)
+        assert sun.data.energy == pytest.approx(luminance(light["irradiance"]), rel=1e-6)
+        assert sun.data.angle == pytest.approx(light["angular_diameter"], rel=1e-6)
+        assert sun.parent.name == "LightRig" and sun.users_collection[0].name == "LightRig"
 
 
 def test_file_import_builds_the_rigs_residual_as_the_world_when_asked(addon, tmp_path, capfd):

@@ -32,10 +32,12 @@ def shines(obj):
     return tuple(obj.matrix_world.to_3x3() @ Vector((0.0, 0.0, -1.0)))
 
 
-def test_script_builds_every_light_with_the_rig_values(exported):
+@pytest.mark.parametrize("rig_of", ["exported", "hand_written"])
+def test_script_builds_every_light_with_the_rig_values(request, rig_of):
+    outputs = request.getfixturevalue(rig_of)
     fresh_scene()
-    runpy.run_path(str(exported["py"]), run_name="__main__")
-    rig = exported["rig"]
+    runpy.run_path(str(outputs["py"]), run_name="__main__")
+    rig = outputs["rig"]
     lights = suns()
     assert len(lights) == len(rig["lights"])
     by_id = {l["id"]: l for l in rig["lights"]}

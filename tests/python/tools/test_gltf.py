@@ -33,8 +33,8 @@ def validate(*paths):
     return json.loads(done.stdout)
 
 
-def test_validator_reports_no_errors_and_no_warnings(exported, hostile):
-    files = [exported["gltf"], exported["glb"], hostile["gltf"], hostile["glb"]]
+def test_validator_reports_no_errors_and_no_warnings(exported, hostile, hand_written):
+    files = [exported["gltf"], exported["glb"], hostile["gltf"], hostile["glb"], hand_written["gltf"], hand_written["glb"]]
     for path, issues in validate(*files).items():
         assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, (path, issues["messages"][:5])
 
@@ -53,9 +53,15 @@ def read_lights(path):
     return doc, out
 
 
-def test_lights_read_back_with_the_rig_values(exported):
-    rig = exported["rig"]
-    doc, lights = read_lights(exported["gltf"])
+# A rig extract made, and one typed by hand (no map behind it, so no fill lights).
+RIGS = ["exported", "hand_written"]
+
+
+@pytest.mark.parametrize("rig_of", RIGS)
+def test_lights_read_back_with_the_rig_values(request, rig_of):
+    outputs = request.getfixturevalue(rig_of)
+    rig = outputs["rig"]
+    doc, lights = read_lights(outputs["gltf"])
     by_id = {l["id"]: l for l in rig["lights"]}
     assert sum(1 for name, _, _ in lights if name in by_id) == len(rig["lights"])
     for name, light, shines in lights:
@@ -71,9 +77,11 @@ def test_lights_read_back_with_the_rig_values(exported):
         assert angle_deg([-s for s in shines], towards) < 0.01
 
 
-def test_the_file_alone_carries_the_whole_map_energy(exported):
-    rig = exported["rig"]
-    _, lights = read_lights(exported["gltf"])
+@pytest.mark.parametrize("rig_of", RIGS)
+def test_the_file_alone_carries_the_whole_map_energy(request, rig_of):
+    outputs = request.getfixturevalue(rig_of)
+    rig = outputs["rig"]
+    _, lights = read_lights(outputs["gltf"])
     total = [sum(l["color"][c] * l["intensity"] / 683.0 for _, l, _ in lights) for c in range(3)]
     for c in range(3):
         assert total[c] == pytest.approx(rig["energy"]["map"][c], rel=0.01)

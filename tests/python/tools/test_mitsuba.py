@@ -50,21 +50,23 @@ def test_scene_loads_and_renders(exported):
     assert np.isfinite(values).all() and values.mean() > 0
 
 
-def test_directional_emitters_carry_irradiance_and_direction(exported):
+@pytest.mark.parametrize("rig_of", ["exported", "hand_written"])
+def test_directional_emitters_carry_irradiance_and_direction(request, rig_of):
     mi = variant()
     import os
 
+    outputs = request.getfixturevalue(rig_of)
     cwd = os.getcwd()
-    os.chdir(exported["xml"].parent)
+    os.chdir(outputs["xml"].parent)
     try:
-        scene = mi.load_file(str(exported["xml"]))
+        scene = mi.load_file(str(outputs["xml"]))
     finally:
         os.chdir(cwd)
-    rig = exported["rig"]
+    rig = outputs["rig"]
     by_id = {l["id"]: l for l in rig["lights"]}
     found = 0
     for emitter in scene.emitters():
-        name = emitter.id().removeprefix("sunrise_")
+        name = emitter.id().removeprefix(outputs["xml"].stem + "_")
         if name not in by_id:
             continue
         found += 1

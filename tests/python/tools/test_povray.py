@@ -125,6 +125,10 @@ def test_hostile_source_name_parses(hostile):
     render(hostile["folder"], hostile["inc"])
 
 
+def test_a_rig_written_by_hand_parses_and_renders(hand_written):
+    render(hand_written["folder"], hand_written["inc"])
+
+
 def test_renamed_lights_light_the_scene_as_before(renamed, with_residual, tmp_path):
     """A light's id, whatever an artist renamed it to, stays in its comment."""
     render(renamed["folder"], renamed["inc"])

@@ -5,7 +5,7 @@ import json
 
 import pytest
 
-from conftest import ROOT, need
+from conftest import HAND_WRITTEN, ROOT, need
 
 try:
     import jsonschema
@@ -33,6 +33,17 @@ def test_a_light_added_by_hand_validates_with_four_fields(exported):
     rig["lights"][-1].pop("irradiance")
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate(rig, SCHEMA)
+
+
+def test_a_rig_written_by_hand_needs_its_schema_frame_and_lights_alone(hand_written):
+    need(jsonschema is not None, "jsonschema (pip)")
+    jsonschema.validate(HAND_WRITTEN, SCHEMA)
+    jsonschema.validate(hand_written["rig"], SCHEMA)
+    for required in ("schema", "frame", "lights"):
+        rig = copy.deepcopy(HAND_WRITTEN)
+        rig.pop(required)
+        with pytest.raises(jsonschema.ValidationError):
+            jsonschema.validate(rig, SCHEMA)
 
 
 def test_renamed_lights_validate_against_the_schema(renamed):

@@ -26,8 +26,8 @@ def validation_errors(stage):
     return [e.GetMessage() for e in context.Validate(stage)]
 
 
-def test_stage_metadata_and_validation(exported, hostile):
-    for path in (exported["usda"], hostile["usda"]):
+def test_stage_metadata_and_validation(exported, hostile, hand_written):
+    for path in (exported["usda"], hostile["usda"], hand_written["usda"]):
         stage = open_stage(path)
         assert UsdGeom.GetStageUpAxis(stage) == "Y"
         assert UsdGeom.GetStageMetersPerUnit(stage) == 1
@@ -35,9 +35,11 @@ def test_stage_metadata_and_validation(exported, hostile):
         assert validation_errors(stage) == []
 
 
-def test_sphere_lights_subtend_the_light_and_give_its_irradiance(exported):
-    rig = exported["rig"]
-    stage = open_stage(exported["usda"])
+@pytest.mark.parametrize("rig_of", ["exported", "hand_written"])
+def test_sphere_lights_subtend_the_light_and_give_its_irradiance(request, rig_of):
+    outputs = request.getfixturevalue(rig_of)
+    rig = outputs["rig"]
+    stage = open_stage(outputs["usda"])
     distance = 1000.0
     for item in rig["lights"]:
         prim = stage.GetPrimAtPath("/LightRig/" + item["id"].replace("-", "_"))
@@ -121,6 +123,12 @@ def test_hostile_source_name_is_kept_as_data(hostile):
     stage = open_stage(hostile["usda"])
     data = stage.GetRootLayer().customLayerData
     assert data["lightrig_source"] == hostile["source"]
+
+
+def test_a_rig_written_by_hand_names_no_map(hand_written, exported):
+    hand, extracted = open_stage(hand_written["usda"]), open_stage(exported["usda"])
+    assert dict(hand.GetRootLayer().customLayerData) == {"lightrig_schema": "lightrig/1"}
+    assert extracted.GetRootLayer().customLayerData["lightrig_source"].endswith("sunrise.exr")
 
 
 def test_renamed_lights_are_each_their_own_prim(renamed):
