@@ -214,8 +214,8 @@ pub struct ExtractArgs {
 pub struct ExportArgs {
     /// The rig file (schema lightrig/1) made by `lightrig extract`, or edited since: a light may
     /// be renamed (id), tinted or dimmed (irradiance), turned (direction), resized
-    /// (angular_diameter), deleted or added (by those four fields alone). `-` reads it from
-    /// standard input.
+    /// (angular_diameter), deleted or added (by those four fields alone). One written by hand
+    /// needs only "schema", "frame" and "lights". `-` reads it from standard input.
     #[arg(value_name = "RIG.json")]
     pub rig: PathBuf,
     /// Where to write; the format follows the extension unless --format says otherwise. May be

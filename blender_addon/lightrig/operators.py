@@ -312,8 +312,8 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
 
 
 class LIGHTRIG_OT_import_rig(bpy.types.Operator, ImportHelper):
-    """Import a rig file made by `lightrig extract` (or edited since) as Sun lights, and its
-    residual as the world"""
+    """Import a rig file made by `lightrig extract` (or edited since, or written by hand) as
+    Sun lights, and its residual as the world"""
 
     bl_idname = "lightrig.import_rig"
     bl_label = "Import Light Rig"
