@@ -627,6 +627,33 @@ fn a_file_a_writer_wrote_given_for_a_rig_or_a_map_says_which_file_to_give() {
 }
 
 #[test]
+fn a_gltf_from_another_tool_or_json_without_a_schema_says_what_it_is() {
+    // A scene another tool wrote as glTF (minified, so no writer of lightrig's is named), and
+    // an attempt at a rig without its schema.
+    let dir = tempfile::tempdir().unwrap();
+    let gltf = dir.path().join("scene.gltf");
+    std::fs::write(&gltf, r#"{"asset":{"version":"2.0","generator":"Khronos glTF Blender I/O"},"scenes":[{"nodes":[]}]}"#).unwrap();
+    let untagged = dir.path().join("untagged.json");
+    std::fs::write(&untagged, r#"{"frame": "blender-z-up", "lights": []}"#).unwrap();
+    let again = dir.path().join("again.json");
+    let as_rig = "scene.gltf: a glTF file, not a rig file: lightrig writes glTF but reads rig files (extract -o NAME.json writes one";
+    let as_map = "scene.gltf: a glTF file, not a map: lightrig reads OpenEXR, Radiance HDR and PFM maps";
+    let untagged_said =
+        r#"untagged.json: not a rig file: no "schema" field (a rig file, even one written by hand, says "schema": "lightrig/1")"#;
+    for (command, said) in [
+        (&["export", path(&gltf), "-o", path(&again)][..], as_rig),
+        (&["info", path(&gltf)], as_rig),
+        (&["extract", path(&gltf), "-o", path(&again)], as_map),
+        (&["export", path(&untagged), "-o", path(&again)], untagged_said),
+        (&["info", path(&untagged)], untagged_said),
+    ] {
+        let out = lightrig(command);
+        assert!(out.status.code() == Some(1) && stderr(&out).contains(said), "{command:?}: {}", stderr(&out));
+    }
+    assert!(!again.exists(), "nothing written");
+}
+
+#[test]
 fn a_cropped_exr_says_which_window_it_was_read_as() {
     let dir = tempfile::tempdir().unwrap();
     let map = dir.path().join("cropped.exr");
