@@ -254,6 +254,26 @@ pub fn add_to(files: &mut FileSet, path: &Path, rig: &Rig, exporter: &dyn Export
     Ok(())
 }
 
+/// `s` as a double-quoted string literal of a C-like scene language (POV-Ray's, USDA's): quote,
+/// backslash, newline, carriage return and tab escaped with a backslash as C escapes them, any
+/// other character as `other` writes it, by what the language reads.
+pub(crate) fn c_quoted(s: &str, other: impl Fn(char, &mut String)) -> String {
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            '\t' => out.push_str("\\t"),
+            c => other(c, &mut out),
+        }
+    }
+    out.push('"');
+    out
+}
+
 /// Shortest round-trip decimal of a float, never in exponent form only where a target needs it:
 /// Rust's `Display` for f64 is shortest round-trip and never uses an exponent.
 pub(crate) fn num(x: f64) -> String {

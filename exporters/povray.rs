@@ -10,7 +10,7 @@
 //! radiosity scenes, mirrored with `scale <-1, 1, 1>` to match the rig's lat-long (REFERENCE.md).
 //! `LightRig_Transform`, if the scene declares it, turns lights and sky together.
 
-use super::{num, residual, Exporter, FormatInfo, Options, PovResidual, Written};
+use super::{c_quoted, num, residual, Exporter, FormatInfo, Options, PovResidual, Written};
 use crate::error::Result;
 use crate::rig::{Rig, GENERATOR};
 use crate::units::{disk_diameter_subtending, pov_colour_from_irradiance, pov_from_rig};
@@ -143,26 +143,21 @@ fn light_source(s: &mut String, direction: DVec3, irradiance: [f64; 3], area_dia
 /// A POV-Ray string literal: quote and backslash escaped, control characters as `\n`-style
 /// escapes or dropped, anything outside ASCII as `?` (POV-Ray 3.7 reads strings as ASCII).
 fn pov_string(s: &str) -> String {
-    let mut out = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\r' => out.push_str("\\r"),
-            '\t' => out.push_str("\\t"),
-            c if c.is_ascii_control() => out.push('?'),
-            c if c.is_ascii() => out.push(c),
-            _ => out.push('?'),
-        }
-    }
-    out.push('"');
-    out
+    c_quoted(s, |c, out| out.push(printable_ascii(c)))
 }
 
 /// Text safe for a `//` comment: printable ASCII only.
 fn ascii_only(s: &str) -> String {
-    s.chars().map(|c| if c.is_ascii_graphic() || c == ' ' { c } else { '?' }).collect()
+    s.chars().map(printable_ascii).collect()
+}
+
+/// `c` if POV-Ray 3.7 reads it as itself in a string or a comment (printable ASCII), else `?`.
+fn printable_ascii(c: char) -> char {
+    if c.is_ascii_graphic() || c == ' ' {
+        c
+    } else {
+        '?'
+    }
 }
 
 #[cfg(test)]

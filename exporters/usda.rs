@@ -13,7 +13,7 @@
 //! which matches the rig frame's (and Blender's) lat-long (REFERENCE.md); Z-up, (90, 0, 90)
 //! first turns the top to +Z, then the centre from −Y to +X.
 
-use super::{light_names, num, residual, Exporter, FormatInfo, Options, UsdLights, Written};
+use super::{c_quoted, light_names, num, residual, Exporter, FormatInfo, Options, UsdLights, Written};
 use crate::error::Result;
 use crate::rig::{Rig, GENERATOR};
 use crate::units::{
@@ -128,23 +128,13 @@ fn prim_name(id: &str) -> String {
 /// A double-quoted USDA string literal: backslash, quote and control characters escaped
 /// (Sdf's text format reads C-style escapes, `\xHH` included).
 fn usd_string(s: &str) -> String {
-    let mut out = String::with_capacity(s.len() + 2);
-    out.push('"');
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\r' => out.push_str("\\r"),
-            '\t' => out.push_str("\\t"),
-            c if (c as u32) < 0x20 || c as u32 == 0x7f => {
-                let _ = write!(out, "\\x{:02x}", c as u32);
-            }
-            c => out.push(c),
+    c_quoted(s, |c, out| {
+        if c.is_ascii_control() {
+            let _ = write!(out, "\\x{:02x}", c as u32);
+        } else {
+            out.push(c)
         }
-    }
-    out.push('"');
-    out
+    })
 }
 
 #[cfg(test)]
