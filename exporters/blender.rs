@@ -46,10 +46,14 @@ impl Exporter for BlenderScript {
         let image_literal = image.as_ref().map_or("None".to_owned(), |(name, _)| literal(name));
         s.push_str(&format!("RESIDUAL_IMAGE = {image_literal}\n"));
         s.push_str(&format!("WORLD_MODE = {}\n", literal(world_mode)));
+        // A rig is named for its map (build_rig); one that names none, for this file, so that
+        // two such rigs in a scene stay two.
+        let name = if rig.source.is_some() { "None".to_owned() } else { literal(&format!("LightRig {}", options.stem)) };
+        s.push_str(&format!("RIG_NAME = {name}\n"));
         s.push_str(
             "\n\nif __name__ == \"__main__\":\n    import json\n\n    \
              residual = RESIDUAL_IMAGE and beside_script(globals().get(\"__file__\", \"\"), RESIDUAL_IMAGE)\n    \
-             build_rig(json.loads(RIG_JSON), residual_image=residual, world_mode=WORLD_MODE)\n",
+             build_rig(json.loads(RIG_JSON), residual_image=residual, world_mode=WORLD_MODE, name=RIG_NAME)\n",
         );
         Ok(Written { main: s.into_bytes(), sidecars: image.into_iter().collect() })
     }

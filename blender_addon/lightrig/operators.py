@@ -335,9 +335,11 @@ class LIGHTRIG_OT_import_rig(bpy.types.Operator, ImportHelper):
                 with open(read, encoding="utf-8") as f:
                     rig = json.load(f)
                 keeps_residual = self.world_mode != "keep" and not rig_builder.residual_is_empty(rig)
+                # Named for its map; a rig that names none, for its file, so that two stay two.
+                name = None if "source" in rig else "LightRig " + os.path.splitext(os.path.basename(self.filepath))[0]
                 root = rig_builder.build_rig(
                     rig, residual_image=os.path.join(folder, "rig.residual.exr") if keeps_residual else None,
-                    world_mode=self.world_mode, scene=context.scene, original_world=self._original_world(context.scene),
+                    world_mode=self.world_mode, name=name, scene=context.scene, original_world=self._original_world(context.scene),
                 )
                 if keeps_residual:
                     pack_residual(context.scene.world, root.name)

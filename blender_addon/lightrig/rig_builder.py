@@ -191,7 +191,8 @@ def build_rig(
         raise ValueError("not a lightrig/1 rig file")
     scene = scene or bpy.context.scene
     if not name:
-        # Named after its map; a rig written by hand names none.
+        # Named after its map; a rig written by hand names none (its callers name it for its
+        # file).
         source = rig.get("source")
         name = "LightRig " + source["path"].replace("\\", "/").rsplit("/", 1)[-1] if source else "LightRig"
     _remove_previous(name, scene)

@@ -973,7 +973,7 @@ def test_file_import_reads_an_edited_rig_as_the_command_line_does(addon, tmp_pat
 
 def test_file_import_reads_a_rig_written_by_hand(addon, tmp_path, capfd):
     """A rig typed by hand, its schema, frame and lights alone, is its suns and nothing else, in
-    a rig named for no map."""
+    a rig named for its file: a second one is a second rig, not the first one's rebuild."""
     typed = tmp_path / "typed.json"
     typed.write_text(json.dumps(HAND_WRITTEN))
     empty_scene()
@@ -987,7 +987,12 @@ def test_file_import_reads_a_rig_written_by_hand(addon, tmp_path, capfd):
         assert towards(sun) == pytest.approx(tuple(light["direction"]), abs=1e-6)
         assert sun.data.energy == pytest.approx(luminance(light["irradiance"]), rel=1e-6)
         assert sun.data.angle == pytest.approx(light["angular_diameter"], rel=1e-6)
-        assert sun.parent.name == "LightRig" and sun.users_collection[0].name == "LightRig"
+        assert sun.parent.name == "LightRig typed" and sun.users_collection[0].name == "LightRig typed"
+    rim = tmp_path / "rim.json"
+    rim.write_text(json.dumps(dict(HAND_WRITTEN, lights=[dict(HAND_WRITTEN["lights"][0], id="rim")])))
+    assert bpy.ops.lightrig.import_rig(filepath=str(rim)) == {"FINISHED"}
+    assert bpy.ops.lightrig.import_rig(filepath=str(typed)) == {"FINISHED"}
+    assert sorted((sun.parent.name, sun.name) for sun in rig_suns()) == [("LightRig rim", "rim"), ("LightRig typed", "fill"), ("LightRig typed", "key")]
 
 
 def test_file_import_builds_the_rigs_residual_as_the_world_when_asked(addon, tmp_path, capfd):

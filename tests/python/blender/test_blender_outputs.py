@@ -174,6 +174,14 @@ def test_keep_world_leaves_the_world_alone(exported, tmp_path):
     assert not (tmp_path / "keep.residual.exr").exists()
 
 
+def test_a_rig_written_by_hand_is_named_for_its_script(hand_written):
+    """A rig that names no map is named for the file, and run again rebuilds rather than adds."""
+    fresh_scene()
+    for _ in range(2):
+        runpy.run_path(str(hand_written["py"]), run_name="__main__")
+    assert sorted((sun.parent.name, sun.name) for sun in suns()) == [("LightRig hand", "fill"), ("LightRig hand", "key")]
+
+
 def test_hostile_map_name_runs_nothing_but_the_rig(hostile, capfd):
     fresh_scene()
     runpy.run_path(str(hostile["py"]), run_name="__main__")
