@@ -115,7 +115,8 @@ fn document(rig: &Rig, options: &Options) -> gltf_json::Root {
     let provenance = serde_json::json!({ "lightrig": provenance });
     nodes.push(gltf_json::Node {
         name: Some("LightRig".into()),
-        children: Some(children),
+        // glTF refuses an empty array: a rig with no light is the node alone.
+        children: (!children.is_empty()).then_some(children),
         extras: serde_json::value::to_raw_value(&provenance).ok(),
         ..Default::default()
     });
@@ -129,10 +130,10 @@ fn document(rig: &Rig, options: &Options) -> gltf_json::Root {
             extras: None,
         }],
         nodes,
-        extensions: Some(gltf_json::extensions::root::Root {
+        extensions_used: if lights.is_empty() { Vec::new() } else { vec!["KHR_lights_punctual".into()] },
+        extensions: (!lights.is_empty()).then_some(gltf_json::extensions::root::Root {
             khr_lights_punctual: Some(gltf_json::extensions::root::KhrLightsPunctual { lights }),
         }),
-        extensions_used: vec!["KHR_lights_punctual".into()],
         ..Default::default()
     }
 }
