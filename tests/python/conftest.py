@@ -138,6 +138,19 @@ def hand_written(tmp_path_factory):
     return outputs
 
 
+@pytest.fixture(scope="session")
+def no_light(tmp_path_factory):
+    """Every format exported from HAND_WRITTEN with its lights deleted: a rig with no light and
+    no residual to make fill lights of (all lights deleted from an edited rig, or typed with
+    none), which every writer still writes as a file its tool opens."""
+    folder = tmp_path_factory.mktemp("no_light")
+    typed = folder / "typed.json"
+    typed.write_text(json.dumps(dict(HAND_WRITTEN, lights=[])))
+    outputs = write_all("export", typed, folder, stem="none")
+    outputs["folder"] = folder
+    return outputs
+
+
 # Independent re-statements of ../shared/REFERENCE.md, to check the writers against.
 
 def luminance(rgb):

@@ -182,6 +182,12 @@ def test_a_rig_written_by_hand_is_named_for_its_script(hand_written):
     assert sorted((sun.parent.name, sun.name) for sun in suns()) == [("LightRig hand", "fill"), ("LightRig hand", "key")]
 
 
+def test_a_rig_with_no_light_runs_and_makes_an_empty_rig(no_light):
+    fresh_scene()
+    runpy.run_path(str(no_light["py"]), run_name="__main__")
+    assert suns() == [] and bpy.data.collections["LightRig none"].objects[:] == [bpy.data.objects["LightRig none"]]
+
+
 def test_hostile_map_name_runs_nothing_but_the_rig(hostile, capfd):
     fresh_scene()
     runpy.run_path(str(hostile["py"]), run_name="__main__")

@@ -7,7 +7,7 @@ import subprocess
 
 import pytest
 
-from conftest import HAND_WRITTEN, ROOT, angle_deg, gltf_from_rig, need, rotate, write_all
+from conftest import ROOT, angle_deg, gltf_from_rig, need, rotate
 
 NODE_MODULES = ROOT / "target" / "node" / "node_modules"
 VALIDATE = """
@@ -39,15 +39,11 @@ def test_validator_reports_no_errors_and_no_warnings(exported, hostile, hand_wri
         assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, (path, issues["messages"][:5])
 
 
-def test_a_rig_with_no_light_is_still_valid_gltf(tmp_path):
-    """A rig whose lights were all deleted, or typed with none, and with no residual to make
-    fill lights of: the LightRig node alone, as glTF refuses an empty array."""
-    typed = tmp_path / "none.json"
-    typed.write_text(json.dumps(dict(HAND_WRITTEN, lights=[])))
-    outputs = write_all("export", typed, tmp_path, stem="none", formats=("gltf", "glb"))
-    for path, issues in validate(*outputs.values()).items():
+def test_a_rig_with_no_light_is_still_valid_gltf(no_light):
+    """The LightRig node alone, as glTF refuses an empty array."""
+    for path, issues in validate(no_light["gltf"], no_light["glb"]).items():
         assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, (path, issues["messages"][:5])
-    doc = json.loads(outputs["gltf"].read_text())
+    doc = json.loads(no_light["gltf"].read_text())
     assert "extensionsUsed" not in doc and [node["name"] for node in doc["nodes"]] == ["LightRig"]
 
 

@@ -82,6 +82,11 @@ def test_directional_emitters_carry_irradiance_and_direction(request, rig_of):
     assert found == len(rig["lights"])
 
 
+def test_a_rig_with_no_light_loads_as_a_scene_without_emitters(no_light):
+    mi = variant()
+    assert mi.load_file(str(no_light["xml"])).emitters() == []
+
+
 def test_envmap_is_oriented_like_the_rig(exported, tmp_path):
     """A residual brightest towards the rig's +X must be brightest towards Mitsuba's +X."""
     mi = variant()

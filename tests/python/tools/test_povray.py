@@ -129,6 +129,11 @@ def test_a_rig_written_by_hand_parses_and_renders(hand_written):
     render(hand_written["folder"], hand_written["inc"])
 
 
+def test_a_rig_with_no_light_parses_and_leaves_the_scene_dark(no_light):
+    render(no_light["folder"], no_light["inc"])
+    assert canon.read_exr(no_light["folder"] / "render.exr").max() == 0
+
+
 def test_renamed_lights_light_the_scene_as_before(renamed, with_residual, tmp_path):
     """A light's id, whatever an artist renamed it to, stays in its comment."""
     render(renamed["folder"], renamed["inc"])

@@ -131,6 +131,14 @@ def test_a_rig_written_by_hand_names_no_map(hand_written, exported):
     assert extracted.GetRootLayer().customLayerData["lightrig_source"].endswith("sunrise.exr")
 
 
+def test_a_rig_with_no_light_is_a_valid_stage_without_lights(no_light, exported):
+    lights = lambda stage: [p for p in stage.Traverse() if p.HasAPI(UsdLux.LightAPI)]
+    stage = open_stage(no_light["usda"])
+    assert stage.GetDefaultPrim().GetPath() == "/LightRig" and lights(stage) == []
+    assert validation_errors(stage) == []
+    assert len(lights(open_stage(exported["usda"]))) == 64, "a light is found where there is one"
+
+
 def test_renamed_lights_are_each_their_own_prim(renamed):
     """Ids that meet as prim names, or name the DomeLight, still give a prim per light: a stage
     refuses a name twice."""
