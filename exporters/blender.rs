@@ -23,6 +23,7 @@ impl Exporter for BlenderScript {
             name: "blender",
             extensions: &["py"],
             description: "Blender Python script: Sun lights under an empty, the residual as the world",
+            family: "Blender Python",
             begins_with: b"# Light rig for Blender",
         }
     }

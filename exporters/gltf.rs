@@ -35,6 +35,7 @@ impl Exporter for Gltf {
                 name: "glb",
                 extensions: &["glb"],
                 description: "binary glTF 2.0, KHR_lights_punctual directional lights + residual fill lights",
+                family: "glTF",
                 begins_with: b"glTF\x02\0\0\0",
             }
         } else {
@@ -42,6 +43,7 @@ impl Exporter for Gltf {
                 name: "gltf",
                 extensions: &["gltf"],
                 description: "glTF 2.0 JSON, KHR_lights_punctual directional lights + residual fill lights",
+                family: "glTF",
                 // gltf-json writes `asset` first, and a rig file begins with its "schema".
                 begins_with: b"{\n  \"asset\": {",
             }

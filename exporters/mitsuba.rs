@@ -24,6 +24,7 @@ impl Exporter for Mitsuba {
             name: "mitsuba",
             extensions: &["xml"],
             description: "Mitsuba 3 scene XML: directional emitters + an envmap for the residual",
+            family: "Mitsuba XML",
             begins_with: b"<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<!-- Light rig written by ",
         }
     }

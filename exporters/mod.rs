@@ -151,8 +151,10 @@ pub struct FormatInfo {
     pub extensions: &'static [&'static str],
     /// One line for `--help`.
     pub description: &'static str,
-    /// What every file it writes begins with, whatever the rig and options: how [`written_by`]
-    /// knows one handed back to lightrig.
+    /// The format's own name, whichever tool wrote the file: "glTF", "USD".
+    pub family: &'static str,
+    /// What every file it writes begins with, whatever the rig and options: how [`recognise`]
+    /// knows one handed to lightrig.
     pub begins_with: &'static [u8],
 }
 
@@ -192,12 +194,63 @@ pub fn by_name(name: &str) -> Option<&'static dyn Exporter> {
     REGISTRY.iter().copied().find(|e| e.name() == name)
 }
 
-/// What `bytes` are, "a file in lightrig's gltf format (--format gltf)", if one of the writers
-/// wrote them, by how its files begin: what a user may hand `export`, `info` or `extract` in
-/// place of the rig file or map it was written from.
-pub fn written_by(bytes: &[u8]) -> Option<String> {
-    let writer = REGISTRY.iter().find(|e| bytes.starts_with(e.info().begins_with))?;
-    Some(format!("a file in lightrig's {0} format (--format {0})", writer.name()))
+/// A file in a format lightrig writes, handed to `export`, `info` or `extract` in place of a rig
+/// file or a map: the error says what it is, and what to give instead.
+pub struct Recognised {
+    /// The writer of its format.
+    pub format: &'static dyn Exporter,
+    /// Whether the file names lightrig as what wrote it: a glTF or USD file from another tool
+    /// begins as lightrig's do, and has no rig file or map behind it.
+    pub by_lightrig: bool,
+}
+
+impl Recognised {
+    /// What the file is, handed over as a rig file.
+    pub fn not_a_rig(&self) -> String {
+        if self.by_lightrig {
+            format!(
+                "{}, which it writes but does not read back: give the rig file it was written from (extract -o NAME.json writes \
+                 one)",
+                self.lightrigs()
+            )
+        } else {
+            let family = self.format.info().family;
+            format!(
+                "a {family} file, not a rig file: lightrig writes {family} but reads rig files (extract -o NAME.json writes one; \
+                 README.md's \"The rig file\" shows one written by hand)"
+            )
+        }
+    }
+
+    /// What the file is, handed over as a map.
+    pub fn not_a_map(&self) -> String {
+        if self.by_lightrig {
+            format!("{}, not a map: give the map it was written from", self.lightrigs())
+        } else {
+            format!("a {} file, not a map: lightrig reads OpenEXR, Radiance HDR and PFM maps", self.format.info().family)
+        }
+    }
+
+    fn lightrigs(&self) -> String {
+        format!("a file in lightrig's {0} format (--format {0})", self.format.name())
+    }
+}
+
+/// What `bytes` are, if they are in a format lightrig writes: by how the writer's files begin,
+/// or for glTF, by the `asset` every glTF file has (another tool's may be minified).
+pub fn recognise(bytes: &[u8]) -> Option<Recognised> {
+    let format = REGISTRY.iter().copied().find(|e| bytes.starts_with(e.info().begins_with)).or_else(|| {
+        // `asset` is in every glTF file and in no rig file.
+        #[derive(serde::Deserialize)]
+        struct Gltf {
+            asset: Option<serde::de::IgnoredAny>,
+        }
+        let gltf = serde_json::from_slice::<Gltf>(bytes).is_ok_and(|gltf| gltf.asset.is_some());
+        gltf.then(|| by_name("gltf").expect("a glTF writer"))
+    })?;
+    // Every writer names lightrig in its file (glTF's generator, USD's doc, a comment).
+    let by_lightrig = bytes.windows(b"lightrig".len()).any(|w| w == b"lightrig");
+    Some(Recognised { format, by_lightrig })
 }
 
 /// The writer for `path`'s extension.

@@ -27,6 +27,7 @@ impl Exporter for PovRay {
             name: "povray",
             extensions: &["inc"],
             description: "POV-Ray 3.7 include: parallel light_sources (+ area lights) and residual fill lights or sky_sphere",
+            family: "POV-Ray",
             begins_with: b"// Light rig for POV-Ray",
         }
     }

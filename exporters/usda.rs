@@ -31,6 +31,7 @@ impl Exporter for Usda {
             name: "usda",
             extensions: &["usda"],
             description: "USD text, UsdLux SphereLights (or DistantLights) + a DomeLight for the residual",
+            family: "USD",
             begins_with: b"#usda 1.0\n",
         }
     }

@@ -322,15 +322,12 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     Ok(())
 }
 
-/// Refuses a file lightrig wrote in a tool's format, what `export` and `info` are handed in place
-/// of the rig file it was written from, saying so: read as a rig or a map, it would be "not JSON"
-/// or "unknown magic bytes".
+/// Refuses a file in a tool's format (lightrig's or another tool's), what `export` and `info` may
+/// be handed in place of a rig file, saying so: read as a rig or a map, it would be "not JSON" or
+/// "unknown magic bytes".
 fn not_written(bytes: &[u8]) -> Result<()> {
-    match exporters::written_by(bytes) {
-        Some(written) => Err(Error::invalid(format!(
-            "{written}, which it writes but does not read back: give the rig file it was written from (extract -o NAME.json \
-             writes one)"
-        ))),
+    match exporters::recognise(bytes) {
+        Some(recognised) => Err(Error::invalid(recognised.not_a_rig())),
         None => Ok(()),
     }
 }

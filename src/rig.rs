@@ -168,16 +168,6 @@ pub struct Energy {
     pub residual: [f64; 3],
 }
 
-/// Whether `bytes` are a glTF file's JSON (every glTF file has an `asset`, no rig file has),
-/// which a user may hand lightrig in place of a rig or a map.
-pub fn is_gltf_json(bytes: &[u8]) -> bool {
-    #[derive(Deserialize)]
-    struct Gltf {
-        asset: Option<serde::de::IgnoredAny>,
-    }
-    serde_json::from_slice::<Gltf>(bytes).is_ok_and(|gltf| gltf.asset.is_some())
-}
-
 /// How far from 1 the length of a direction in a rig file may be: one typed by hand to three
 /// decimals (`[0.707, 0.707, 0]`) is meant as a unit vector, and is read normalised.
 const DIRECTION_LENGTH_TOLERANCE: f64 = 1e-2;
@@ -229,17 +219,12 @@ impl Rig {
             Some(other) => {
                 return Err(Error::unsupported(format!("rig schema {other} is not supported (this lightrig reads \"{SCHEMA}\")")))
             }
-            // One lightrig wrote is named before this (main.rs).
-            None if is_gltf_json(bytes) => {
-                return Err(Error::invalid(
-                    "a glTF file, not a rig file: lightrig writes glTF but reads rig files (extract -o NAME.json writes one; \
-                     README.md's \"The rig file\" shows one written by hand)",
-                ))
-            }
+            // A glTF file: the one JSON file in a format lightrig writes.
             None => {
-                return Err(Error::invalid(
-                    "not a rig file: no \"schema\" field (a rig file, even one written by hand, says \"schema\": \"lightrig/1\")",
-                ))
+                return Err(Error::invalid(crate::exporters::recognise(bytes).map_or_else(
+                    || "not a rig file: no \"schema\" field (a rig file, even one written by hand, says \"schema\": \"lightrig/1\")".into(),
+                    |recognised| recognised.not_a_rig(),
+                )))
             }
         }
         let mut rig: Rig = serde_json::from_slice(bytes).map_err(|e| Error::invalid(format!("invalid rig file: {e}")))?;

@@ -627,26 +627,44 @@ fn a_file_a_writer_wrote_given_for_a_rig_or_a_map_says_which_file_to_give() {
 }
 
 #[test]
-fn a_gltf_from_another_tool_or_json_without_a_schema_says_what_it_is() {
-    // A scene another tool wrote as glTF (minified, so no writer of lightrig's is named), and
-    // an attempt at a rig without its schema.
+fn a_gltf_or_usd_from_another_tool_or_json_without_a_schema_says_what_it_is() {
+    // Scenes other tools wrote in formats lightrig writes: they begin as lightrig's files do (or,
+    // minified, do not), name no lightrig, and have no rig file or map behind them. And an
+    // attempt at a rig without its schema.
     let dir = tempfile::tempdir().unwrap();
-    let gltf = dir.path().join("scene.gltf");
-    std::fs::write(&gltf, r#"{"asset":{"version":"2.0","generator":"Khronos glTF Blender I/O"},"scenes":[{"nodes":[]}]}"#).unwrap();
+    let minified = r#"{"asset":{"version":"2.0","generator":"Khronos glTF Blender I/O"},"scenes":[{"nodes":[]}]}"#;
+    let pretty = "{\n  \"asset\": {\n    \"generator\": \"THREE.GLTFExporter\",\n    \"version\": \"2.0\"\n  }\n}\n";
+    let mut glb = minified.as_bytes().to_vec();
+    glb.resize(minified.len().next_multiple_of(4), b' ');
+    let header = [b"glTF".to_vec(), 2u32.to_le_bytes().to_vec(), (20 + glb.len() as u32).to_le_bytes().to_vec()];
+    let glb = [header.concat(), (glb.len() as u32).to_le_bytes().to_vec(), b"JSON".to_vec(), glb].concat();
+    let usda = "#usda 1.0\n(\n    defaultPrim = \"World\"\n    upAxis = \"Z\"\n)\n\ndef Xform \"World\"\n{\n}\n";
+    let again = dir.path().join("again.json");
+    for (name, bytes, family) in [
+        ("blender.gltf", minified.as_bytes(), "glTF"),
+        ("three.gltf", pretty.as_bytes(), "glTF"),
+        ("scene.glb", &glb, "glTF"),
+        ("scene.usda", usda.as_bytes(), "USD"),
+    ] {
+        let file = dir.path().join(name);
+        std::fs::write(&file, bytes).unwrap();
+        let as_rig = format!(
+            "{name}: a {family} file, not a rig file: lightrig writes {family} but reads rig files (extract -o NAME.json writes one"
+        );
+        let as_map = format!("{name}: a {family} file, not a map: lightrig reads OpenEXR, Radiance HDR and PFM maps");
+        for (command, said) in [
+            (&["export", path(&file), "-o", path(&again)][..], &as_rig),
+            (&["info", path(&file)], &as_rig),
+            (&["extract", path(&file), "-o", path(&again)], &as_map),
+        ] {
+            let out = lightrig(command);
+            assert!(out.status.code() == Some(1) && stderr(&out).contains(said.as_str()), "{command:?}: {}", stderr(&out));
+        }
+    }
     let untagged = dir.path().join("untagged.json");
     std::fs::write(&untagged, r#"{"frame": "blender-z-up", "lights": []}"#).unwrap();
-    let again = dir.path().join("again.json");
-    let as_rig = "scene.gltf: a glTF file, not a rig file: lightrig writes glTF but reads rig files (extract -o NAME.json writes one";
-    let as_map = "scene.gltf: a glTF file, not a map: lightrig reads OpenEXR, Radiance HDR and PFM maps";
-    let untagged_said =
-        r#"untagged.json: not a rig file: no "schema" field (a rig file, even one written by hand, says "schema": "lightrig/1")"#;
-    for (command, said) in [
-        (&["export", path(&gltf), "-o", path(&again)][..], as_rig),
-        (&["info", path(&gltf)], as_rig),
-        (&["extract", path(&gltf), "-o", path(&again)], as_map),
-        (&["export", path(&untagged), "-o", path(&again)], untagged_said),
-        (&["info", path(&untagged)], untagged_said),
-    ] {
+    let said = r#"untagged.json: not a rig file: no "schema" field (a rig file, even one written by hand, says "schema": "lightrig/1")"#;
+    for command in [&["export", path(&untagged), "-o", path(&again)][..], &["info", path(&untagged)]] {
         let out = lightrig(command);
         assert!(out.status.code() == Some(1) && stderr(&out).contains(said), "{command:?}: {}", stderr(&out));
     }

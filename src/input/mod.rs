@@ -47,10 +47,8 @@ impl Format {
             Err(Error::invalid("empty: no image to read"))
         } else if let Some(kind) = other_image(bytes) {
             Err(Error::unsupported(format!("{kind}: lightrig reads OpenEXR, Radiance HDR and PFM maps")))
-        } else if let Some(written) = crate::exporters::written_by(bytes) {
-            Err(Error::invalid(format!("{written}, not a map: give the map it was written from")))
-        } else if crate::rig::is_gltf_json(bytes) {
-            Err(Error::invalid("a glTF file, not a map: lightrig reads OpenEXR, Radiance HDR and PFM maps"))
+        } else if let Some(recognised) = crate::exporters::recognise(bytes) {
+            Err(Error::invalid(recognised.not_a_map()))
         } else if is_json(bytes) {
             Err(Error::invalid(
                 "JSON text, not a map: a rig file is written in a tool's format by `lightrig export` and described by \
