@@ -315,15 +315,14 @@ impl WriterArgs {
                     None => crate::stdio::is_dash(path) || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")),
                 };
                 let writer = if is_rig { None } else { Some(crate::exporters::choose(path, self.format.as_deref())?) };
-                if let Some(binary) = writer.filter(|w| w.is_binary() && crate::stdio::is_dash(path)) {
-                    use std::io::IsTerminal;
-                    if std::io::stdout().is_terminal() {
-                        return Err(crate::Error::invalid(format!(
-                            "-o -: {} is binary and standard output is a terminal; redirect it (> rig.{}) or give -o a file name",
-                            binary.name(),
-                            binary.info().extensions[0]
-                        )));
-                    }
+                if let Some(binary) = writer.filter(|w| w.is_binary() && crate::stdio::is_terminal(path)) {
+                    return Err(crate::Error::invalid(format!(
+                        "-o {}: {} is binary and {} is a terminal; redirect it (> rig.{}) or give -o a file name",
+                        path.display(),
+                        binary.name(),
+                        crate::stdio::output_name(path).display(),
+                        binary.info().extensions[0]
+                    )));
                 }
                 Ok((path.clone(), writer))
             })

@@ -50,6 +50,29 @@ pub fn is_stream(path: &Path) -> bool {
     is_dash(path) || std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir())
 }
 
+/// Whether what is written to the output `path` shows on a terminal: [`DASH`] when standard
+/// output is one, or a terminal named by its path (`/dev/stdout`, `/dev/tty`).
+pub fn is_terminal(path: &Path) -> bool {
+    use std::io::IsTerminal;
+    if is_dash(path) {
+        return std::io::stdout().is_terminal();
+    }
+    // Only a character device can be a terminal, and opening a FIFO to ask would wait for its
+    // reader; opening a device writes nothing to it.
+    is_character_device(path) && std::fs::OpenOptions::new().write(true).open(path).is_ok_and(|out| out.is_terminal())
+}
+
+#[cfg(unix)]
+fn is_character_device(path: &Path) -> bool {
+    use std::os::unix::fs::FileTypeExt;
+    std::fs::metadata(path).is_ok_and(|m| m.file_type().is_char_device())
+}
+
+#[cfg(not(unix))]
+fn is_character_device(_: &Path) -> bool {
+    false
+}
+
 /// Writes `bytes` to the stream `path` ([`is_stream`]) and flushes it. A reader that closed
 /// the pipe early (`| head`) wanted no more: that is not an error.
 pub fn write_stream(path: &Path, bytes: &[u8]) -> Result<()> {

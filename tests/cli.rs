@@ -273,7 +273,13 @@ fn binary_output_is_not_written_to_a_terminal() {
     let sky = shared_hdri("pmndrs-assets_sky.exr");
     let (status, shown) = run_on_a_terminal(&["extract", path(&sky), "--lights", "4", "-o", "-", "--format", "glb"]);
     assert_eq!(status.code(), Some(1), "{shown}");
-    assert!(shown.contains("glb is binary and standard output is a terminal") && !shown.contains("glTF"), "{shown:?}");
+    assert!(shown.contains("-o -: glb is binary and standard output is a terminal") && !shown.contains("glTF"), "{shown:?}");
+    // Named by its path, the terminal is a terminal still.
+    for named in ["/dev/stdout", "/dev/tty"] {
+        let (status, shown) = run_on_a_terminal(&["extract", path(&sky), "--lights", "4", "-o", named, "--format", "glb"]);
+        let said = format!("-o {named}: glb is binary and {named} is a terminal");
+        assert!(status.code() == Some(1) && shown.contains(&said) && !shown.contains("glTF"), "{shown:?}");
+    }
     // Text formats are shown; piped, a .glb goes through.
     assert!(on_a_terminal(&["-q", "extract", path(&sky), "--lights", "4", "-o", "-", "--format", "gltf"]).contains("KHR_lights_punctual"));
     let piped = lightrig(&["-q", "extract", path(&sky), "--lights", "4", "-o", "-", "--format", "glb"]);
