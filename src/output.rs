@@ -126,9 +126,8 @@ fn replaces(target: &Path, input: &Path) -> bool {
 /// Where a file goes, whatever the path's spelling: its folder's canonical path and its name.
 /// Two paths to one place would otherwise stage one temporary file twice and rename it once.
 fn place(path: &Path) -> PathBuf {
-    if stdio::is_dash(path) {
-        return path.to_path_buf();
-    }
+    // `-` is the stream /dev/stdout names: given both, a rig would be written to it twice.
+    let path = if stdio::is_dash(path) { Path::new("/dev/stdout") } else { path };
     match (folder_of(path).canonicalize(), path.file_name()) {
         (Ok(folder), Some(name)) => folder.join(name),
         _ => path.to_path_buf(),

@@ -54,6 +54,11 @@ fn an_output_given_twice_is_written_and_reported_once() {
     let args = ["extract", path(&map), "--lights", "4", "--lambda", "0", "-o", "b.usda", "-o", "./b.usda", "-o", "./b.py", "-o", "b.inc"];
     let out = lightrig_in(dir.path(), &[&args[..], &["--pov-residual", "sky"]].concat(), b"");
     assert_eq!(wrote(&out), ["b.residual.exr", "b.usda", "./b.py", "b.inc"], "{}", stderr(&out));
+    // Standard output by two names.
+    let once = lightrig(&["-q", "export", path(&json), "-o", "-", "--format", "usda"]);
+    let twice = lightrig(&["export", path(&json), "-o", "-", "-o", "/dev/stdout", "--format", "usda"]);
+    assert!(once.stdout.starts_with(b"#usda 1.0\n") && twice.stdout == once.stdout, "{}", stderr(&twice));
+    assert_eq!(wrote(&twice), ["standard output"]);
 }
 
 #[test]
