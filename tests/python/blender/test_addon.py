@@ -995,6 +995,15 @@ def test_file_import_reads_a_rig_written_by_hand(addon, tmp_path, capfd):
     assert sorted((sun.parent.name, sun.name) for sun in rig_suns()) == [("LightRig rim", "rim"), ("LightRig typed", "fill"), ("LightRig typed", "key")]
 
 
+def test_file_import_of_a_rig_with_no_light_makes_an_empty_rig(addon, no_light, capfd):
+    """All its lights deleted, a rig still imports: a rig of no lights, said so, not an error."""
+    empty_scene()
+    capfd.readouterr()
+    assert bpy.ops.lightrig.import_rig(filepath=str(no_light["folder"] / "typed.json")) == {"FINISHED"}
+    assert "imported 0 lights, 0.0% of the energy in lights, 0.0% in the residual" in capfd.readouterr().out
+    assert rig_suns() == [] and [o.name for o in bpy.data.collections["LightRig typed"].objects] == ["LightRig typed"]
+
+
 def test_file_import_builds_the_rigs_residual_as_the_world_when_asked(addon, tmp_path, capfd):
     import numpy as np
 
