@@ -93,6 +93,27 @@ def test_dome_light_points_at_the_residual_image(with_residual):
     assert angle_deg(tuple(xf.TransformDir(Gf.Vec3d(0, 1, 0))), (0, 1, 0)) < 1e-6
 
 
+def test_two_rigs_referenced_by_one_stage_each_light_it(exported, with_residual, tmp_path):
+    """A stage takes a rig by reference at a prim of its own: the rig's default prim arrives
+    there, so two rigs are two sets of lights, and the residual's image is found beside its
+    rig, not beside the stage (README's USD example)."""
+    scene = tmp_path / "scene.usda"
+    scene.write_text("\n".join([
+        '#usda 1.0', '(', '    defaultPrim = "World"', '    metersPerUnit = 1', '    upAxis = "Y"', ')', '',
+        'def Xform "World"', '{',
+        '    def Xform "Sun" (', '        prepend references = @%s@' % exported["usda"], '    )', '    {', '    }',
+        '    def Xform "Sky" (', '        prepend references = @%s@' % with_residual["usda"], '    )', '    {', '    }',
+        '}', '',
+    ]))
+    stage = open_stage(scene)
+    lights = [p for p in stage.Traverse() if p.HasAPI(UsdLux.LightAPI)]
+    counts = {root: sum(1 for p in lights if p.GetPath().pathString.startswith(root + "/")) for root in ("/World/Sun", "/World/Sky")}
+    assert counts == {"/World/Sun": len(exported["rig"]["lights"]), "/World/Sky": len(with_residual["rig"]["lights"]) + 1}
+    dome = UsdLux.DomeLight(stage.GetPrimAtPath("/World/Sky/Residual"))
+    assert dome.GetTextureFileAttr().Get().resolvedPath == str(with_residual["usda"].parent / "sunrise.residual.exr")
+    assert validation_errors(stage) == []
+
+
 @pytest.mark.parametrize("lights", ["sphere", "distant"])
 def test_a_z_up_stage_puts_every_light_and_the_dome_where_the_rig_has_them(with_residual, tmp_path, lights):
     """With --usd-up-axis z the stage is the rig frame itself (right-handed, z up): each light at
