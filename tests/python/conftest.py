@@ -125,17 +125,22 @@ HAND_WRITTEN = {
 }
 
 
-@pytest.fixture(scope="session")
-def hand_written(tmp_path_factory):
-    """Every format exported (lightrig export) from HAND_WRITTEN; "json" is the rig as lightrig
-    writes it back."""
-    folder = tmp_path_factory.mktemp("hand_written")
+def export_typed(tmp_path_factory, rig, stem):
+    """Every format exported (lightrig export) from `rig`, typed as JSON by hand; "json" is the
+    rig as lightrig writes it back, "typed" the file typed."""
+    folder = tmp_path_factory.mktemp(stem)
     typed = folder / "typed.json"
-    typed.write_text(json.dumps(HAND_WRITTEN, indent=2))
-    outputs = write_all("export", typed, folder, stem="hand")
+    typed.write_text(json.dumps(rig, indent=2))
+    outputs = write_all("export", typed, folder, stem=stem)
     outputs["rig"] = json.loads(outputs["json"].read_text())
     outputs["typed"], outputs["folder"] = typed, folder
     return outputs
+
+
+@pytest.fixture(scope="session")
+def hand_written(tmp_path_factory):
+    """Every format exported from HAND_WRITTEN."""
+    return export_typed(tmp_path_factory, HAND_WRITTEN, "hand")
 
 
 @pytest.fixture(scope="session")
@@ -143,12 +148,7 @@ def no_light(tmp_path_factory):
     """Every format exported from HAND_WRITTEN with its lights deleted: a rig with no light and
     no residual to make fill lights of (all lights deleted from an edited rig, or typed with
     none), which every writer still writes as a file its tool opens."""
-    folder = tmp_path_factory.mktemp("no_light")
-    typed = folder / "typed.json"
-    typed.write_text(json.dumps(dict(HAND_WRITTEN, lights=[])))
-    outputs = write_all("export", typed, folder, stem="none")
-    outputs["folder"] = folder
-    return outputs
+    return export_typed(tmp_path_factory, dict(HAND_WRITTEN, lights=[]), "none")
 
 
 # Independent re-statements of ../shared/REFERENCE.md, to check the writers against.

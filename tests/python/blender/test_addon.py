@@ -999,7 +999,7 @@ def test_file_import_of_a_rig_with_no_light_makes_an_empty_rig(addon, no_light, 
     """All its lights deleted, a rig still imports: a rig of no lights, said so, not an error."""
     empty_scene()
     capfd.readouterr()
-    assert bpy.ops.lightrig.import_rig(filepath=str(no_light["folder"] / "typed.json")) == {"FINISHED"}
+    assert bpy.ops.lightrig.import_rig(filepath=str(no_light["typed"])) == {"FINISHED"}
     assert "imported 0 lights, 0.0% of the energy in lights, 0.0% in the residual" in capfd.readouterr().out
     assert rig_suns() == [] and [o.name for o in bpy.data.collections["LightRig typed"].objects] == ["LightRig typed"]
 
