@@ -219,7 +219,8 @@ impl Rig {
             Some(other) => {
                 return Err(Error::unsupported(format!("rig schema {other} is not supported (this lightrig reads \"{SCHEMA}\")")))
             }
-            // A glTF file: the one JSON file in a format lightrig writes.
+            // No schema: a glTF file, the one JSON format lightrig writes, is named as one;
+            // anything else is a rig that lacks its tag.
             None => {
                 return Err(Error::invalid(crate::exporters::recognise(bytes).map_or_else(
                     || "not a rig file: no \"schema\" field (a rig file, even one written by hand, says \"schema\": \"lightrig/1\")".into(),
