@@ -124,6 +124,9 @@ impl Projected for CubeMap {
         face.repeat(6)
     }
 
+    // Twice per sub-texel (both passes of resample::to_latlong): left to the inliner, whether it
+    // was inlined there changed with unrelated code, and a map's read time by a fifth.
+    #[inline(always)]
     fn taps(&self, d: DVec3, solid_angles: &[f64]) -> Taps {
         let (face, a, b) = CubeMap::face_point(d);
         // Within the face: across an edge, the neighbouring face's pixel sees the same edge.

@@ -113,6 +113,9 @@ impl Projected for Probe {
         out
     }
 
+    // Twice per sub-texel (both passes of resample::to_latlong): left to the inliner, whether it
+    // was inlined there changed with unrelated code, and a map's read time by a fifth.
+    #[inline(always)]
     fn taps(&self, d: DVec3, solid_angles: &[f64]) -> Taps {
         let (a, b) = self.disk_from_dir(d);
         let fx = (a + 1.0) * 0.5 * self.size as f64 - 0.5;
