@@ -85,8 +85,21 @@ bash tests/fuzz/run.sh "${LIGHTRIG_FUZZ_SECONDS:-60}"
 step "waiting for the installs"
 join "installing what the Python tests need" "$installs" "$installs_log"
 
-step "consumer tests: Blender (bpy $(target/venvs/bpy/bin/python -c 'import bpy; print(bpy.app.version_string)'))"
-target/venvs/bpy/bin/python -m pytest -c tests/python/pytest.ini tests/python/blender
+# Blender's tests keep 1.8 of the 2 cores busy and the other consumers' 1.4, so the two run side
+# by side; only the POV-Ray round trip waits, as it compares with Blender's Cycles references.
+pytest_tools=(target/venvs/tools/bin/python -m pytest -c tests/python/pytest.ini)
+roundtrip_povray=tests/python/tools/test_roundtrip_povray.py
+tools_log=$(mktemp)
+"${pytest_tools[@]}" tests/python/tools --ignore="$roundtrip_povray" > "$tools_log" 2>&1 &
+tools=$!
 
-step "consumer tests: usd-core, mitsuba, povray, gltf-validator, jsonschema, exrenvmap (after Blender: the POV-Ray round trip uses its references)"
-target/venvs/tools/bin/python -m pytest -c tests/python/pytest.ini tests/python/tools
+step "consumer tests: Blender (bpy $(target/venvs/bpy/bin/python -c 'import bpy; print(bpy.app.version_string)'))"
+blender=0
+target/venvs/bpy/bin/python -m pytest -c tests/python/pytest.ini tests/python/blender || blender=$?
+
+step "consumer tests, run beside Blender's: usd-core, mitsuba, povray, gltf-validator, jsonschema, exrenvmap"
+join "the consumer tests beside Blender's" "$tools" "$tools_log"
+[ "$blender" = 0 ] || { echo "Blender's consumer tests failed" >&2; exit 1; }
+
+step "consumer tests: the POV-Ray round trip (after Blender's: it compares with the Cycles references)"
+"${pytest_tools[@]}" "$roundtrip_povray"

@@ -2,6 +2,7 @@
 looking down at a white diffuse sphere (albedo 0.8) resting on a diffuse ground plane (albedo
 0.8), so that both the sphere's shading and its shadow count. Rig frame (Blender's): +Z up."""
 
+import os
 import pathlib
 
 import numpy as np
@@ -106,6 +107,14 @@ def contact_sheet(path, images, reference_key="reference"):
 THRESHOLDS = {"mean": 0.01, "block": 0.02}
 
 
+def write_whole(path, text):
+    """Writes `text` to `path` by renaming a finished file over it: the Cycles and Mitsuba round
+    trips run side by side (tests/run.sh), and each reads the other's results for the report."""
+    part = path.with_name(f".{path.name}.{os.getpid()}.part")
+    part.write_text(text)
+    os.replace(part, path)
+
+
 def write_report(folder):
     """target/roundtrip/report.md from every result file there (Cycles, POV-Ray, Mitsuba)."""
     import json
@@ -129,7 +138,7 @@ def write_report(folder):
             lines.append(f"| {data['map']} | {data['renderer']} | {variant} | {mean:.4f} | {100 * block:.2f}% | {note} |")
     lines.append("")
     lines.append("Contact sheets: `<map>.<renderer>.png` (renders in a row, reference first; error heatmaps below, black 0, red 5%, yellow 10%).")
-    (folder / "report.md").write_text("\n".join(lines) + "\n")
+    write_whole(folder / "report.md", "\n".join(lines) + "\n")
 
 
 def record(folder, map_name, renderer, images, expected=None):
@@ -143,6 +152,6 @@ def record(folder, map_name, renderer, images, expected=None):
     results = {k: compare(v, reference) for k, v in images.items() if k != "reference"}
     contact_sheet(folder / f"{map_name}.{renderer}.png", images)
     payload = {"map": map_name, "renderer": renderer, "results": results, "expected": expected or {}}
-    (folder / f"{map_name}.{renderer}.results.json").write_text(json.dumps(payload, indent=2))
+    write_whole(folder / f"{map_name}.{renderer}.results.json", json.dumps(payload, indent=2))
     write_report(folder)
     return results
