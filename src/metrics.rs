@@ -161,21 +161,25 @@ impl Sources {
 }
 
 /// A map's texels as [`Sources`], grouped in tiles of the lat-long grid that each carry Σ eₜdₜ
-/// and a cone bounding their directions. A tile wholly in front of a normal and wholly outside
-/// a cap adds n·Σ eₜdₜ, one wholly behind it or inside the cap nothing, and only the others (the
-/// tiles across the horizon or the cap's rim) are summed texel by texel, as [`Sources`] does.
-/// Every texel is still counted (the sum is exact, in another order): summing every texel for
-/// each of the 6562 normals and cases took 3.4 s on a 1K map and 136 s on a 4K one, where the
-/// texels (134 MB) no longer stayed in cache.
+/// and a cone bounding their directions, and the tiles in blocks that carry the same. A tile
+/// wholly in front of a normal and wholly outside a cap adds n·Σ eₜdₜ, one wholly behind it or
+/// inside the cap nothing, and only the others (the tiles across the horizon or the cap's rim)
+/// are summed texel by texel, as [`Sources`] does; a block the bounds decide stands for its
+/// tiles, so only the blocks across the horizon or the rim are looked at tile by tile. Every
+/// texel is still counted (the sum is exact, in another order): summing every texel for each of
+/// the 6562 normals and cases took 3.4 s on a 1K map and 136 s on a 4K one, where the texels
+/// (134 MB) no longer stayed in cache; looking at all 32768 tiles for each, 0.63–0.90 s on the
+/// 1K sample, and with the blocks 0.22–0.26 s (BENCHMARKS.md).
 #[derive(Default)]
 struct TiledSources {
     texels: Sources,
     tiles: Vec<Tile>,
+    blocks: Vec<Tile>,
 }
 
-/// A tile of [`TiledSources`].
+/// A tile of [`TiledSources`], or a block of its tiles.
 struct Tile {
-    /// Its texels are `texels[start..end]`.
+    /// A tile's texels are `texels[start..end]`, a block's tiles `tiles[start..end]`.
     start: usize,
     end: usize,
     /// Σ eₜdₜ.
@@ -188,8 +192,14 @@ struct Tile {
     sin_radius: f64,
 }
 
-/// Tiles across a map's width (a 1K map's tiles are 4 × 4 texels, a 4K map's 16 × 16).
+/// Tiles across a map's width (a 1K map's tiles are 4 × 4 texels, a 2K map's 8 × 8).
 const TILES_ACROSS: usize = 256;
+/// A tile's side at most, in texels (a 4K or 8K map's tiles are 8 × 8): the texels of larger
+/// tiles across the horizon and the rim, summed one by one, cost more than their fewer tiles
+/// save (8K: 4.4–5.8 s to measure a rig, 6.4–6.7 s with 32 × 32 tiles).
+const MAX_TILE_SIDE: usize = 8;
+/// A block's side, in tiles (a 1K map's blocks are 32 × 32 texels, 11° across).
+const BLOCK_TILES: usize = 8;
 /// Widening of each tile's cone, in radians: far beyond the f32 rounding of the texel test, so a
 /// tile the bounds decide agrees with every one of its texels.
 const CONE_MARGIN: f64 = 1e-4;
@@ -212,6 +222,21 @@ impl Cap {
 }
 
 impl Tile {
+    /// The bounds of `texels` from `start` to the end, or `None` if there are none.
+    fn around(texels: &Sources, start: usize) -> Option<Self> {
+        let (dirs, energy) = (&texels.dirs[start..], &texels.energy[start..]);
+        if dirs.is_empty() {
+            return None;
+        }
+        let sum = dirs.iter().zip(energy).map(|(d, &e)| d.as_dvec3() * e as f64).sum();
+        let axis = dirs.iter().map(|d| d.as_dvec3()).sum::<DVec3>().try_normalize().unwrap_or(DVec3::Z);
+        // The widest angle from the axis, from the chord (accurate at small angles).
+        let radius = dirs.iter().map(|d| 2.0 * ((d.as_dvec3() - axis).length() / 2.0).min(1.0).asin()).fold(0.0, f64::max);
+        let radius = (radius + CONE_MARGIN).min(std::f64::consts::PI);
+        let (sin_radius, cos_radius) = radius.sin_cos();
+        Some(Tile { start, end: texels.dirs.len(), sum, axis, radius, cos_radius, sin_radius })
+    }
+
     /// Whether every texel faces `n` (n·d > 0), faces away (n·d ≤ 0), or either.
     fn facing(&self, n: DVec3) -> Option<bool> {
         // ∠(n, d) ≤ ∠(n, axis) + ρ: all in front when ∠(n, axis) < π/2 − ρ, i.e. n·axis > sin ρ.
@@ -261,65 +286,69 @@ impl Tile {
 
 impl TiledSources {
     /// Every texel of `map` with light in it, in tiles of about `grid.width / tiles_across`
-    /// texels square.
+    /// texels square (at most [`MAX_TILE_SIDE`]), in blocks of [`BLOCK_TILES`] × [`BLOCK_TILES`]
+    /// tiles.
     fn new(map: &EnvMap, tiles_across: usize) -> Self {
         let grid = map.grid;
-        let side = grid.width.div_ceil(tiles_across).max(1);
-        let (across, down) = (grid.width.div_ceil(side), grid.height.div_ceil(side));
-        // Tile rows side by side, then joined in order.
-        let rows: Vec<TiledSources> = (0..down)
+        let side = grid.width.div_ceil(tiles_across).clamp(1, MAX_TILE_SIDE);
+        let block = side * BLOCK_TILES;
+        // Rows of blocks side by side, then joined in order.
+        let rows: Vec<TiledSources> = (0..grid.height.div_ceil(block))
             .into_par_iter()
-            .map(|ty| {
+            .map(|by| {
                 let mut row = TiledSources::default();
-                for tx in 0..across {
-                    let start = row.texels.dirs.len();
-                    let (mut sum, mut plain) = (DVec3::ZERO, DVec3::ZERO);
-                    for y in ty * side..((ty + 1) * side).min(grid.height) {
-                        for x in tx * side..((tx + 1) * side).min(grid.width) {
-                            let i = grid.index(x, y);
-                            let e = map.texel_energy(i);
-                            if e > 0.0 {
-                                let (d, e) = (map.table().dir_of(i).as_vec3(), e as f32);
-                                sum += d.as_dvec3() * e as f64;
-                                plain += d.as_dvec3();
-                                row.texels.dirs.push(d);
-                                row.texels.energy.push(e);
+                for bx in 0..grid.width.div_ceil(block) {
+                    let (block_texels, block_tiles) = (row.texels.dirs.len(), row.tiles.len());
+                    for ty in (by * block..((by + 1) * block).min(grid.height)).step_by(side) {
+                        for tx in (bx * block..((bx + 1) * block).min(grid.width)).step_by(side) {
+                            let start = row.texels.dirs.len();
+                            for y in ty..(ty + side).min(grid.height) {
+                                for x in tx..(tx + side).min(grid.width) {
+                                    let i = grid.index(x, y);
+                                    let e = map.texel_energy(i);
+                                    if e > 0.0 {
+                                        row.texels.dirs.push(map.table().dir_of(i).as_vec3());
+                                        row.texels.energy.push(e as f32);
+                                    }
+                                }
                             }
+                            row.tiles.extend(Tile::around(&row.texels, start));
                         }
                     }
-                    let dirs = &row.texels.dirs[start..];
-                    if dirs.is_empty() {
-                        continue;
+                    if let Some(bounds) = Tile::around(&row.texels, block_texels) {
+                        row.blocks.push(Tile { start: block_tiles, end: row.tiles.len(), ..bounds });
                     }
-                    let axis = plain.try_normalize().unwrap_or(DVec3::Z);
-                    // The widest angle from the axis, from the chord (accurate at small angles).
-                    let radius = dirs.iter().map(|d| 2.0 * ((d.as_dvec3() - axis).length() / 2.0).min(1.0).asin()).fold(0.0, f64::max);
-                    let radius = (radius + CONE_MARGIN).min(std::f64::consts::PI);
-                    let (sin_radius, cos_radius) = radius.sin_cos();
-                    row.tiles.push(Tile { start, end: start + dirs.len(), sum, axis, radius, cos_radius, sin_radius });
                 }
                 row
             })
             .collect();
         let mut all = TiledSources::default();
         for row in rows {
-            let offset = all.texels.dirs.len();
-            all.tiles.extend(row.tiles.into_iter().map(|t| Tile { start: t.start + offset, end: t.end + offset, ..t }));
+            let (texels, tiles) = (all.texels.dirs.len(), all.tiles.len());
+            all.blocks.extend(row.blocks.into_iter().map(|b| Tile { start: b.start + tiles, end: b.end + tiles, ..b }));
+            all.tiles.extend(row.tiles.into_iter().map(|t| Tile { start: t.start + texels, end: t.end + texels, ..t }));
             all.texels.dirs.extend(row.texels.dirs);
             all.texels.energy.extend(row.texels.energy);
         }
         all
     }
 
+    /// Σ over every texel: what `bounds` gives for a whole block or tile where it decides it,
+    /// else what `texels` sums over a tile's texels.
+    fn sum(&self, bounds: impl Fn(&Tile) -> Option<f64>, texels: impl Fn(std::ops::Range<usize>) -> f64) -> f64 {
+        let tile = |t: &Tile| bounds(t).unwrap_or_else(|| texels(t.start..t.end));
+        self.blocks.iter().map(|b| bounds(b).unwrap_or_else(|| self.tiles[b.start..b.end].iter().map(tile).sum())).sum()
+    }
+
     /// Σ eₜ·max(0, n·dₜ) over every texel.
     fn unshadowed(&self, n: DVec3) -> f64 {
-        self.tiles.iter().map(|t| t.unshadowed(n).unwrap_or_else(|| self.texels.unshadowed_of(n, t.start..t.end))).sum()
+        self.sum(|t| t.unshadowed(n), |texels| self.texels.unshadowed_of(n, texels))
     }
 
     /// The same over the texels outside the case's cap.
     fn occluded(&self, case: &OcclusionCase) -> f64 {
         let cap = Cap::of(case);
-        self.tiles.iter().map(|t| t.occluded(case.normal, cap).unwrap_or_else(|| self.texels.occluded_of(case, t.start..t.end))).sum()
+        self.sum(|t| t.occluded(case.normal, cap), |texels| self.texels.occluded_of(case, texels))
     }
 }
 
@@ -642,7 +671,8 @@ mod tests {
     #[test]
     fn tiles_sum_every_texel_of_the_map() {
         // A dim sky, a bright sun across the seam and texels with no light (which tiles skip),
-        // in tiles of 8 × 8 texels: the tiled sums are the texel-by-texel ones.
+        // in tiles of 2 × 2 texels and blocks of 16 × 16: the tiled sums are the texel-by-texel
+        // ones.
         let (w, h) = (128, 64);
         let pixels = (0..w * h)
             .map(|i| {
@@ -653,26 +683,37 @@ mod tests {
             })
             .collect();
         let map = EnvMap::new(w, h, pixels);
-        let tiled = TiledSources::new(&map, 16);
+        let tiled = TiledSources::new(&map, 64);
         let texels = TiledSources::new(&map, w).texels; // tiles of one texel: every texel in turn
-        assert!(tiled.tiles.len() < 16 * 8 + 1 && tiled.texels.dirs.len() == texels.dirs.len());
+        assert!(tiled.tiles.len() < 64 * 32 + 1 && tiled.blocks.len() == 8 * 4 && tiled.texels.dirs.len() == texels.dirs.len());
+        // Each texel in one tile, each tile in one block, in order.
+        let runs = |parts: &[Tile], whole: usize| parts.windows(2).all(|p| p[0].end == p[1].start) && parts.last().unwrap().end == whole;
+        assert!(runs(&tiled.tiles, texels.dirs.len()) && runs(&tiled.blocks, tiled.tiles.len()) && tiled.blocks[0].start == 0);
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-6 * b.abs().max(1e-3);
         let normals = crate::exporters::residual::fibonacci_sphere(NORMALS);
         assert!(normals.iter().all(|&n| close(tiled.unshadowed(n), texels.unshadowed(n))));
         let cases = Cases::PUBLISHED.draw();
-        let (mut decided, mut visited) = (0, 0);
+        let (mut by_block, mut by_tile, mut by_texel) = (0, 0, 0);
         for case in &cases {
             let (a, b) = (tiled.occluded(case), texels.occluded(case));
             assert!(close(a, b), "{case:?}: {a} tiled, {b} texel by texel");
-            for t in &tiled.tiles {
-                match t.occluded(case.normal, Cap::of(case)) {
-                    Some(_) => decided += 1,
-                    None => visited += 1,
+            let decided = |t: &Tile| t.occluded(case.normal, Cap::of(case)).is_some();
+            for block in &tiled.blocks {
+                let tiles = &tiled.tiles[block.start..block.end];
+                if decided(block) {
+                    by_block += tiles.len();
+                } else {
+                    let (d, v) = tiles.iter().fold((0, 0), |(d, v), t| if decided(t) { (d + 1, v) } else { (d, v + 1) });
+                    (by_tile, by_texel) = (by_tile + d, by_texel + v);
                 }
             }
         }
-        // Most tiles are decided by their bounds, even these 22° ones: that is the speed.
-        assert!(decided > 2 * visited, "{decided} tiles decided, {visited} visited");
+        // Most tiles are decided by bounds, their block's or their own, and nearly half by their
+        // block's, even with blocks 45° across: that is the speed.
+        assert!(
+            2 * by_block > by_tile && by_tile > 2 * by_texel,
+            "tiles decided by their block {by_block}, by themselves {by_tile}, neither {by_texel}"
+        );
     }
 
     #[test]

@@ -1,5 +1,5 @@
-//! Benchmark: decode and extraction times and peak memory on 1K, 4K and 8K maps, then the time
-//! to read cube maps and angular probes, which are resampled onto a lat-long grid.
+//! Benchmark: decode, extraction and `--measure` times and peak memory on 1K, 4K and 8K maps,
+//! then the time to read cube maps and angular probes, which are resampled onto a lat-long grid.
 //!
 //! Run with `cargo bench --bench extract` (BENCHMARKS.md records the figures). The maps are made
 //! at run time by upsampling ../shared/hdri/blender-data_sunrise.exr (nearest texel, so the
@@ -32,8 +32,8 @@ fn main() {
         resampling(&original, dir.path());
         return;
     }
-    println!("| map | decode (s) | extract 256 lights + SH2 (s) | peak RSS (MiB) | decoded image (MiB) | peak / image |");
-    println!("|---|---|---|---|---|---|");
+    println!("| map | decode (s) | extract 256 lights + SH2 (s) | --measure (s) | peak RSS (MiB) | decoded image (MiB) | peak / image |");
+    println!("|---|---|---|---|---|---|---|");
     for width in SIZES {
         let height = width / 2;
         let (ow, oh) = (original.grid.width, original.grid.height);
@@ -51,12 +51,13 @@ fn main() {
         let fields: Vec<f64> = String::from_utf8(out.stdout).unwrap().split_whitespace().map(|f| f.parse().unwrap()).collect();
         let image_mib = (width * height * 12) as f64 / (1024.0 * 1024.0);
         println!(
-            "| {width}x{height} | {:.3} | {:.3} | {:.0} | {:.0} | {:.2} |",
+            "| {width}x{height} | {:.3} | {:.3} | {:.3} | {:.0} | {:.0} | {:.2} |",
             fields[0],
             fields[1],
             fields[2],
+            fields[3],
             image_mib,
-            fields[2] / image_mib
+            fields[3] / image_mib
         );
     }
     resampling(&original, dir.path());
@@ -101,10 +102,12 @@ fn resampling(original: &EnvMap, dir: &Path) {
     }
 }
 
-/// Loads and extracts `path` RUNS times; prints the best decode and extract times and VmHWM.
+/// Loads, extracts and measures `path` RUNS times (the measuring is what `extract --measure`
+/// adds: the metrics' and the preview's map sides, and the rig's); prints the best decode,
+/// extract and measure times and VmHWM.
 fn child(path: &Path) {
     let params = Params { budget: Budget::Lights(256), ..Params::default() };
-    let (mut decode, mut work) = (f64::MAX, f64::MAX);
+    let (mut decode, mut work, mut measure) = (f64::MAX, f64::MAX, f64::MAX);
     for _ in 0..RUNS {
         let t = Instant::now();
         let loaded = load(path, &LoadOptions::default()).unwrap();
@@ -113,9 +116,13 @@ fn child(path: &Path) {
         let rig = extract(&loaded, &params, &|_| {}).unwrap();
         work = work.min(t.elapsed().as_secs_f64());
         assert_eq!(rig.lights.len(), 256);
+        let t = Instant::now();
+        let measured = lightrig::compare::measure(&loaded.map, &rig);
+        measure = measure.min(t.elapsed().as_secs_f64());
+        assert!(measured.metrics.occlusion < 0.02, "{:?}", measured.metrics);
     }
     let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
     let peak_kib: f64 =
         status.lines().find_map(|l| l.strip_prefix("VmHWM:")).and_then(|v| v.split_whitespace().next()?.parse().ok()).unwrap_or(0.0);
-    println!("{decode} {work} {}", peak_kib / 1024.0);
+    println!("{decode} {work} {measure} {}", peak_kib / 1024.0);
 }
