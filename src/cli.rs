@@ -145,7 +145,7 @@ pub struct ExtractArgs {
     pub overlay: Option<PathBuf>,
     /// Also measure the rig against its map as `compare` does (unshadowed, occlusion and preview
     /// render errors, the energy kept) and say the errors; in batch mode, as columns of the
-    /// table. It adds 0.6–0.8 s to a 1K map, and doubles an 8K one or more (5.5–10.6 s more).
+    /// table. It adds 0.3–0.7 s to a 1K map, and about doubles an 8K one (4.2–4.7 s more).
     #[arg(long, help_heading = "Output")]
     pub measure: bool,
     /// How to find the lights: sis (the default: the seed method, refined so the rig casts the
