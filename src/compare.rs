@@ -517,49 +517,64 @@ pub type MeasuredRig = (crate::rig::Rig, Vec<Vec<u32>>, Metrics);
 
 /// The smallest light count whose rig has an occlusion error below `target` (a fraction), by
 /// [`smallest_below`] over the rigs of a map, with its rig. `stage` is told each count tried and
-/// its error.
+/// its error. When no count is below, the error says why the best rig tried is not: the most
+/// lights the map gives, or [`MAX_TARGET_LIGHTS`], and the residual's share, which casts no
+/// shadow whatever the count.
 pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64, stage: &(dyn Fn(&str) + Sync)) -> Result<(usize, MeasuredRig)> {
     if !(target.is_finite() && target > 0.0) {
         return Err(Error::invalid("--target-error must be a positive fraction, e.g. 0.02 for 2%"));
     }
     let prepared = Prepared::new(loaded, base.lambda, &|_| {})?;
     let reference = Reference::new(&loaded.map);
-    let attempt = |n: usize| -> Result<(MeasuredRig, f64)> {
+    let attempt = |n: usize| -> Result<(MeasuredRig, f64, usize)> {
         stage(&format!("trying {}", crate::report::count(n, "light")));
         let (rig, texels) = prepared.extract_with_texels(&Params { budget: Budget::Lights(n), ..*base }, &|_| {})?;
         let metrics = reference.measure(&rig);
         stage(&crate::report::against_target(n, metrics.occlusion, target));
-        Ok(((rig, texels, metrics), metrics.occlusion))
+        let made = rig.lights.len();
+        Ok(((rig, texels, metrics), metrics.occlusion, made))
     };
-    smallest_below(target, attempt)?
-        .ok_or_else(|| Error::invalid(format!("no rig of up to {MAX_TARGET_LIGHTS} lights reaches an occlusion error below {target}")))
+    match smallest_below(target, attempt)? {
+        Found::Below(n, measured) => Ok((n, measured)),
+        Found::Missed(n, (rig, ..), error) => Err(Error::invalid(crate::report::target_missed(&rig, n, error, target))),
+    }
 }
 
-/// The smallest count n ≤ [`MAX_TARGET_LIGHTS`] whose `attempt(n)` (a rig and its error) has an
-/// error below `target`, with that rig: counts double from 1 until one is below, then the
-/// bracket between the last miss and the first hit narrows ([`next_count`]) until they are one
-/// apart. The error falls with the count up to noise, so the count kept is below the target and
-/// one fewer is not, but a count further down may be below too.
-pub fn smallest_below<T>(target: f64, mut attempt: impl FnMut(usize) -> Result<(T, f64)>) -> Result<Option<(usize, T)>> {
-    let (mut below, mut missed) = (None, (0usize, f64::INFINITY));
-    let mut n = 1;
-    while n <= MAX_TARGET_LIGHTS {
-        let (made, error) = attempt(n)?;
+/// What [`smallest_below`] found.
+pub enum Found<T> {
+    /// The smallest count below the target, and what it made.
+    Below(usize, T),
+    /// No count below it: the most lights made (fewer than asked when the map gives no more, else
+    /// [`MAX_TARGET_LIGHTS`]), what they made and its error.
+    Missed(usize, T, f64),
+}
+
+/// The smallest count n ≤ [`MAX_TARGET_LIGHTS`] whose `attempt(n)` (what it made, its error and
+/// how many lights it made) has an error below `target`, with what it made: counts double from 1
+/// until one is below, then the bracket between the last miss and the first hit narrows
+/// ([`next_count`]) until they are one apart. The error falls with the count up to noise, so the
+/// count kept is below the target and one fewer is not, but a count further down may be below
+/// too. An attempt that makes fewer lights than asked ends the doubling: more would make the
+/// same.
+pub fn smallest_below<T>(target: f64, mut attempt: impl FnMut(usize) -> Result<(T, f64, usize)>) -> Result<Found<T>> {
+    // `lo`: the last count that missed the target, with its error (0: nothing below 1).
+    let (mut lo, mut n) = ((0usize, f64::INFINITY), 1);
+    let (mut hi, mut best, mut hi_error) = loop {
+        let (made, error, lights) = attempt(n)?;
         if error < target {
-            below = Some((n, made, error));
-            break;
+            break (n, made, error);
         }
-        missed = (n, error);
+        if lights < n || 2 * n > MAX_TARGET_LIGHTS {
+            return Ok(Found::Missed(lights, made, error));
+        }
+        lo = (n, error);
         n *= 2;
-    }
-    let Some((mut hi, mut best, mut hi_error)) = below else { return Ok(None) };
-    // `lo` missed the target (0: nothing below 1).
-    let mut lo = missed;
+    };
     let mut bisect = false;
     while hi - lo.0 > 1 {
         let width = hi - lo.0;
         let n = if bisect { (lo.0 + hi) / 2 } else { next_count(lo, (hi, hi_error), target) };
-        let (made, error) = attempt(n)?;
+        let (made, error, _) = attempt(n)?;
         if error < target {
             (hi, best, hi_error) = (n, made, error);
         } else {
@@ -569,7 +584,7 @@ pub fn smallest_below<T>(target: f64, mut attempt: impl FnMut(usize) -> Result<(
         // so that the search never takes more than twice bisection's steps.
         bisect = !bisect && 2 * (hi - lo.0) > width;
     }
-    Ok(Some((hi, best)))
+    Ok(Found::Below(hi, best))
 }
 
 /// The count to try strictly between `lo` (missed the target, with its error) and `hi` (below
@@ -590,22 +605,30 @@ fn next_count((lo, lo_error): (usize, f64), (hi, hi_error): (usize, f64), target
 mod tests {
     use super::*;
 
-    /// The counts [`smallest_below`] tries on the error curve `error`, and the count it keeps.
-    fn search(target: f64, error: impl Fn(usize) -> f64) -> (Vec<usize>, Option<usize>) {
+    /// The counts [`smallest_below`] tries on the error curve `error` of a map that makes at most
+    /// `most` lights, and the count it keeps (`Err`: the count it ended on, none below).
+    fn search(target: f64, most: usize, error: impl Fn(usize) -> f64) -> (Vec<usize>, std::result::Result<usize, usize>) {
         let mut tried = Vec::new();
-        let kept = smallest_below(target, |n| {
+        let found = smallest_below(target, |n| {
             tried.push(n);
-            Ok(((), error(n)))
+            let made = n.min(most);
+            Ok(((), error(made), made))
         })
         .unwrap();
-        (tried, kept.map(|(n, ())| n))
+        (
+            tried,
+            match found {
+                Found::Below(n, ()) => Ok(n),
+                Found::Missed(n, (), _) => Err(n),
+            },
+        )
     }
 
     #[test]
     fn on_a_power_law_the_search_lands_on_the_crossing_at_once() {
         // 40% at one light, falling as N^-0.8: 2% is crossed at N = 20^(1/0.8) = 42.3.
-        let (tried, kept) = search(0.02, |n| 0.4 * (n as f64).powf(-0.8));
-        assert_eq!(kept, Some(43));
+        let (tried, kept) = search(0.02, usize::MAX, |n| 0.4 * (n as f64).powf(-0.8));
+        assert_eq!(kept, Ok(43));
         // Doubling to 64, then 43 and 42: three fewer rigs than bisection's 48, 40, 44, 42, 43.
         assert_eq!(tried, [1, 2, 4, 8, 16, 32, 64, 43, 42]);
     }
@@ -620,7 +643,7 @@ mod tests {
             };
             let error = |n: usize| 0.4 * (n as f64).powf(-0.8) * noise(n);
             let target = 0.002 + 0.0001 * seed as f64;
-            let (tried, kept) = search(target, error);
+            let (tried, kept) = search(target, usize::MAX, error);
             let n = kept.unwrap();
             assert!(error(n) < target && (n == 1 || error(n - 1) >= target), "seed {seed}: kept {n}");
             // Never more than twice the bisection's steps after the doubling.
@@ -632,8 +655,21 @@ mod tests {
 
     #[test]
     fn a_curve_that_never_gets_below_the_target_gives_nothing() {
-        let (tried, kept) = search(0.01, |_| 0.02);
-        assert_eq!(kept, None);
+        let (tried, kept) = search(0.01, usize::MAX, |_| 0.02);
+        assert_eq!(kept, Err(MAX_TARGET_LIGHTS));
         assert_eq!(tried.last(), Some(&MAX_TARGET_LIGHTS));
+    }
+
+    #[test]
+    fn a_map_that_makes_no_more_lights_ends_the_doubling() {
+        // 13 lights at most: the doubling stops at the first count that makes fewer than asked.
+        let error = |n: usize| 0.4 * (n as f64).powf(-0.8);
+        let (tried, kept) = search(0.01, 13, error);
+        assert_eq!((tried, kept), (vec![1, 2, 4, 8, 16], Err(13)));
+        // Where the 13 are below the target and 12 are not, 13 is kept.
+        let target = (error(12) + error(13)) / 2.0;
+        let (tried, kept) = search(target, 13, error);
+        assert_eq!(kept, Ok(13));
+        assert!(tried.iter().all(|&n| n <= 16), "{tried:?}");
     }
 }

@@ -68,6 +68,32 @@ pub fn search_result(n: usize, occlusion: f64, target: f64) -> String {
     format!("{}{fewer}", against_target(n, occlusion, target))
 }
 
+/// Why `extract --target-error` found no count below `target`: `rig`, the last it tried, of `n`
+/// lights (fewer than [`MAX_TARGET_LIGHTS`](crate::compare::MAX_TARGET_LIGHTS) when the map makes
+/// no more), has an occlusion error of `occlusion`, and the residual's share of the light casts
+/// no shadow however many lights there are.
+pub fn target_missed(rig: &Rig, n: usize, occlusion: f64, target: f64) -> String {
+    let (tried, why) = if n < crate::compare::MAX_TARGET_LIGHTS {
+        (String::new(), ", and too few texels above τ give light to cut into more")
+    } else {
+        (format!(" of up to {}", count(n, "light")), "")
+    };
+    let mut s = format!(
+        "no rig{tried} has an occlusion error below the target {:.3}%: with {} it is {:.3}%{why}",
+        100.0 * target,
+        count(n, "light"),
+        100.0 * occlusion
+    );
+    let residual = percent(luminance(rig.energy.residual), luminance(rig.energy.map));
+    if residual >= 0.005 {
+        let _ = write!(
+            s,
+            "; the residual, {residual:.2}% of the map's light, casts no shadow (a lower --lambda puts more of the map in lights)"
+        );
+    }
+    s
+}
+
 /// The summary `extract` prints: the map's size and threshold (of a rig that names its map and
 /// how it was made, as extract's do), the lights, the energy split and what was clamped.
 pub fn summary(rig: &Rig, verbose: bool) -> String {

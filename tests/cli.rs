@@ -1003,6 +1003,29 @@ fn target_error_logs_each_count_it_tries_and_says_what_it_found() {
 }
 
 #[test]
+fn a_target_error_no_count_can_meet_says_why_and_writes_nothing() {
+    // At λ = 4 only the sun's texels are above τ: they make 14 lights at most, and the residual
+    // (41% of the light) casts no shadow, so no count meets 1%.
+    let dir = tempfile::tempdir().unwrap();
+    let rig_path = dir.path().join("r.json");
+    let out = lightrig(&["-v", "extract", "samples/sunrise.exr", "-o", path(&rig_path), "--lambda", "4", "--target-error", "1%"]);
+    assert_eq!(out.status.code(), Some(1));
+    let log = stderr(&out);
+    // The doubling ends at the first count that makes fewer lights than asked.
+    assert!(log.contains("s  trying 16 lights\n") && !log.contains("trying 32 lights"), "{log}");
+    let error = log.lines().last().unwrap();
+    assert!(
+        error.starts_with(
+            "lightrig: error: samples/sunrise.exr: no rig has an occlusion error below the target 1.000%: with 14 lights it is 18."
+        ),
+        "{error}"
+    );
+    assert!(error.contains(", and too few texels above τ give light to cut into more; the residual, 41."), "{error}");
+    assert!(error.ends_with("% of the map's light, casts no shadow (a lower --lambda puts more of the map in lights)"), "{error}");
+    assert!(!rig_path.exists());
+}
+
+#[test]
 fn batch_mode_finds_each_maps_light_count_for_a_target_error() {
     // Every map of a batch gets the count extract alone finds for it, and the run says each.
     let dir = tempfile::tempdir().unwrap();
