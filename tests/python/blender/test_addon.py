@@ -59,10 +59,20 @@ def world_with_hdri(strength=1.0, rotation=None, image=SUNRISE, projection="EQUI
     return scene
 
 
+_rigs = {}
+
+
 def rig_of(tmp_path, lights, *options):
+    """The rig the binary makes of the sample with `lights` lights and `options`, as
+    tmp_path/rig.json and parsed. Each set of arguments runs the binary once (19 calls, 7 sets):
+    its rigs are the same bytes every run (tests/samples.rs checks the sample's)."""
+    key = (str(lights), *map(str, options))
     path = tmp_path / "rig.json"
-    lightrig("-q", "extract", SUNRISE, "-o", path, "--lights", lights, *options)
-    return json.loads(path.read_text())
+    if key not in _rigs:
+        lightrig("-q", "extract", SUNRISE, "-o", path, "--lights", lights, *options)
+        _rigs[key] = path.read_bytes()
+    path.write_bytes(_rigs[key])
+    return json.loads(_rigs[key])
 
 
 def rig_suns():
