@@ -128,6 +128,9 @@ def rig_renders(name, stem, folder):
         scene.world = with_nodes(bpy.data.worlds.new("for the DomeLight"))
         next(n for n in scene.world.node_tree.nodes if n.type == "BACKGROUND").inputs["Color"].default_value = (0, 0, 0, 1)
         bpy.ops.wm.usd_import(filepath=usd)
+        if variant == "usda distant":
+            # Its test looks for a 4× deviation, not a per cent: an eighth of the samples will do.
+            scene.cycles.samples = SAMPLES // 8
         images[variant] = render(scene, folder / f"{name}.{variant.replace(' ', '-')}.exr")
 
     scene = build_scene()
