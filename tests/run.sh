@@ -104,8 +104,16 @@ step "consumer tests, run beside Blender's: usd-core, mitsuba, povray, gltf-vali
 join "the consumer tests beside Blender's" "$tools" "$tools_log"
 [ "$blender" = 0 ] || { echo "Blender's consumer tests failed" >&2; exit 1; }
 
-step "consumer tests: the POV-Ray round trip (after Blender's: it compares with the Cycles references)"
-"${pytest_tools[@]}" "$roundtrip_povray"
+# The POV-Ray round trip keeps 1.5 of the cores busy and Blender 4.2's tests 1.7, so the two run
+# side by side too (alone: 60 and 65 s).
+povray_log=$(mktemp)
+"${pytest_tools[@]}" "$roundtrip_povray" > "$povray_log" 2>&1 &
+povray=$!
 
 step "consumer tests: the add-on and the Blender script in Blender $(target/venvs/bpy-4.2/bin/python -c 'import bpy; print(bpy.app.version_string)'), the oldest the add-on supports"
-target/venvs/bpy-4.2/bin/python -m pytest -c tests/python/pytest.ini tests/python/blender -m oldest_blender
+oldest=0
+target/venvs/bpy-4.2/bin/python -m pytest -c tests/python/pytest.ini tests/python/blender -m oldest_blender || oldest=$?
+
+step "consumer tests, run beside Blender 4.2's: the POV-Ray round trip (after Blender 5's: it compares with the Cycles references)"
+join "the POV-Ray round trip" "$povray" "$povray_log"
+[ "$oldest" = 0 ] || { echo "the tests in Blender 4.2 failed" >&2; exit 1; }
