@@ -517,9 +517,9 @@ pub type MeasuredRig = (crate::rig::Rig, Vec<Vec<u32>>, Metrics);
 
 /// The smallest light count whose rig has an occlusion error below `target` (a fraction), by
 /// [`smallest_below`] over the rigs of a map, with its rig. `stage` is told each count tried and
-/// its error. When no count is below, the error says why the best rig tried is not: the most
-/// lights the map gives, or [`MAX_TARGET_LIGHTS`], and the residual's share, which casts no
-/// shadow whatever the count.
+/// its error. When no count is below, the error gives the last rig tried (of the most lights the
+/// map makes, or of [`MAX_TARGET_LIGHTS`]) and its residual's share, which casts no shadow
+/// whatever the count.
 pub fn smallest_rig_below(loaded: &Loaded, base: &Params, target: f64, stage: &(dyn Fn(&str) + Sync)) -> Result<(usize, MeasuredRig)> {
     if !(target.is_finite() && target > 0.0) {
         return Err(Error::invalid("--target-error must be a positive fraction, e.g. 0.02 for 2%"));

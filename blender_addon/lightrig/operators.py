@@ -232,7 +232,7 @@ class LIGHTRIG_OT_extract(bpy.types.Operator):
     measure: bpy.props.BoolProperty(
         name="Measure",
         description="Measure the rig's errors against the map as `lightrig compare` does (occlusion: what a shadow edge "
-        "sees; unshadowed irradiance; a preview render), shown with its picture. About 1 s more on a 1K map, up to 11 s at 8K",
+        "sees; unshadowed irradiance; a preview render), shown with its picture. Under 1 s more on a 1K map, about 5 s at 8K",
         default=True,
     )
 
