@@ -161,8 +161,9 @@ pub struct ExtractArgs {
     pub lights: usize,
     /// Instead of --lights: the smallest number of lights whose occlusion error (see
     /// `lightrig compare`) is below X, a fraction or a percentage (0.02 or 2%), found by doubling
-    /// the count and then narrowing the bracket: one light fewer misses X, though the error is
-    /// not quite monotone in the count. Each count tried is logged with -v.
+    /// the count (up to 4096, or as many as the map makes) and then narrowing the bracket: one
+    /// light fewer misses X, though the error is not quite monotone in the count. Each count
+    /// tried is logged with -v.
     #[arg(long, help_heading = "Lights", value_name = "X", conflicts_with = "epsilon", allow_negative_numbers = true, value_parser = error_fraction)]
     pub target_error: Option<f64>,
     /// Instead of --lights: split every bright region until each light covers less than E
