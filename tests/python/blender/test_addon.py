@@ -64,8 +64,8 @@ _rigs = {}
 
 def rig_of(tmp_path, lights, *options):
     """The rig the binary makes of the sample with `lights` lights and `options`, as
-    tmp_path/rig.json and parsed. Each set of arguments runs the binary once (19 calls, 7 sets):
-    its rigs are the same bytes every run (tests/samples.rs checks the sample's)."""
+    tmp_path/rig.json and parsed. Each set of arguments runs the binary once, as its rigs are
+    the same bytes every run (tests/samples.rs checks the sample's)."""
     key = (str(lights), *map(str, options))
     path = tmp_path / "rig.json"
     if key not in _rigs:
