@@ -88,7 +88,7 @@ pub fn target_missed(rig: &Rig, n: usize, occlusion: f64, target: f64) -> String
     if residual >= 0.005 {
         let _ = write!(
             s,
-            "; the residual, {residual:.2}% of the map's light, casts no shadow (a lower --lambda puts more of the map in lights)"
+            "; the residual, {residual:.2}% of the map's light, casts no shadow (a lower λ, --lambda, puts more of the map in lights)"
         );
     }
     s

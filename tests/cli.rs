@@ -1021,7 +1021,7 @@ fn a_target_error_no_count_can_meet_says_why_and_writes_nothing() {
         "{error}"
     );
     assert!(error.contains(", and too few texels above τ give light to cut into more; the residual, 41."), "{error}");
-    assert!(error.ends_with("% of the map's light, casts no shadow (a lower --lambda puts more of the map in lights)"), "{error}");
+    assert!(error.ends_with("% of the map's light, casts no shadow (a lower λ, --lambda, puts more of the map in lights)"), "{error}");
     assert!(!rig_path.exists());
 }
 
