@@ -102,13 +102,16 @@ fn resampling(original: &EnvMap, dir: &Path) {
     }
 }
 
-/// Loads, extracts and measures `path` RUNS times (the measuring is what `extract --measure`
-/// adds: the metrics' and the preview's map sides, and the rig's); prints the best decode,
-/// extract and measure times and VmHWM.
+/// Loads and extracts `path` RUNS times, then measures the last rig RUNS times (the measuring is
+/// what `extract --measure` adds: the metrics' and the preview's map sides, and the rig's);
+/// prints the best decode, extract and measure times and the extraction's VmHWM, read before
+/// measuring, whose memory (a direction and an energy per texel) would otherwise be the peak.
 fn child(path: &Path) {
     let params = Params { budget: Budget::Lights(256), ..Params::default() };
     let (mut decode, mut work, mut measure) = (f64::MAX, f64::MAX, f64::MAX);
+    let mut last = None;
     for _ in 0..RUNS {
+        drop(last.take()); // one map in memory at a time
         let t = Instant::now();
         let loaded = load(path, &LoadOptions::default()).unwrap();
         decode = decode.min(t.elapsed().as_secs_f64());
@@ -116,13 +119,17 @@ fn child(path: &Path) {
         let rig = extract(&loaded, &params, &|_| {}).unwrap();
         work = work.min(t.elapsed().as_secs_f64());
         assert_eq!(rig.lights.len(), 256);
+        last = Some((loaded, rig));
+    }
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    let peak_kib: f64 =
+        status.lines().find_map(|l| l.strip_prefix("VmHWM:")).and_then(|v| v.split_whitespace().next()?.parse().ok()).unwrap_or(0.0);
+    let (loaded, rig) = last.expect("RUNS > 0");
+    for _ in 0..RUNS {
         let t = Instant::now();
         let measured = lightrig::compare::measure(&loaded.map, &rig);
         measure = measure.min(t.elapsed().as_secs_f64());
         assert!(measured.metrics.occlusion < 0.02, "{:?}", measured.metrics);
     }
-    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
-    let peak_kib: f64 =
-        status.lines().find_map(|l| l.strip_prefix("VmHWM:")).and_then(|v| v.split_whitespace().next()?.parse().ok()).unwrap_or(0.0);
     println!("{decode} {work} {measure} {}", peak_kib / 1024.0);
 }
