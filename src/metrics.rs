@@ -17,6 +17,7 @@ use crate::units::luminance;
 use glam::{DVec3, Vec3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use std::ops::Range;
 
 /// Number of normals of the unshadowed metric.
 pub const NORMALS: usize = 2562;
@@ -144,13 +145,13 @@ impl Sources {
     }
 
     /// E(n) of the sources in `range`: Σ e·max(0, n·d).
-    fn unshadowed_of(&self, n: DVec3, range: std::ops::Range<usize>) -> f64 {
+    fn unshadowed_of(&self, n: DVec3, range: Range<usize>) -> f64 {
         let n = n.as_vec3();
         self.dirs[range.clone()].iter().zip(&self.energy[range]).map(|(d, e)| (e * n.dot(*d).max(0.0)) as f64).sum()
     }
 
     /// E(n) of the sources in `range` outside the case's cap.
-    fn occluded_of(&self, case: &OcclusionCase, range: std::ops::Range<usize>) -> f64 {
+    fn occluded_of(&self, case: &OcclusionCase, range: Range<usize>) -> f64 {
         let (n, axis, c) = (case.normal.as_vec3(), case.axis.as_vec3(), case.cos_radius as f32);
         self.dirs[range.clone()]
             .iter()
@@ -222,9 +223,9 @@ impl Cap {
 }
 
 impl Tile {
-    /// The bounds of `texels` from `start` to the end, or `None` if there are none.
-    fn around(texels: &Sources, start: usize) -> Option<Self> {
-        let (dirs, energy) = (&texels.dirs[start..], &texels.energy[start..]);
+    /// The bounds of the texels `dirs` and `energy`, which are the source's from `start` on, or
+    /// `None` if there are none.
+    fn around(dirs: &[Vec3], energy: &[f32], start: usize) -> Option<Self> {
         if dirs.is_empty() {
             return None;
         }
@@ -234,7 +235,7 @@ impl Tile {
         let radius = dirs.iter().map(|d| 2.0 * ((d.as_dvec3() - axis).length() / 2.0).min(1.0).asin()).fold(0.0, f64::max);
         let radius = (radius + CONE_MARGIN).min(std::f64::consts::PI);
         let (sin_radius, cos_radius) = radius.sin_cos();
-        Some(Tile { start, end: texels.dirs.len(), sum, axis, radius, cos_radius, sin_radius })
+        Some(Tile { start, end: start + dirs.len(), sum, axis, radius, cos_radius, sin_radius })
     }
 
     /// Whether every texel faces `n` (n·d > 0), faces away (n·d ≤ 0), or either.
@@ -292,50 +293,61 @@ impl TiledSources {
         let grid = map.grid;
         let side = grid.width.div_ceil(tiles_across).clamp(1, MAX_TILE_SIDE);
         let block = side * BLOCK_TILES;
-        // Rows of blocks side by side, then joined in order.
-        let rows: Vec<TiledSources> = (0..grid.height.div_ceil(block))
-            .into_par_iter()
-            .map(|by| {
-                let mut row = TiledSources::default();
-                for bx in 0..grid.width.div_ceil(block) {
-                    let (block_texels, block_tiles) = (row.texels.dirs.len(), row.tiles.len());
-                    for ty in (by * block..((by + 1) * block).min(grid.height)).step_by(side) {
-                        for tx in (bx * block..((bx + 1) * block).min(grid.width)).step_by(side) {
-                            let start = row.texels.dirs.len();
-                            for y in ty..(ty + side).min(grid.height) {
-                                for x in tx..(tx + side).min(grid.width) {
-                                    let i = grid.index(x, y);
-                                    let e = map.texel_energy(i);
-                                    if e > 0.0 {
-                                        row.texels.dirs.push(map.table().dir_of(i).as_vec3());
-                                        row.texels.energy.push(e as f32);
-                                    }
+        let rows: Vec<Range<usize>> = (0..grid.height).step_by(block).map(|y| y..(y + block).min(grid.height)).collect();
+        // Each row of blocks fills its own part of one allocation, counted first: rows grown
+        // apart and then joined held the texels about twice over for a moment (an 8K map's
+        // are 0.5 GiB; measuring its rig peaked at 1.5 GiB, and 1.1 GiB so: BENCHMARKS.md).
+        let light = |i: usize| Some(map.texel_energy(i)).filter(|&e| e > 0.0);
+        let counts: Vec<usize> =
+            rows.par_iter().map(|ys| (grid.index(0, ys.start)..grid.index(0, ys.end)).filter_map(light).count()).collect();
+        let total = counts.iter().sum();
+        let mut texels = Sources { dirs: vec![Vec3::ZERO; total], energy: vec![0.0; total] };
+        let mut parts = Vec::with_capacity(rows.len());
+        let (mut dirs, mut energy, mut start) = (&mut texels.dirs[..], &mut texels.energy[..], 0);
+        for &count in &counts {
+            let ((row_dirs, rest_dirs), (row_energy, rest_energy)) = (dirs.split_at_mut(count), energy.split_at_mut(count));
+            parts.push((start, row_dirs, row_energy));
+            (dirs, energy, start) = (rest_dirs, rest_energy, start + count);
+        }
+        let bounds: Vec<(Vec<Tile>, Vec<Tile>)> = rows
+            .par_iter()
+            .zip(parts)
+            .map(|(ys, (start, dirs, energy))| {
+                let (mut filled, mut tiles, mut blocks) = (0, Vec::new(), Vec::new());
+                for bx in (0..grid.width).step_by(block) {
+                    let (block_texels, block_tiles) = (filled, tiles.len());
+                    for ty in ys.clone().step_by(side) {
+                        for tx in (bx..(bx + block).min(grid.width)).step_by(side) {
+                            let tile_texels = filled;
+                            for y in ty..(ty + side).min(ys.end) {
+                                for i in (tx..(tx + side).min(grid.width)).map(|x| grid.index(x, y)) {
+                                    let Some(e) = light(i) else { continue };
+                                    (dirs[filled], energy[filled]) = (map.table().dir_of(i).as_vec3(), e as f32);
+                                    filled += 1;
                                 }
                             }
-                            row.tiles.extend(Tile::around(&row.texels, start));
+                            tiles.extend(Tile::around(&dirs[tile_texels..filled], &energy[tile_texels..filled], start + tile_texels));
                         }
                     }
-                    if let Some(bounds) = Tile::around(&row.texels, block_texels) {
-                        row.blocks.push(Tile { start: block_tiles, end: row.tiles.len(), ..bounds });
+                    if let Some(bounds) = Tile::around(&dirs[block_texels..filled], &energy[block_texels..filled], start + block_texels) {
+                        blocks.push(Tile { start: block_tiles, end: tiles.len(), ..bounds });
                     }
                 }
-                row
+                (tiles, blocks)
             })
             .collect();
-        let mut all = TiledSources::default();
-        for row in rows {
-            let (texels, tiles) = (all.texels.dirs.len(), all.tiles.len());
-            all.blocks.extend(row.blocks.into_iter().map(|b| Tile { start: b.start + tiles, end: b.end + tiles, ..b }));
-            all.tiles.extend(row.tiles.into_iter().map(|t| Tile { start: t.start + texels, end: t.end + texels, ..t }));
-            all.texels.dirs.extend(row.texels.dirs);
-            all.texels.energy.extend(row.texels.energy);
+        let (mut tiles, mut blocks) = (Vec::new(), Vec::new());
+        for (row_tiles, row_blocks) in bounds {
+            let offset = tiles.len();
+            blocks.extend(row_blocks.into_iter().map(|b| Tile { start: b.start + offset, end: b.end + offset, ..b }));
+            tiles.extend(row_tiles);
         }
-        all
+        TiledSources { texels, tiles, blocks }
     }
 
     /// Σ over every texel: what `bounds` gives for a whole block or tile where it decides it,
     /// else what `texels` sums over a tile's texels.
-    fn sum(&self, bounds: impl Fn(&Tile) -> Option<f64>, texels: impl Fn(std::ops::Range<usize>) -> f64) -> f64 {
+    fn sum(&self, bounds: impl Fn(&Tile) -> Option<f64>, texels: impl Fn(Range<usize>) -> f64) -> f64 {
         let tile = |t: &Tile| bounds(t).unwrap_or_else(|| texels(t.start..t.end));
         self.blocks.iter().map(|b| bounds(b).unwrap_or_else(|| self.tiles[b.start..b.end].iter().map(tile).sum())).sum()
     }
