@@ -192,6 +192,7 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         }
         None => None,
     };
+    drop(texels); // the overlay's alone, and a 4-byte index for every texel in a light
     let measured = args.measure.then(|| {
         progress.stage("measuring");
         errors_of(&loaded, &rig)
@@ -271,6 +272,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
             if let Some(path) = overlay {
                 files.add(path, overlay_png(&loaded, &rig, &texels, path)?);
             }
+            drop(texels);
             files.commit()?;
             // What --target-error found, then the notes, after the table as extract says them.
             let searched = found.iter().map(|f| format!("{}: {f}", map.display()));
