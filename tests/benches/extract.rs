@@ -1,4 +1,4 @@
-//! Benchmark: decode, extraction and `--measure` times and peak memory on 1K, 4K and 8K maps,
+//! Benchmark: decode, extraction and `--measure` times and peak memories on 1K, 4K and 8K maps,
 //! then the time to read cube maps and angular probes, which are resampled onto a lat-long grid.
 //!
 //! Run with `cargo bench --bench extract` (BENCHMARKS.md records the figures). The maps are made
@@ -32,8 +32,10 @@ fn main() {
         resampling(&original, dir.path());
         return;
     }
-    println!("| map | decode (s) | extract 256 lights + SH2 (s) | --measure (s) | peak RSS (MiB) | decoded image (MiB) | peak / image |");
-    println!("|---|---|---|---|---|---|---|");
+    println!(
+        "| map | decode (s) | extract 256 lights + SH2 (s) | --measure (s) | peak RSS (MiB) | with --measure (MiB) | decoded image (MiB) | peak / image |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
     for width in SIZES {
         let height = width / 2;
         let (ow, oh) = (original.grid.width, original.grid.height);
@@ -51,11 +53,12 @@ fn main() {
         let fields: Vec<f64> = String::from_utf8(out.stdout).unwrap().split_whitespace().map(|f| f.parse().unwrap()).collect();
         let image_mib = (width * height * 12) as f64 / (1024.0 * 1024.0);
         println!(
-            "| {width}x{height} | {:.3} | {:.3} | {:.3} | {:.0} | {:.0} | {:.2} |",
+            "| {width}x{height} | {:.3} | {:.3} | {:.3} | {:.0} | {:.0} | {:.0} | {:.2} |",
             fields[0],
             fields[1],
             fields[2],
             fields[3],
+            fields[4],
             image_mib,
             fields[3] / image_mib
         );
@@ -104,8 +107,9 @@ fn resampling(original: &EnvMap, dir: &Path) {
 
 /// Loads and extracts `path` RUNS times, then measures the last rig RUNS times (the measuring is
 /// what `extract --measure` adds: the metrics' and the preview's map sides, and the rig's);
-/// prints the best decode, extract and measure times and the extraction's VmHWM, read before
-/// measuring, whose memory (a direction and an energy per texel) would otherwise be the peak.
+/// prints the best decode, extract and measure times, the extraction's VmHWM, read before
+/// measuring (whose memory, a direction and an energy per texel, would otherwise be the peak),
+/// and the VmHWM after measuring, what `extract --measure` peaks at.
 fn child(path: &Path) {
     let params = Params { budget: Budget::Lights(256), ..Params::default() };
     let (mut decode, mut work, mut measure) = (f64::MAX, f64::MAX, f64::MAX);
@@ -121,9 +125,7 @@ fn child(path: &Path) {
         assert_eq!(rig.lights.len(), 256);
         last = Some((loaded, rig));
     }
-    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
-    let peak_kib: f64 =
-        status.lines().find_map(|l| l.strip_prefix("VmHWM:")).and_then(|v| v.split_whitespace().next()?.parse().ok()).unwrap_or(0.0);
+    let extraction_peak = peak_mib();
     let (loaded, rig) = last.expect("RUNS > 0");
     for _ in 0..RUNS {
         let t = Instant::now();
@@ -131,5 +133,13 @@ fn child(path: &Path) {
         measure = measure.min(t.elapsed().as_secs_f64());
         assert!(measured.metrics.occlusion < 0.02, "{:?}", measured.metrics);
     }
-    println!("{decode} {work} {measure} {}", peak_kib / 1024.0);
+    println!("{decode} {work} {measure} {extraction_peak} {}", peak_mib());
+}
+
+/// This process's peak resident memory so far (VmHWM), MiB.
+fn peak_mib() -> f64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    let kib: f64 =
+        status.lines().find_map(|l| l.strip_prefix("VmHWM:")).and_then(|v| v.split_whitespace().next()?.parse().ok()).unwrap_or(0.0);
+    kib / 1024.0
 }
