@@ -129,7 +129,6 @@ impl Cases {
 }
 
 /// Distant luminous sources: directions and luminance energies.
-#[derive(Default)]
 pub(crate) struct Sources {
     pub(crate) dirs: Vec<Vec3>,
     pub(crate) energy: Vec<f32>,
@@ -171,7 +170,6 @@ impl Sources {
 /// the 6562 normals and cases took 3.4 s on a 1K map and 136 s on a 4K one, where the texels
 /// (134 MB) no longer stayed in cache; looking at all 32768 tiles for each, 0.63–0.90 s on the
 /// 1K sample, and with the blocks 0.22–0.26 s (BENCHMARKS.md).
-#[derive(Default)]
 struct TiledSources {
     texels: Sources,
     tiles: Vec<Tile>,
