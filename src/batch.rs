@@ -14,7 +14,7 @@ use std::time::Instant;
 /// It holds for `--measure` and the overlay too, which come once the clustering's state is gone:
 /// the metrics hold a direction and an energy per texel (16), the overlay an owner per texel (4).
 /// Measured peaks of an 8K map (`/usr/bin/time -v`, a PFM file): 0.84–0.88 GiB, 0.85–0.87 GiB
-/// with the overlay, 1.07 GiB with --measure, 1.08–1.11 GiB with both, against an estimate of
+/// with the overlay, 1.06–1.07 GiB with --measure, 1.08–1.11 GiB with both, against an estimate of
 /// 2.5 GiB; a 16K map peaks at 3.0–3.1 GiB (reading it), 3.9 GiB with --measure.
 pub const BYTES_PER_TEXEL: u64 = 64;
 
