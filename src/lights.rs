@@ -55,6 +55,9 @@ impl Light {
         // A cluster of black texels (possible in ε mode on a near-black map) points at its
         // geometric centre instead.
         let direction = weighted_dir.try_normalize().or(area_dir.try_normalize()).unwrap_or(DVec3::Z);
+        // The texels' patches tile the sphere, so Ω ≤ 4π; a light of every texel sums them to
+        // 4π and can round past it by 1e-12 of it, which no rig file may claim.
+        let solid_angle = solid_angle.min(4.0 * std::f64::consts::PI);
         let core_solid_angle = core_solid_angle(map, &texels).unwrap_or(solid_angle);
         Light { direction, irradiance, solid_angle, core_solid_angle, component, texels }
     }

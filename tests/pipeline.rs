@@ -170,6 +170,22 @@ fn no_method_writes_a_light_that_gives_no_light() {
 }
 
 #[test]
+fn a_rig_of_one_light_reads_back_whatever_the_method() {
+    // At the default λ = −1 the default's one light holds every texel: its solid angle is 4π, a
+    // sum of texel patches that can round past the bound a rig file is read with.
+    let loaded = load(&shared_hdri("blender-data_sunrise.exr"), &LoadOptions::default()).unwrap();
+    for method in lightrig::methods::Method::ALL {
+        let params = Params { budget: Budget::Lights(1), method, ..Params::default() };
+        let rig = extract(&loaded, &params, &|_| {}).expect("extraction succeeds");
+        let read = Rig::from_json(&rig.to_json()).unwrap_or_else(|e| panic!("{}: {e}", method.name()));
+        assert_eq!(read.lights.len(), 1, "{}", method.name());
+        if method == lightrig::methods::Method::Sis {
+            assert!((read.lights[0].solid_angle / (4.0 * PI) - 1.0).abs() < 1e-12, "{}", read.lights[0].solid_angle);
+        }
+    }
+}
+
+#[test]
 fn epsilon_mode_bounds_each_light_solid_angle() {
     let loaded = loaded(sun_on_sky(512, dir_az_el(0.0, 30.0), 6.0, 100.0, 1.0));
     let eps = 2e-3;
