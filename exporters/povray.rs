@@ -5,7 +5,7 @@
 //! scene declares it first) towards its direction with `point_at <0,0,0>`, colour = E/π:
 //! POV-Ray's diffuse has no 1/π, so with `finish { diffuse 1 ambient 0 }` a surface of pigment
 //! ρ renders ρE/π, as in every other target. Optional circular area lights span the light's
-//! angular diameter. The residual becomes dim fill lights by default — circular area lights as
+//! angular diameter, up to 105° (`units::MAX_POV_AREA_LIGHT_DIAMETER` says why). The residual becomes dim fill lights by default — circular area lights as
 //! wide as the 4π/N cell each stands for, so their shadows are soft — or an HDR sky_sphere for
 //! radiosity scenes, mirrored with `scale <-1, 1, 1>` to match the rig's lat-long (REFERENCE.md).
 //! `LightRig_Transform`, if the scene declares it, turns lights and sky together.
@@ -13,7 +13,7 @@
 use super::{c_quoted, num, residual, Exporter, FormatInfo, Options, PovResidual, Written};
 use crate::error::Result;
 use crate::rig::{Rig, GENERATOR};
-use crate::units::{disk_diameter_subtending, pov_colour_from_irradiance, pov_from_rig};
+use crate::units::{pov_area_light_diameter, pov_colour_from_irradiance, pov_from_rig};
 use glam::DVec3;
 use sha2::{Digest, Sha256};
 use std::fmt::Write;
@@ -66,7 +66,7 @@ impl Exporter for PovRay {
         let _ = writeln!(s);
         for light in &rig.lights {
             let _ = writeln!(s, "// {}", ascii_only(&light.id));
-            let area = options.pov_area_lights.then(|| disk_diameter_subtending(1.0, light.angular_diameter));
+            let area = options.pov_area_lights.then(|| pov_area_light_diameter(1.0, light.angular_diameter));
             light_source(&mut s, DVec3::from_array(light.direction), light.irradiance, area);
         }
         match options.pov_residual {
@@ -75,7 +75,7 @@ impl Exporter for PovRay {
                 // Each fill stands for a cell of 4π/N sr of soft light: a circular area light as
                 // wide as its cell, so that it casts the soft shadow of that light, not a hard one.
                 let cell = crate::sphere::angular_diameter(4.0 * std::f64::consts::PI / options.fill_lights.max(1) as f64);
-                let size = disk_diameter_subtending(1.0, cell);
+                let size = pov_area_light_diameter(1.0, cell);
                 let _ = writeln!(s, "// The residual: {} fill lights.", fills.len());
                 for fill in &fills {
                     light_source(&mut s, fill.direction, fill.irradiance, Some(size));

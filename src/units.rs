@@ -115,11 +115,23 @@ pub fn sphere_light_radiance(irradiance: [f64; 3], diameter_rad: f64) -> [f64; 3
     irradiance.map(|e| e / projected)
 }
 
-/// Diameter at `distance` of a disk subtending `diameter_rad`: 2·D·tan(θ/2), the size of a
-/// POV-Ray circular area light.
+/// Widest angle a POV-Ray area light is made to subtend, radians (105°). No disk subtends 180°
+/// (2·D·tan(θ/2) is infinite there and negative beyond, which a rig of one or two lights on a
+/// flat map asks for, as does the cell of one of one or two fill lights), and a wide disk
+/// misrepresents its light: its samples, spread evenly over its area, crowd at the rim's
+/// grazing angles, where a cap of uniform light has little of its light. Measured on the ball's
+/// shadow on the ground beside it under one light straight above, against the shadow of a cap
+/// of the light's angle (RMS of the profile, 5 × 5 samples, adaptive 1): 60° lights 0.015 as a
+/// 60° disk, the best; 90° lights 0.022 (0.014 as a 75° disk); 120° lights 0.040 (0.024 as a
+/// 105° one), 150° 0.055 (0.027), 170° 0.079 (0.029). `tests/python/tools/test_povray.py`
+/// checks 60° and 170°.
+pub const MAX_POV_AREA_LIGHT_DIAMETER: f64 = 105.0 * std::f64::consts::PI / 180.0;
+
+/// Diameter at `distance` of the POV-Ray circular area light of a light of angular diameter
+/// `diameter_rad`: the disk subtending it, 2·D·tan(θ/2), up to [`MAX_POV_AREA_LIGHT_DIAMETER`].
 #[must_use]
-pub fn disk_diameter_subtending(distance: f64, diameter_rad: f64) -> f64 {
-    2.0 * distance * (0.5 * diameter_rad).tan()
+pub fn pov_area_light_diameter(distance: f64, diameter_rad: f64) -> f64 {
+    2.0 * distance * (0.5 * diameter_rad.min(MAX_POV_AREA_LIGHT_DIAMETER)).tan()
 }
 
 /// Mitsuba 3 scenes are written Y-up like glTF; a `directional` emitter's `direction` is where
@@ -181,6 +193,15 @@ mod tests {
         // USD Z-up is the rig frame, USD Y-up glTF's.
         assert_eq!(usd_from_rig(d, UpAxis::Z), d);
         assert_eq!(usd_from_rig(d, UpAxis::Y), gltf_from_rig(d));
+    }
+
+    #[test]
+    fn a_pov_area_light_grows_with_its_light_and_stays_finite() {
+        let diameters: Vec<f64> = (1..=360).map(|deg| pov_area_light_diameter(1.0, f64::from(deg).to_radians())).collect();
+        assert!(diameters.windows(2).all(|w| w[0] <= w[1]), "wider lights, wider disks");
+        assert!(diameters.iter().all(|d| d.is_finite() && *d > 0.0));
+        assert!((pov_area_light_diameter(1000.0, 1.0f64.to_radians()) - 2000.0 * 0.5f64.to_radians().tan()).abs() < 1e-12);
+        assert_eq!(pov_area_light_diameter(1.0, std::f64::consts::TAU), pov_area_light_diameter(1.0, MAX_POV_AREA_LIGHT_DIAMETER));
     }
 
     #[test]

@@ -2,6 +2,7 @@
 residual forms and with area lights."""
 
 import functools
+import json
 import os
 import shutil
 import subprocess
@@ -185,3 +186,54 @@ def test_a_rigs_default_distance_stays_in_its_file(exported, tmp_path):
         '#ifdef (LightRig_Transform) #error "far.inc left its LightRig_Transform to the scene" #end',
     )
     assert np.allclose(after, lit + shadowed, rtol=2e-3, atol=1e-3)
+
+
+def cap_shadow_profile(x, diameter):
+    """The ground's light at (x, 0, 0) beside the unit ball resting on it at the origin, under
+    a cap of uniform radiance of angular `diameter` straight above, as a share of the unshadowed
+    ground's: a midpoint rule over the cap, cosine-weighted, each direction blocked or not."""
+    theta_edges = np.linspace(0.0, diameter / 2, 241)
+    theta = (theta_edges[1:] + theta_edges[:-1]) / 2
+    phi = (np.arange(480) + 0.5) / 480 * 2 * np.pi
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    d = np.stack([np.sin(t) * np.cos(p), np.cos(t), np.sin(t) * np.sin(p)], -1).reshape(-1, 3)  # POV-Ray's y up
+    weight = (np.cos(t) * np.sin(t) * np.diff(theta_edges)[:, None]).reshape(-1)  # cos·dΩ
+    shares = []
+    for xi in x:
+        to_ground = np.array([xi, -1.0, 0.0])  # the point, from the ball's centre
+        b = d @ to_ground
+        disc = b * b - (to_ground @ to_ground - 1.0)
+        blocked = (disc > 0) & (-b - np.sqrt(np.maximum(disc, 0.0)) > 0)
+        shares.append(weight[~blocked].sum() / weight.sum())
+    return np.array(shares)
+
+
+@pytest.mark.parametrize("degrees", [60, 170])
+def test_a_wide_area_light_casts_about_the_shadow_of_its_cap(tmp_path, degrees):
+    """A light straight above as a circular area light: the ball's shadow on the ground beside
+    it is that of a cap of the light's width within 0.05 RMS (measured: 0.014 at 60°, 0.029 at
+    170°, where the disk subtending 170°, 23 times as wide as it is far, gave 0.079; a light
+    of 181° or more gave a disk of negative size)."""
+    rig = {"schema": "lightrig/1", "frame": "blender-z-up",
+           "lights": [{"id": "wide", "direction": [0.0, 0.0, 1.0], "irradiance": [1.0, 1.0, 1.0],
+                       "angular_diameter": np.radians(degrees)}]}
+    (tmp_path / "wide.json").write_text(json.dumps(rig))
+    include = tmp_path / "wide.inc"
+    lightrig("-q", "export", tmp_path / "wide.json", "-o", include, "--pov-area-lights")
+    width = 300
+    render(tmp_path, include, width, 3, scene_text="\n".join([
+        "#version 3.7;",
+        "global_settings { assumed_gamma 1.0 }",
+        # The ground from x = 1.05 (the ball's rim is at 1) to 4, seen from straight above.
+        "camera { orthographic location <2.525, 10, 0> look_at <2.525, 0, 0> sky z right x * 2.95 up z * 0.0295 }",
+        "#declare F = finish { diffuse 1 ambient 0 specular 0 phong 0 };",
+        "sphere { <0, 1, 0>, 1 pigment { rgb 1 } finish { F } }",
+        "plane { y, 0 pigment { rgb 1 } finish { F } }",
+        '#include "sunrise.inc"',
+    ]))
+    row = canon.luminance(canon.read_exr(tmp_path / "render.exr")).mean(axis=0)
+    x = 4.0 - (np.arange(width) + 0.5) / width * 2.95  # left-handed: from above, z up, +x is left
+    expected = cap_shadow_profile(x, np.radians(degrees))
+    # Unshadowed, ground of albedo 1 under E = 1 renders E/π (POV-Ray's diffuse has no 1/π).
+    error = np.sqrt(np.mean((row * np.pi - expected) ** 2))
+    assert error < 0.05, f"RMS {error:.3f}"
