@@ -1,15 +1,18 @@
 //! Benchmark: decode, extraction and `--measure` times and peak memories on 1K, 4K and 8K maps,
-//! then the time to read cube maps and angular probes, which are resampled onto a lat-long grid.
+//! the published methods' times on the same maps, then the time to read cube maps and angular
+//! probes, which are resampled onto a lat-long grid.
 //!
 //! Run with `cargo bench --bench extract` (BENCHMARKS.md records the figures). The maps are made
 //! at run time by upsampling ../shared/hdri/blender-data_sunrise.exr (nearest texel, so the
 //! radiance distribution and the sun are kept) and written as ZIP-compressed OpenEXR files in a
 //! temporary folder. Each size is measured in a fresh child process, so that its peak resident
 //! memory (VmHWM) is its own. The cube maps and probes sample the same map at their pixels'
-//! directions, nearest texel, and are written as PFM; `-- resampling` times them alone.
+//! directions, nearest texel, and are written as PFM; `-- resampling` times them alone, and
+//! `-- methods` the methods alone.
 
 use lightrig::input::resample::Projected;
 use lightrig::input::{cube::CubeMap, load, probe::Probe, EnvMap, LoadOptions, Projection};
+use lightrig::methods::Method;
 use lightrig::pipeline::{extract, Budget, Params};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -32,22 +35,17 @@ fn main() {
         resampling(&original, dir.path());
         return;
     }
+    if args.iter().any(|a| a == "methods") {
+        methods(&original, dir.path());
+        return;
+    }
     println!(
         "| map | decode (s) | extract 256 lights + SH2 (s) | --measure (s) | peak RSS (MiB) | with --measure (MiB) | decoded image (MiB) | peak / image |"
     );
     println!("|---|---|---|---|---|---|---|---|");
     for width in SIZES {
         let height = width / 2;
-        let (ow, oh) = (original.grid.width, original.grid.height);
-        let pixels: Vec<[f32; 3]> = (0..width * height)
-            .map(|i| {
-                let (x, y) = (i % width, i / width);
-                original.pixels[(y * oh / height) * ow + x * ow / width]
-            })
-            .collect();
-        let path = dir.path().join(format!("sunrise_{width}.exr"));
-        std::fs::write(&path, lightrig::output::encode_exr(width, height, &pixels).unwrap()).unwrap();
-        drop(pixels);
+        let path = upsampled(&original, width, dir.path());
         let out = Command::new(std::env::current_exe().unwrap()).args(["--child", path.to_str().unwrap()]).output().expect("child runs");
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         let fields: Vec<f64> = String::from_utf8(out.stdout).unwrap().split_whitespace().map(|f| f.parse().unwrap()).collect();
@@ -63,7 +61,46 @@ fn main() {
             fields[3] / image_mib
         );
     }
+    methods(&original, dir.path());
     resampling(&original, dir.path());
+}
+
+/// `original` upsampled to `width` × `width`/2, nearest texel, written as OpenEXR in `dir`.
+fn upsampled(original: &EnvMap, width: usize, dir: &Path) -> PathBuf {
+    let height = width / 2;
+    let (ow, oh) = (original.grid.width, original.grid.height);
+    let pixels: Vec<[f32; 3]> =
+        (0..width * height).map(|i| original.pixels[(i / width * oh / height) * ow + i % width * ow / width]).collect();
+    let path = dir.join(format!("sunrise_{width}.exr"));
+    std::fs::write(&path, lightrig::output::encode_exr(width, height, &pixels).unwrap()).unwrap();
+    path
+}
+
+/// Times each published method at 256 lights on each size, best of RUNS: what `compare` spends
+/// on them.
+fn methods(original: &EnvMap, dir: &Path) {
+    let published: Vec<Method> = Method::ALL.into_iter().filter(|&m| m != Method::Sis).collect();
+    println!();
+    println!("| map | {} |", published.iter().map(|m| format!("{} 256 lights (s)", m.name())).collect::<Vec<_>>().join(" | "));
+    println!("|---|{}", "---|".repeat(published.len()));
+    for width in SIZES {
+        let loaded = load(&upsampled(original, width, dir), &LoadOptions::default()).unwrap();
+        let times: Vec<String> = published
+            .iter()
+            .map(|&method| {
+                let params = Params { budget: Budget::Lights(256), method, ..Params::default() };
+                let best = (0..RUNS)
+                    .map(|_| {
+                        let t = Instant::now();
+                        extract(&loaded, &params, &|_| {}).unwrap();
+                        t.elapsed().as_secs_f64()
+                    })
+                    .fold(f64::MAX, f64::min);
+                format!("{best:.3}")
+            })
+            .collect();
+        println!("| {width}x{} | {} |", width / 2, times.join(" | "));
+    }
 }
 
 /// Times reading cube maps and angular probes of `original`, best of RUNS.
