@@ -5,9 +5,10 @@
 //! scene declares it first) towards its direction with `point_at <0,0,0>`, colour = E/π:
 //! POV-Ray's diffuse has no 1/π, so with `finish { diffuse 1 ambient 0 }` a surface of pigment
 //! ρ renders ρE/π, as in every other target. Optional circular area lights span the light's
-//! angular diameter, up to 105° (`units::MAX_POV_AREA_LIGHT_DIAMETER` says why). The residual becomes dim fill lights by default — circular area lights as
-//! wide as the 4π/N cell each stands for, so their shadows are soft — or an HDR sky_sphere for
-//! radiosity scenes, mirrored with `scale <-1, 1, 1>` to match the rig's lat-long (REFERENCE.md).
+//! angular diameter, up to 105° (`units::MAX_POV_AREA_LIGHT_DIAMETER` says why). The residual
+//! becomes dim fill lights by default — circular area lights as wide as the 4π/N cell each
+//! stands for, so their shadows are soft — or an HDR sky_sphere for radiosity scenes, mirrored
+//! with `scale <-1, 1, 1>` to match the rig's lat-long (REFERENCE.md).
 //! `LightRig_Transform`, if the scene declares it, turns lights and sky together.
 
 use super::{c_quoted, num, residual, Exporter, FormatInfo, Options, PovResidual, Written};
