@@ -228,9 +228,7 @@ impl Tile {
             return None;
         }
         let sum = dirs.iter().zip(energy).map(|(d, &e)| d.as_dvec3() * e as f64).sum();
-        let axis = dirs.iter().map(|d| d.as_dvec3()).sum::<DVec3>().try_normalize().unwrap_or(DVec3::Z);
-        // The widest angle from the axis, from the chord (accurate at small angles).
-        let radius = dirs.iter().map(|d| 2.0 * ((d.as_dvec3() - axis).length() / 2.0).min(1.0).asin()).fold(0.0, f64::max);
+        let (axis, radius) = crate::sphere::bounding_cone(dirs.iter().map(|d| d.as_dvec3()));
         let radius = (radius + CONE_MARGIN).min(std::f64::consts::PI);
         let (sin_radius, cos_radius) = radius.sin_cos();
         Some(Tile { start, end: start + dirs.len(), sum, axis, radius, cos_radius, sin_radius })

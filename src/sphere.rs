@@ -30,6 +30,15 @@ pub fn uv_from_dir(d: DVec3) -> (f64, f64) {
     (u, v)
 }
 
+/// The cone around unit directions: the axis of their plain sum (+Z if they sum to nothing) and
+/// the widest angle from it, from the chord (accurate at small angles); (+Z, 0) for none.
+#[must_use]
+pub fn bounding_cone(dirs: impl Iterator<Item = DVec3> + Clone) -> (DVec3, f64) {
+    let axis = dirs.clone().sum::<DVec3>().try_normalize().unwrap_or(DVec3::Z);
+    let radius = dirs.map(|d| 2.0 * ((d - axis).length() / 2.0).min(1.0).asin()).fold(0.0, f64::max);
+    (axis, radius)
+}
+
 /// Angular diameter θ of a disk (spherical cap) of solid angle Ω: Ω = 2π(1 − cos(θ/2)), so
 /// θ = 2·acos(1 − Ω/2π) (REFERENCE.md, "Radiometry the rig must preserve").
 #[must_use]
@@ -258,6 +267,16 @@ impl LatLong {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_bounding_cone_holds_its_directions() {
+        let dirs = [DVec3::X, DVec3::new(1.0, 0.1, 0.0).normalize(), DVec3::new(1.0, 0.0, -0.2).normalize()];
+        let (axis, radius) = bounding_cone(dirs.iter().copied());
+        assert!((axis.length() - 1.0).abs() < 1e-12 && axis.x > 0.99);
+        let widest = dirs.iter().map(|d| axis.dot(*d).clamp(-1.0, 1.0).acos()).fold(0.0, f64::max);
+        assert!((radius - widest).abs() < 1e-9, "{radius} {widest}");
+        assert_eq!(bounding_cone(std::iter::empty()), (DVec3::Z, 0.0));
+    }
 
     #[test]
     fn solid_angles_sum_to_four_pi() {

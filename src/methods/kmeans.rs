@@ -42,9 +42,8 @@ fn tiles(grid: LatLong, dirs: &[Vec3]) -> Vec<Vec<Tile>> {
             let columns = (0..grid.width).step_by(side).map(|x| x..(x + side).min(grid.width));
             columns
                 .map(|columns| {
-                    let texels = || rows.clone().flat_map(|y| columns.clone().map(move |x| dirs[y * grid.width + x].as_dvec3()));
-                    let centre = texels().sum::<DVec3>().normalize();
-                    let radius = texels().map(|d| centre.dot(d).clamp(-1.0, 1.0).acos()).fold(0.0, f64::max);
+                    let texels = rows.clone().flat_map(|y| columns.clone().map(move |x| dirs[y * grid.width + x].as_dvec3()));
+                    let (centre, radius) = crate::sphere::bounding_cone(texels);
                     Tile { columns, rows: rows.clone(), centre, radius }
                 })
                 .collect()
