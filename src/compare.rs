@@ -100,7 +100,13 @@ pub fn compare(
     for &method in &methods {
         for &n in &counts {
             let params = Params { method, budget: Budget::Lights(n), ..*base };
-            stage(&format!("rig {} of {}: {}, {n} lights", rows.len() + 1, methods.len() * counts.len(), method.name()));
+            stage(&format!(
+                "rig {} of {}: {}, {}",
+                rows.len() + 1,
+                methods.len() * counts.len(),
+                method.name(),
+                crate::report::count(n, "light")
+            ));
             let start = Instant::now();
             let (rig, texels) = prepared.extract_with_texels(&params, &|_| {})?;
             let seconds = start.elapsed().as_secs_f64();
@@ -496,7 +502,7 @@ impl Sheet {
 
 /// A sheet's row titles: its light counts.
 fn row_titles(counts: &[usize]) -> Vec<String> {
-    counts.iter().map(|n| format!("{n} lights")).collect()
+    counts.iter().map(|&n| crate::report::count(n, "light")).collect()
 }
 
 /// What the lights sheet shows (crate::overlay).

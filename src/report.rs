@@ -152,8 +152,8 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     if let Some(c) = rig.clamped.filter(|c| c.pixels > 0) {
         let _ = writeln!(
             s,
-            "clamped {} pixels to zero ({} non-finite), {:.4}% of the energy",
-            c.pixels,
+            "clamped {} to zero ({} non-finite), {:.4}% of the energy",
+            count(c.pixels as usize, "pixel"),
             c.non_finite,
             100.0 * c.energy_fraction
         );
@@ -201,7 +201,13 @@ pub fn lights(rig: &Rig) -> String {
 }
 
 fn clamped_line(s: &mut String, c: &Clamped) {
-    let _ = writeln!(s, "clamped     {} pixels ({} non-finite), {:.4}% of the energy", c.pixels, c.non_finite, 100.0 * c.energy_fraction);
+    let _ = writeln!(
+        s,
+        "clamped     {} ({} non-finite), {:.4}% of the energy",
+        count(c.pixels as usize, "pixel"),
+        c.non_finite,
+        100.0 * c.energy_fraction
+    );
 }
 
 /// What `info` prints of a rig file: the map it was made from and how, the share of the map's

@@ -51,6 +51,9 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
     weird[100] = [65504.0, 65504.0, 65504.0];
     weird[200] = [1e30, 1e30, 1e30];
     cases.push(("weird", w, h, weird));
+    let mut one_nan = base.clone();
+    one_nan[5] = [f32::NAN, 1.0, 1.0];
+    cases.push(("one-nan", w, h, one_nan));
     for (name, w, h, pixels) in cases {
         let map = dir.path().join(format!("{name}.pfm"));
         std::fs::write(&map, pfm::encode(w, h, &pixels)).unwrap();
@@ -67,6 +70,8 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
             assert!(rig.lights[0].irradiance[0] / rig.energy.map[0] > 1.0 - 1e-12);
             let texel = lightrig::sphere::LatLong::new(w, h).texel_mean_dir(200 % w, 200 / w);
             assert!(degrees_between(glam::DVec3::from_array(rig.lights[0].direction), texel) < 1e-6);
+        } else if name == "one-nan" {
+            assert!(stderr(&out).contains("clamped 1 pixel to zero (1 non-finite)"), "{}", stderr(&out));
         } else {
             assert!(rig.lights.is_empty());
             assert!((rig.energy.map[0] / (2.0 * 4.0 * std::f64::consts::PI) - 1.0).abs() < 1e-6);
