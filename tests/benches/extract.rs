@@ -65,14 +65,17 @@ fn main() {
     resampling(&original, dir.path());
 }
 
-/// `original` upsampled to `width` × `width`/2, nearest texel, written as OpenEXR in `dir`.
+/// `original` upsampled to `width` × `width`/2, nearest texel, written as OpenEXR in `dir` once
+/// (the extraction table and the methods' table read the same file).
 fn upsampled(original: &EnvMap, width: usize, dir: &Path) -> PathBuf {
-    let height = width / 2;
-    let (ow, oh) = (original.grid.width, original.grid.height);
-    let pixels: Vec<[f32; 3]> =
-        (0..width * height).map(|i| original.pixels[(i / width * oh / height) * ow + i % width * ow / width]).collect();
     let path = dir.join(format!("sunrise_{width}.exr"));
-    std::fs::write(&path, lightrig::output::encode_exr(width, height, &pixels).unwrap()).unwrap();
+    if !path.exists() {
+        let height = width / 2;
+        let (ow, oh) = (original.grid.width, original.grid.height);
+        let pixels: Vec<[f32; 3]> =
+            (0..width * height).map(|i| original.pixels[(i / width * oh / height) * ow + i % width * ow / width]).collect();
+        std::fs::write(&path, lightrig::output::encode_exr(width, height, &pixels).unwrap()).unwrap();
+    }
     path
 }
 
