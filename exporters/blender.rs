@@ -7,7 +7,7 @@
 //! The rig travels as a JSON string literal parsed with `json.loads`: JSON string escapes are
 //! valid Python escapes, so nothing in a file name can become code.
 
-use super::{residual, Exporter, FormatInfo, Options, Written};
+use super::{irradiance_fits_f32, residual, Exporter, FormatInfo, Options, Written};
 use crate::error::Result;
 use crate::rig::Rig;
 
@@ -33,6 +33,7 @@ impl Exporter for BlenderScript {
     }
 
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
+        irradiance_fits_f32(rig, "Blender")?;
         let image = if options.blender_world { residual::image_file(rig, options)? } else { None };
         let rig_json = String::from_utf8(rig.to_json()).expect("rig JSON is UTF-8");
         let literal = |s: &str| serde_json::to_string(s).expect("strings serialise");

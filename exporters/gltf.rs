@@ -9,7 +9,7 @@
 //! own carries the whole map's energy.
 
 use super::residual::fill_lights;
-use super::{Exporter, FormatInfo, GltfUnits, Options, Written};
+use super::{fits_f32, Exporter, FormatInfo, GltfUnits, Options, Written};
 use crate::error::{Error, Result};
 use crate::rig::{Rig, GENERATOR};
 use crate::units::{gltf_directional, gltf_from_rig, orientation_towards};
@@ -55,7 +55,7 @@ impl Exporter for Gltf {
     }
 
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
-        let root = document(rig, options);
+        let root = document(rig, options)?;
         let json = gltf_json::serialize::to_vec_pretty(&root).map_err(|e| Error::invalid(format!("could not serialise glTF: {e}")))?;
         let main = if self.binary {
             let glb =
@@ -70,7 +70,7 @@ impl Exporter for Gltf {
     }
 }
 
-fn document(rig: &Rig, options: &Options) -> gltf_json::Root {
+fn document(rig: &Rig, options: &Options) -> Result<gltf_json::Root> {
     let unitless = options.gltf_units == GltfUnits::Unitless;
     let fills = fill_lights(rig, options.fill_lights);
     let all = rig
@@ -83,6 +83,7 @@ fn document(rig: &Rig, options: &Options) -> gltf_json::Root {
     let mut nodes = Vec::new();
     for (i, (name, direction, irradiance)) in all.enumerate() {
         let (colour, intensity) = gltf_directional(irradiance, unitless);
+        fits_f32(intensity, "glTF", &name, if unitless { "intensity" } else { "intensity in lux" })?;
         lights.push(khr::Light {
             color: colour.map(|c| c as f32),
             extensions: None,
@@ -122,7 +123,7 @@ fn document(rig: &Rig, options: &Options) -> gltf_json::Root {
         extras: serde_json::value::to_raw_value(&provenance).ok(),
         ..Default::default()
     });
-    gltf_json::Root {
+    Ok(gltf_json::Root {
         asset: gltf_json::Asset { generator: Some(GENERATOR.into()), version: "2.0".into(), ..Default::default() },
         scene: Some(Index::new(0)),
         scenes: vec![gltf_json::Scene {
@@ -137,5 +138,5 @@ fn document(rig: &Rig, options: &Options) -> gltf_json::Root {
             khr_lights_punctual: Some(gltf_json::extensions::root::KhrLightsPunctual { lights }),
         }),
         ..Default::default()
-    }
+    })
 }

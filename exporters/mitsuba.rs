@@ -7,7 +7,7 @@
 //! centre faces +Z; `rotate y 90` turns it to +X, where the rig's lat-long centre is
 //! (checked by evaluating the emitter in tests/python).
 
-use super::{light_names, num, residual, Exporter, FormatInfo, Options, Written};
+use super::{irradiance_fits_f32, light_names, num, residual, Exporter, FormatInfo, Options, Written};
 use crate::error::{Error, Result};
 use crate::rig::{Rig, GENERATOR};
 use crate::units::mitsuba_travel_from_rig;
@@ -30,6 +30,7 @@ impl Exporter for Mitsuba {
     }
 
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written> {
+        irradiance_fits_f32(rig, "Mitsuba")?;
         let image = residual::image_file(rig, options)?;
         let image_name = image.as_ref().map(|(name, _)| name.as_str());
         let xml = scene(rig, image_name, &options.safe_stem()).map_err(|e| Error::invalid(format!("could not write XML: {e}")))?;

@@ -142,6 +142,28 @@ pub fn light_names(rig: &Rig, reserved: &str, name_of: impl Fn(&str) -> String) 
     names
 }
 
+/// `value`, light `id`'s `quantity` in `format`'s units, refused unless it fits the 32-bit float
+/// that format keeps it in (glTF, USD, Mitsuba and Blender do; POV-Ray keeps doubles): past
+/// f32's largest, 3.4e38, a glTF file would hold null and the others an infinity. A map with a
+/// corrupt texel near that largest value makes such a light; real suns are 1e5–1e6.
+pub(crate) fn fits_f32(value: f64, format: &str, id: &str, quantity: &str) -> Result<()> {
+    if (value as f32).is_finite() {
+        Ok(())
+    } else {
+        Err(Error::invalid(format!(
+            "light {id:?}: its {quantity}, {value:.3e}, is past the largest 32-bit float ({:.3e}), which {format} keeps it in; \
+             the map's values are too large for {format}",
+            f32::MAX
+        )))
+    }
+}
+
+/// [`fits_f32`] for every light's irradiance, in a format that keeps E as it is (Mitsuba's
+/// directional emitters, Blender's sun strength and colour).
+fn irradiance_fits_f32(rig: &Rig, format: &str) -> Result<()> {
+    rig.lights.iter().try_for_each(|l| fits_f32(l.irradiance.into_iter().fold(0.0, f64::max), format, &l.id, "irradiance"))
+}
+
 /// What names a writer: for `--format`, for extensions, for `--help`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FormatInfo {

@@ -13,7 +13,7 @@
 //! which matches the rig frame's (and Blender's) lat-long (REFERENCE.md); Z-up, (90, 0, 90)
 //! first turns the top to +Z, then the centre from −Y to +X.
 
-use super::{c_quoted, light_names, num, residual, Exporter, FormatInfo, Options, UsdLights, Written};
+use super::{c_quoted, fits_f32, light_names, num, residual, Exporter, FormatInfo, Options, UsdLights, Written};
 use crate::error::Result;
 use crate::rig::{Rig, GENERATOR};
 use crate::units::{
@@ -71,6 +71,7 @@ impl Exporter for Usda {
                 UsdLights::Sphere => {
                     let diameter = usd_sphere_diameter(light.angular_diameter);
                     let (y, colour) = luminance_and_colour(sphere_light_radiance(light.irradiance, diameter));
+                    fits_f32(y, "USD", &light.id, "radiance")?;
                     let p = usd_from_rig(direction, up) * distance;
                     let radius = sphere_radius_subtending(distance, diameter);
                     let _ = writeln!(s, "    def SphereLight \"{name}\"");
@@ -85,6 +86,7 @@ impl Exporter for Usda {
                 }
                 UsdLights::Distant => {
                     let (y, colour) = luminance_and_colour(light.irradiance);
+                    fits_f32(y, "USD", &light.id, "irradiance")?;
                     let q = orientation_towards(usd_from_rig(direction, up));
                     let _ = writeln!(s, "    def DistantLight \"{name}\"");
                     let _ = writeln!(s, "    {{");

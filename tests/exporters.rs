@@ -207,3 +207,26 @@ fn rig_files_are_validated_on_read() {
         assert!(err.contains(needle), "{needle:?} not in {err:?}");
     }
 }
+
+/// A light too bright for a 32-bit float in a writer's units is refused by the writers that keep
+/// one (glTF's lux are 683 × E, USD's sphere lights hold radiance E / (π sin²α)), naming the
+/// light, rather than written as null or an infinity; POV-Ray keeps doubles and writes it.
+#[test]
+fn a_light_past_f32_is_refused_by_the_writers_that_keep_f32() {
+    let good = String::from_utf8(sample_rig().to_json()).unwrap();
+    for (e, refused) in [(1e38, &["gltf", "glb", "usda"][..]), (1e39, &["gltf", "glb", "usda", "blender", "mitsuba"][..])] {
+        let mut edited: serde_json::Value = serde_json::from_str(&good).unwrap();
+        let hot = serde_json::json!({"id": "hot", "direction": [0.0, 0.0, 1.0], "irradiance": [e, e, e], "angular_diameter": 0.01});
+        edited["lights"].as_array_mut().unwrap().push(hot);
+        let rig = Rig::from_json(&serde_json::to_vec(&edited).unwrap()).unwrap();
+        for writer in REGISTRY {
+            let written = writer.write(&rig, &Options::default());
+            if refused.contains(&writer.name()) {
+                let err = written.err().unwrap_or_else(|| panic!("{} wrote E = {e:e}", writer.name())).to_string();
+                assert!(err.contains("light \"hot\"") && err.contains("32-bit float"), "{err}");
+            } else {
+                assert!(written.is_ok(), "{} at E = {e:e}", writer.name());
+            }
+        }
+    }
+}

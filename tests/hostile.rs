@@ -93,6 +93,23 @@ fn a_broken_rig_file_is_refused_and_nothing_is_written() {
     }
 }
 
+/// A corrupt texel near f32's largest value is a light whose glTF intensity (683 × E) no
+/// 32-bit float holds: the run fails naming it, and writes neither the glTF nor the rig.
+#[test]
+fn a_map_too_bright_for_gltf_fails_and_nothing_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let (w, h) = (64, 32);
+    let mut pixels = vec![[0.5f32, 0.5, 0.5]; w * h];
+    pixels[w * h / 2 + 20] = [3e38, 3e38, 3e38];
+    let map = dir.path().join("corrupt.pfm");
+    std::fs::write(&map, pfm::encode(w, h, &pixels)).unwrap();
+    let (rig, gltf) = (dir.path().join("corrupt.json"), dir.path().join("corrupt.gltf"));
+    let done = lightrig(&[os("extract"), map.as_os_str(), os("-o"), rig.as_os_str(), os("-o"), gltf.as_os_str()]);
+    assert_eq!(done.status.code(), Some(1), "{}", stderr(&done));
+    assert!(stderr(&done).contains("corrupt.gltf: light \"light-000\"") && stderr(&done).contains("32-bit float"), "{}", stderr(&done));
+    assert!(!rig.exists() && !gltf.exists());
+}
+
 #[test]
 fn an_output_under_a_file_is_an_error() {
     let dir = tempfile::tempdir().unwrap();
