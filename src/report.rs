@@ -41,6 +41,17 @@ pub struct BatchMap {
     pub errors: Option<(Metrics, f64)>,
 }
 
+/// A radiance, luminance statistic or energy as the summaries print it: to four decimals, or
+/// from a million on in scientific notation with four decimals (a map with a corrupt texel of
+/// 3e38 printed a τ of 37 digits).
+fn value(x: f64) -> String {
+    if x.abs() < 1e6 {
+        format!("{x:.4}")
+    } else {
+        format!("{x:.4e}")
+    }
+}
+
 /// "1 light", "2 lights": `n` and `noun`, plural but for one.
 pub fn count(n: usize, noun: &str) -> String {
     if n == 1 {
@@ -103,17 +114,17 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
         let t = &p.threshold;
         let _ = writeln!(
             s,
-            "{}: {}x{} {}{}, {}; τ = {:.4} (μ {:.4} + λ {} × σ {:.4}), {}",
+            "{}: {}x{} {}{}, {}; τ = {} (μ {} + λ {} × σ {}), {}",
             src.path,
             src.width,
             src.height,
             src.format.name(),
             src.layer.as_ref().map(|l| format!(" layer {l}")).unwrap_or_default(),
             src.projection.name(),
-            t.tau,
-            t.mean,
+            value(t.tau),
+            value(t.mean),
             t.lambda,
-            t.sigma,
+            value(t.sigma),
             count(p.components, "bright component")
         );
         if let Some(primaries) = &src.primaries {
@@ -141,10 +152,10 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     let (map_y, lights_y, residual_y) = (luminance(e.map), luminance(e.lights), luminance(e.residual));
     let _ = writeln!(
         s,
-        "energy R {:.4} G {:.4} B {:.4} = lights {:.2}% + residual {:.2}% (sums agree to {:.1e})",
-        e.map[0],
-        e.map[1],
-        e.map[2],
+        "energy R {} G {} B {} = lights {:.2}% + residual {:.2}% (sums agree to {:.1e})",
+        value(e.map[0]),
+        value(e.map[1]),
+        value(e.map[2]),
         percent(lights_y, map_y),
         percent(residual_y, map_y),
         (0..3).map(|c| ((e.lights[c] + e.residual[c] - e.map[c]) / e.map[c].max(f64::MIN_POSITIVE)).abs()).fold(0.0, f64::max)
@@ -243,7 +254,7 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
     let method = p.map(|p| format!("{}, λ {}", p.method, p.lambda)).unwrap_or_else(|| "none named".into());
     let _ = writeln!(s, "method      {method}; residual SH order {}", rig.residual.sh_order);
     let e = &rig.energy;
-    let _ = writeln!(s, "energy      R {:.4}  G {:.4}  B {:.4}  (the map's, Σ L·Ω)", e.map[0], e.map[1], e.map[2]);
+    let _ = writeln!(s, "energy      R {}  G {}  B {}  (the map's, Σ L·Ω)", value(e.map[0]), value(e.map[1]), value(e.map[2]));
     if let Some(clamped) = &rig.clamped {
         clamped_line(&mut s, clamped);
     }
@@ -329,15 +340,15 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
         let _ = writeln!(s, "resampled   {}x{} lat-long, energy conserved", map.grid.width, map.grid.height);
     }
     let _ = writeln!(s, "sha256      {}", src.sha256);
-    let _ = writeln!(s, "energy      R {:.4}  G {:.4}  B {:.4}  (Σ L·Ω)", energy[0], energy[1], energy[2]);
+    let _ = writeln!(s, "energy      R {}  G {}  B {}  (Σ L·Ω)", value(energy[0]), value(energy[1]), value(energy[2]));
     clamped_line(&mut s, &loaded.clamped);
     let threshold = Threshold::measure(map, lambda);
-    let _ = writeln!(s, "luminance   μ {:.4}  σ {:.4}", threshold.mean, threshold.sigma);
+    let _ = writeln!(s, "luminance   μ {}  σ {}", value(threshold.mean), value(threshold.sigma));
     let mut found: Vec<Light> =
         components::find(map, &threshold).into_iter().enumerate().map(|(i, c)| Light::from_texels(map, c.texels, i)).collect();
     found.sort_by(Light::brightest_first);
     let shown = if spots > 0 && !found.is_empty() { "; the brightest:" } else { "" };
-    let _ = writeln!(s, "bright spots {} above τ(λ = {}) {:.4}{shown}", found.len(), threshold.lambda, threshold.tau);
+    let _ = writeln!(s, "bright spots {} above τ(λ = {}) {}{shown}", found.len(), threshold.lambda, value(threshold.tau));
     for spot in found.iter().take(spots) {
         let (az, el) = az_el(spot.direction.to_array());
         let (u, v) = crate::sphere::uv_from_dir(spot.direction);

@@ -66,6 +66,9 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
             let clamped = rig.clamped.expect("extract says what it clamped");
             assert_eq!((clamped.pixels, clamped.non_finite), (3, 3));
             assert!(stderr(&out).contains("clamped 3 pixels"), "{}", stderr(&out));
+            // σ, 1.6e28 here, in an exponent's form rather than 29 digits.
+            let sigma = stderr(&out).split("σ ").nth(1).and_then(|rest| rest.split(')').next()).map(str::to_owned).unwrap_or_default();
+            assert!(sigma.contains('e') && sigma.parse::<f64>().is_ok_and(|s| s > 1e6), "σ printed as {sigma:?}");
             // The 1e30 texel outweighs the rest of the map by 1e29: the first light is it.
             assert!(rig.lights[0].irradiance[0] / rig.energy.map[0] > 1.0 - 1e-12);
             let texel = lightrig::sphere::LatLong::new(w, h).texel_mean_dir(200 % w, 200 / w);
