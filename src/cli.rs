@@ -155,8 +155,8 @@ pub struct ExtractArgs {
     pub method: crate::methods::Method,
     /// Make exactly N lights (fewer when fewer texels are above the threshold): each next light
     /// goes where it removes the most energy² × radius, and the clusters are then refined (up to
-    /// 1024 lights also by a descent on the fidelity metrics, the longest stage: half a minute at
-    /// 1024).
+    /// 1024 lights also by a descent on the fidelity metrics, the longest stage: 1–2 s at 64
+    /// lights, 5–16 s at 1024 on the shared 1K maps).
     #[arg(long, help_heading = "Lights", value_name = "N", default_value_t = DEFAULT_LIGHTS, conflicts_with = "epsilon", value_parser = light_count)]
     pub lights: usize,
     /// Instead of --lights: the smallest number of lights whose occlusion error (see
