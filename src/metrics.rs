@@ -400,7 +400,13 @@ impl Reference {
         Metrics {
             unshadowed,
             occlusion,
-            energy_ratio: std::array::from_fn(|c| if self.energy[c] > 0.0 { (lights[c] + r.energy[c]) / self.energy[c] } else { 1.0 }),
+            // A channel the map has none of is kept whole by a rig with none either; a rig
+            // measured against another map may have some there: infinitely more.
+            energy_ratio: std::array::from_fn(|c| match (lights[c] + r.energy[c], self.energy[c]) {
+                (kept, map) if map > 0.0 => kept / map,
+                (kept, _) if kept > 0.0 => f64::INFINITY,
+                _ => 1.0,
+            }),
         }
     }
 

@@ -307,7 +307,8 @@ pub fn errors(metrics: &Metrics, render_error: f64) -> String {
         100.0 * metrics.occlusion,
         100.0 * render_error
     );
-    let _ = writeln!(s, "kept        R {:.2}%  G {:.2}%  B {:.2}% of the map's energy (lights + residual)", e[0], e[1], e[2]);
+    let kept = |r: f64| if r.is_finite() { format!("{r:.2}%") } else { "∞ (the map has none)".into() };
+    let _ = writeln!(s, "kept        R {}  G {}  B {} of the map's energy (lights + residual)", kept(e[0]), kept(e[1]), kept(e[2]));
     s
 }
 

@@ -528,6 +528,11 @@ fn info_measures_a_rig_against_its_map_as_compare_does() {
     // Another map is measured, and said to be another.
     let other = shared_hdri("blender-data_studio.exr");
     assert!(measure(&rig_path, &other).contains("(not the file the rig was made from: its SHA-256 differs)"));
+    // A map with no green and no blue keeps none of the rig's there: infinitely more, not 100%.
+    let red = dir.path().join("red.pfm");
+    std::fs::write(&red, lightrig::input::pfm::encode(64, 32, &vec![[1.0, 0.0, 0.0]; 64 * 32])).unwrap();
+    let against_red = measure(&rig_path, &red);
+    assert!(against_red.contains("%  G ∞ (the map has none)  B ∞ (the map has none) of the map's energy"), "{against_red}");
     let out = lightrig(&["info", path(&map), "--map", path(&map)]);
     assert!(!out.status.success() && stderr(&out).contains("a map: --map measures a rig file against its map"), "{}", stderr(&out));
     // The map is read as a map is, within --max-pixels; standard input holds one file.
