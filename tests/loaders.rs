@@ -61,6 +61,21 @@ fn a_luminance_only_exr_reads_as_grey() {
     assert_eq!(loaded.map.pixels[w + 3], [4.0, 4.0, 4.0]);
 }
 
+/// OpenEXR's luminance-chroma form (Y, RY, BY) is refused by name rather than read as its grey
+/// Y: the colour would be lost without a word.
+#[test]
+fn a_luminance_chroma_exr_is_refused_rather_than_read_as_grey() {
+    let chroma = |prefix: &str| [(format!("{prefix}Y"), 1.0), (format!("{prefix}RY"), 0.5), (format!("{prefix}BY"), -0.3)].to_vec();
+    for (channels, which) in [(chroma(""), "OpenEXR file holds"), (chroma("sky."), "OpenEXR layer sky holds")] {
+        let err = load_bytes(&exr_of_channels(&channels), "yc.exr", &LoadOptions::default()).unwrap_err();
+        assert!(matches!(err, lightrig::Error::Unsupported(_)));
+        assert!(err.to_string().contains(&format!("{which} luminance and chroma (Y, RY, BY)")), "{err}");
+    }
+    // Y alone is luminance, read as grey; R, G, B beside the chroma win.
+    let rgb_too = [chroma(""), layer("", "RGB", &[1.0, 2.0, 3.0])].concat();
+    assert_eq!(load_bytes(&exr_of_channels(&rgb_too), "rgb.exr", &LoadOptions::default()).unwrap().map.pixels[0], [1.0, 2.0, 3.0]);
+}
+
 #[test]
 fn an_exr_without_colour_channels_is_refused_by_name() {
     use exr::prelude::*;

@@ -1,9 +1,9 @@
 //! OpenEXR reader, on the `exr` crate: every compression it decodes (DWAA/DWAB included), half
-//! or float samples, and either R, G, B channels or a single luminance channel Y — the file's
-//! own, or one layer's of a multilayer or multi-part file (`colour_layer`), by name with
-//! `--layer`. The `chromaticities` attribute (else a linear `colorInteropID`) says which RGB
-//! primaries the samples are in, the `envmap` attribute which projection (lat-long or cube) the
-//! image is in.
+//! or float samples, and either R, G, B channels or a single luminance channel Y (with RY and
+//! BY beside it, refused by name) — the file's own, or one layer's of a multilayer or
+//! multi-part file (`colour_layer`), by name with `--layer`. The `chromaticities` attribute
+//! (else a linear `colorInteropID`) says which RGB primaries the samples are in, the `envmap`
+//! attribute which projection (lat-long or cube) the image is in.
 //!
 //! The header is read first so that the size limit is checked before any pixel is allocated, and
 //! the samples are collected straight into the interleaved buffer (no per-channel copies).
@@ -23,6 +23,9 @@ use std::io::Cursor;
 enum Layout {
     Rgb,
     Luminance,
+    /// Y with RY and BY, as OpenEXR's RgbaOutputFile writes its YC modes (chroma subsampled
+    /// 2 × 2, which the exr crate does not read): refused, as Y alone would lose the colour.
+    LuminanceChroma,
 }
 
 /// A layer whose colour can be read: its part, the prefix of its channels' names ("" for the
@@ -109,7 +112,11 @@ fn colour_layers(headers: &[Header]) -> Vec<Layer<'_>> {
             let layout = if ["R", "G", "B"].iter().all(|c| has(format!("{prefix}{c}"))) {
                 Layout::Rgb
             } else if has(format!("{prefix}Y")) {
-                Layout::Luminance
+                if has(format!("{prefix}RY")) && has(format!("{prefix}BY")) {
+                    Layout::LuminanceChroma
+                } else {
+                    Layout::Luminance
+                }
             } else {
                 continue;
             };
@@ -201,13 +208,20 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Res
             let image = PartOf { part, channels }.all_attributes().from_buffered(Cursor::new(bytes)).map_err(from_exr)?;
             image.layer_data.pixels.1
         }
+        Layout::LuminanceChroma => {
+            let which = if layer.name().is_empty() { "file".to_string() } else { format!("layer {}", layer.name()) };
+            return Err(Error::unsupported(format!(
+                "OpenEXR {which} holds luminance and chroma (Y, RY, BY), which lightrig does not read: Y alone would lose its \
+                 colour; save the map as R, G, B"
+            )));
+        }
     };
     let name = layer.name();
     let layers = colour_layers(&meta.headers).iter().map(Layer::shown).collect();
     // Luminance is luminance in any primaries; only R, G, B are converted.
     let primaries = match layer.layout {
         Layout::Rgb => layer.header.shared_attributes.chromaticities.map(Chromaticities::from).or_else(|| interop_primaries(layer.header)),
-        Layout::Luminance => None,
+        Layout::Luminance | Layout::LuminanceChroma => None,
     };
     let projection = layer.header.own_attributes.environment_map.map(|map| match map {
         EnvironmentMap::LatitudeLongitude => super::Projection::Latlong,
