@@ -58,12 +58,14 @@ fn assign(grid: LatLong, dirs: &[Vec3], tiles: &[Vec<Tile>], centres: &[Vec3]) -
     let band_len = tiles[0][0].rows.len() * grid.width;
     assignment.par_chunks_mut(band_len).zip(tiles).for_each(|(out, band)| {
         let first_row = band[0].rows.start;
-        let mut candidates = Vec::new();
+        let (mut dots, mut candidates) = (Vec::new(), Vec::new());
         for tile in band {
-            let nearest = centres.iter().map(|c| tile.centre.dot(c.as_dvec3())).fold(-1.0, f64::max).clamp(-1.0, 1.0).acos();
+            dots.clear();
+            dots.extend(centres.iter().map(|c| tile.centre.dot(c.as_dvec3())));
+            let nearest = dots.iter().copied().fold(-1.0, f64::max).clamp(-1.0, 1.0).acos();
             let reach = (nearest + 2.0 * tile.radius + ROUNDING_SLACK).min(std::f64::consts::PI).cos();
             candidates.clear();
-            candidates.extend((0..centres.len()).filter(|&k| tile.centre.dot(centres[k].as_dvec3()) >= reach));
+            candidates.extend((0..centres.len()).filter(|&k| dots[k] >= reach));
             for y in tile.rows.clone() {
                 for x in tile.columns.clone() {
                     let d = dirs[y * grid.width + x];
