@@ -185,7 +185,7 @@ pub struct ExtractArgs {
     /// Batch mode: write each map's outputs into DIR, named after the map (DIR/NAME.json ...).
     /// Maps are processed in parallel; a bad map is reported and skipped, and the exit code is 1
     /// if any failed.
-    #[arg(long, help_heading = "Batch mode", value_name = "DIR")]
+    #[arg(long, help_heading = "Batch mode", value_name = "DIR", conflicts_with = "format")]
     pub out_dir: Option<PathBuf>,
     /// The formats to write for each map, by extension (json, gltf, glb, usda, inc, py, xml),
     /// and png for the rig drawn on its map, as --overlay draws it.
@@ -195,7 +195,8 @@ pub struct ExtractArgs {
         value_name = "EXT,...",
         value_delimiter = ',',
         default_value = "json",
-        conflicts_with = "output"
+        conflicts_with = "output",
+        value_parser = batch_format
     )]
     pub formats: Vec<String>,
     /// How many maps at once (default: the number of cores).
@@ -382,6 +383,21 @@ fn light_count(s: &str) -> Result<usize, String> {
         Ok(n) if (1..=MAX_LIGHTS).contains(&n) => Ok(n),
         _ => Err(format!("not a light count from 1 to {MAX_LIGHTS}")),
     }
+}
+
+/// An extension batch mode writes (`--formats`): the rig's json, a writer's, or png for the
+/// overlay. A writer's name is answered with its extension.
+fn batch_format(s: &str) -> Result<String, String> {
+    use crate::exporters::{by_name, REGISTRY};
+    let ext = s.trim().to_ascii_lowercase();
+    let writers = REGISTRY.iter().flat_map(|w| w.info().extensions.iter().copied());
+    let known: Vec<&str> = std::iter::once("json").chain(writers).chain(["png"]).collect();
+    if known.contains(&ext.as_str()) {
+        return Ok(ext);
+    }
+    let named = if ext == "rig" { Some("json") } else { by_name(&ext).map(|w| w.info().extensions[0]) };
+    let hint = named.map(|e| format!("; {ext} files end in .{e}: --formats {e}")).unwrap_or_default();
+    Err(format!("not an extension batch mode writes ({}){hint}", known.join(", ")))
 }
 
 /// A finite number (`--lambda`).

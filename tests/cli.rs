@@ -752,6 +752,25 @@ fn bad_usage_exits_2() {
     }
     let out = lightrig(&["extract", "x.exr", "y.exr", "--out-dir", "d", "--jobs", "0"]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    // --formats takes extensions, and answers a writer's name with its extension.
+    for (formats, hint) in
+        [("json,rig", "; rig files end in .json: --formats json"), ("POVRAY", "; povray files end in .inc"), ("gltf,foo", ")\n")]
+    {
+        let out = lightrig(&["extract", "x.exr", "y.exr", "--out-dir", "d", "--formats", formats]);
+        assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+        let message = stderr(&out);
+        assert!(
+            message.contains("not an extension batch mode writes (json, gltf, glb, usda, inc, py, xml, png)") && message.contains(hint),
+            "{message}"
+        );
+    }
+    // --format names one output's format, which in batch mode would write glTF into NAME.json.
+    let out = lightrig(&["extract", "x.exr", "y.exr", "--out-dir", "d", "--format", "gltf"]);
+    assert!(
+        out.status.code() == Some(2) && stderr(&out).contains("'--out-dir <DIR>' cannot be used with '--format <F>'"),
+        "{}",
+        stderr(&out)
+    );
     // Batch mode's options without batch mode would be ignored: refused instead.
     for (option, value) in [("--formats", "gltf"), ("--jobs", "2"), ("--max-memory", "100")] {
         let out = extract(option, value);
