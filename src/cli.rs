@@ -182,7 +182,8 @@ pub struct ExtractArgs {
     #[command(flatten)]
     #[allow(missing_docs)]
     pub map: MapArgs,
-    /// Batch mode: write each map's outputs into DIR, named after the map (DIR/NAME.json ...).
+    /// Batch mode: write each map's outputs into DIR (made if missing), named after the map
+    /// (DIR/NAME.json ...).
     /// Maps are processed in parallel; a bad map is reported and skipped, and the exit code is 1
     /// if any failed.
     #[arg(long, help_heading = "Batch mode", value_name = "DIR", conflicts_with = "format")]

@@ -229,8 +229,9 @@ fn notes(map: &Path, loaded: &Loaded, rig: &Rig, export: &WriterArgs, targets: &
 /// table at the end; exit code 1 if any map failed.
 fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let dir = args.out_dir.as_deref().expect("batch mode has --out-dir");
-    if !dir.is_dir() {
-        return Err(Error::invalid(format!("output folder {} does not exist", dir.display())));
+    // The folder is made, as compare's is, when the first map's files are written.
+    if let Some(file) = dir.ancestors().find(|a| a.exists()).filter(|a| !a.is_dir()) {
+        return Err(Error::invalid("is a file, not a folder for the maps' outputs").in_file(file));
     }
     let outputs_of = |map: &Path| -> Vec<PathBuf> {
         let stem = map.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
@@ -249,8 +250,11 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         let (overlays, outputs): (Vec<PathBuf>, Vec<PathBuf>) =
             outputs_of(map).into_iter().partition(|path| lightrig::output::is_png(path));
         let targets = args.export.targets(&outputs)?;
-        for path in targets.iter().map(|(path, _)| path).chain(&overlays) {
-            lightrig::output::check_target(path, &maps)?;
+        // In a folder not yet made, no output can be a folder or an input.
+        if dir.is_dir() {
+            for path in targets.iter().map(|(path, _)| path).chain(&overlays) {
+                lightrig::output::check_target(path, &maps)?;
+            }
         }
         if let Some(other) = seen.insert(outputs_of(map), map) {
             return Err(Error::invalid(format!(
@@ -273,6 +277,7 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
                 files.add(path, overlay_png(&loaded, &rig, &texels, path)?);
             }
             drop(texels);
+            std::fs::create_dir_all(dir).map_err(|e| Error::from(e).in_file(dir))?;
             files.commit()?;
             // What --target-error found, then the notes, after the table as extract says them.
             let searched = found.iter().map(|f| format!("{}: {f}", map.display()));

@@ -807,6 +807,32 @@ fn bad_input_exits_1_names_the_file_and_writes_nothing() {
     }
 }
 
+/// Batch mode makes its folder, parents too, as compare does, but only once a map's files are
+/// written: a batch whose every map fails leaves nothing, and a folder under a file is refused
+/// before any map is read.
+#[test]
+fn batch_mode_makes_its_folder_once_a_map_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let (map, broken) = (dir.path().join("grey.pfm"), dir.path().join("broken.pfm"));
+    std::fs::write(&map, lightrig::input::pfm::encode(64, 32, &vec![[0.5, 0.5, 0.5]; 64 * 32])).unwrap();
+    std::fs::write(&broken, b"PF\n64 32\n-1.0\n").unwrap();
+    let out_dir = dir.path().join("made/for/it");
+    let batch = lightrig(&["extract", path(&map), path(&broken), "--out-dir", path(&out_dir), "--formats", "json,png"]);
+    assert_eq!(batch.status.code(), Some(1), "{}", stderr(&batch));
+    let mut made: Vec<_> = std::fs::read_dir(&out_dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    made.sort();
+    assert_eq!(made, ["grey.json", "grey.png"]);
+    let nowhere = dir.path().join("nowhere");
+    let failed = lightrig(&["extract", path(&broken), path(&broken.with_file_name("missing.pfm")), "--out-dir", path(&nowhere)]);
+    assert!(failed.status.code() == Some(1) && stderr(&failed).contains("2 of 2 maps failed"), "{}", stderr(&failed));
+    assert!(!nowhere.exists());
+    let under_a_file = map.join("out");
+    let refused = lightrig(&["-v", "extract", path(&map), path(&broken), "--out-dir", path(&under_a_file)]);
+    let said = stderr(&refused);
+    assert!(refused.status.code() == Some(1) && said.contains("grey.pfm: is a file, not a folder for the maps' outputs"), "{said}");
+    assert!(!said.contains("reading") && !said.contains("FAILED"), "refused before the work: {said}");
+}
+
 #[test]
 fn an_unwritable_output_is_an_error_and_an_old_file_survives() {
     let dir = tempfile::tempdir().unwrap();
