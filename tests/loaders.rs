@@ -585,6 +585,17 @@ fn an_exr_that_says_it_is_a_cube_map_is_read_as_one() {
     // Six squares stacked, not declared: the user is asked, not guessed for.
     let err = load_bytes(&pfm::encode(face, 6 * face, &pixels), "strip.pfm", &LoadOptions::default()).unwrap_err();
     assert!(err.to_string().contains("--projection cube") && err.to_string().contains("16x96"), "{err}");
+    // The layouts lightrig does not read are named by their shape; another shape is only not 2:1.
+    for (w, h, layout) in [
+        (64, 48, " (the shape of a cube map's horizontal cross"),
+        (48, 64, " (the shape of a cube map's vertical cross"),
+        (96, 16, " (the shape of a cube map's faces side by side"),
+        (64, 16, ""),
+    ] {
+        let err = load_bytes(&pfm::encode(w, h, &test_pixels(w, h)), "odd.pfm", &LoadOptions::default()).unwrap_err().to_string();
+        assert!(err.starts_with(&format!("a lat-long map must be 2:1, this one is {w}x{h}{layout}")), "{err}");
+        assert_eq!(err.contains("lightrig does not read"), !layout.is_empty(), "{err}");
+    }
 }
 
 #[test]

@@ -376,7 +376,16 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
                 raw.width, raw.height
             )))
         }
-        None => return Err(shape_error(format!("a lat-long map must be 2:1, this one is {}x{}", raw.width, raw.height))),
+        None => {
+            // The cube layouts game engines ship, which lightrig does not read.
+            let layout = match (raw.width, raw.height) {
+                (w, h) if 3 * w == 4 * h => " (the shape of a cube map's horizontal cross, which lightrig does not read)",
+                (w, h) if 4 * w == 3 * h => " (the shape of a cube map's vertical cross, which lightrig does not read)",
+                (w, h) if w == 6 * h => " (the shape of a cube map's faces side by side, which lightrig does not read)",
+                _ => "",
+            };
+            return Err(shape_error(format!("a lat-long map must be 2:1, this one is {}x{}{layout}", raw.width, raw.height)));
+        }
     };
     // After the shape is known good: a refused map is not converted first.
     let primaries = match options.primaries.of(raw.primaries) {
