@@ -46,7 +46,13 @@ pub struct BatchMap {
 /// 3e38 printed a τ of 37 digits).
 fn value(x: f64) -> String {
     if x.abs() < 1e6 {
-        format!("{x:.4}")
+        // A negative rounded to nothing (τ = μ − σ where the two agree but for rounding) is 0.
+        let fixed = format!("{x:.4}");
+        if fixed == "-0.0000" {
+            fixed[1..].to_string()
+        } else {
+            fixed
+        }
     } else {
         format!("{x:.4e}")
     }

@@ -82,6 +82,19 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
     }
 }
 
+/// Half the sphere black and half 3.7: μ and σ are both 1.85, and τ = μ − σ comes to −2.2e-16,
+/// printed as 0 rather than −0.
+#[test]
+fn a_threshold_rounded_to_nothing_prints_as_zero() {
+    let dir = tempfile::tempdir().unwrap();
+    let (w, h) = (64, 32);
+    let pixels: Vec<[f32; 3]> = (0..w * h).map(|i| if i < w * h / 2 { [3.7; 3] } else { [0.0; 3] }).collect();
+    let map = dir.path().join("half.pfm");
+    std::fs::write(&map, pfm::encode(w, h, &pixels)).unwrap();
+    let out = lightrig(&[os("extract"), map.as_os_str(), os("-o"), dir.path().join("half.json").as_os_str()]);
+    assert!(out.status.success() && stderr(&out).contains("; τ = 0.0000 (μ 1.8500 + λ -1 × σ 1.8500)"), "{}", stderr(&out));
+}
+
 #[test]
 fn a_broken_rig_file_is_refused_and_nothing_is_written() {
     let dir = tempfile::tempdir().unwrap();
