@@ -10,8 +10,19 @@ use crate::units::luminance;
 use std::fmt::Write;
 
 /// Azimuth and elevation in degrees of a rig-frame direction (azimuth 0 = +X, 90 = +Y).
+/// Azimuth and elevation in degrees, as the tables print them (to two places).
 fn az_el(d: [f64; 3]) -> (f64, f64) {
-    (d[1].atan2(d[0]).to_degrees(), d[2].clamp(-1.0, 1.0).asin().to_degrees())
+    (zero_if_rounded_away(d[1].atan2(d[0]).to_degrees(), 2), zero_if_rounded_away(d[2].clamp(-1.0, 1.0).asin().to_degrees(), 2))
+}
+
+/// `x`, or 0 if printed to `places` it rounds to nothing, so that it prints as 0 rather than −0
+/// (τ = μ − σ where the two agree but for rounding; a light on the horizon at −1e-15°).
+fn zero_if_rounded_away(x: f64, places: i32) -> f64 {
+    if x.abs() < 0.5 * 10f64.powi(-places) {
+        0.0
+    } else {
+        x
+    }
 }
 
 fn percent(part: f64, whole: f64) -> f64 {
@@ -46,13 +57,7 @@ pub struct BatchMap {
 /// 3e38 printed a τ of 37 digits).
 fn value(x: f64) -> String {
     if x.abs() < 1e6 {
-        // A negative rounded to nothing (τ = μ − σ where the two agree but for rounding) is 0.
-        let fixed = format!("{x:.4}");
-        if fixed == "-0.0000" {
-            fixed[1..].to_string()
-        } else {
-            fixed
-        }
+        format!("{:.4}", zero_if_rounded_away(x, 4))
     } else {
         format!("{x:.4e}")
     }

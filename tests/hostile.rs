@@ -83,9 +83,9 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
 }
 
 /// Half the sphere black and half 3.7: μ and σ are both 1.85, and τ = μ − σ comes to −2.2e-16,
-/// printed as 0 rather than −0.
+/// printed as 0 rather than −0; so are the elevations of lights on the horizon, a hair below it.
 #[test]
-fn a_threshold_rounded_to_nothing_prints_as_zero() {
+fn what_rounds_to_nothing_prints_as_zero() {
     let dir = tempfile::tempdir().unwrap();
     let (w, h) = (64, 32);
     let pixels: Vec<[f32; 3]> = (0..w * h).map(|i| if i < w * h / 2 { [3.7; 3] } else { [0.0; 3] }).collect();
@@ -93,6 +93,13 @@ fn a_threshold_rounded_to_nothing_prints_as_zero() {
     std::fs::write(&map, pfm::encode(w, h, &pixels)).unwrap();
     let out = lightrig(&[os("extract"), map.as_os_str(), os("-o"), dir.path().join("half.json").as_os_str()]);
     assert!(out.status.success() && stderr(&out).contains("; τ = 0.0000 (μ 1.8500 + λ -1 × σ 1.8500)"), "{}", stderr(&out));
+    // A uniform angular probe cut by variance-min: four lights around the horizon.
+    let probe = dir.path().join("probe.pfm");
+    std::fs::write(&probe, pfm::encode(64, 64, &vec![[1.0; 3]; 64 * 64])).unwrap();
+    let args = ["-v", "extract", "--projection", "angular", "--method", "variance-min", "--lights", "4", "-o"];
+    let out = lightrig(&[args.map(os).as_slice(), &[dir.path().join("probe.json").as_os_str(), probe.as_os_str()]].concat());
+    let said = stderr(&out);
+    assert!(out.status.success() && said.matches("°   0.00°  ").count() == 4 && !said.contains("-0.00"), "{said}");
 }
 
 #[test]
