@@ -21,15 +21,11 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
     let (width, height) = decoder.dimensions();
     let (width, height) = (width as usize, height as usize);
     limits.check(width, height)?;
-    let mut buf = vec![0u8; decoder.total_bytes() as usize];
-    decoder.read_image(&mut buf).map_err(from_image)?;
-    let pixels = buf
-        .chunks_exact(12)
-        .map(|p| {
-            let f = |i: usize| f32::from_ne_bytes([p[i], p[i + 1], p[i + 2], p[i + 3]]);
-            [f(0), f(4), f(8)]
-        })
-        .collect();
+    // The decoder writes Rgb32F texels, native-endian, straight into the pixels: no second copy
+    // of the image (an 8K map's was 384 MiB).
+    let mut pixels = vec![[0f32; 3]; width * height];
+    debug_assert_eq!(decoder.total_bytes(), std::mem::size_of_val(pixels.as_slice()) as u64);
+    decoder.read_image(bytemuck::cast_slice_mut(&mut pixels)).map_err(from_image)?;
     let primaries = decoder_primaries(&metadata)?;
     let exposure = metadata.exposure.filter(|&e| e != 1.0);
     Ok(RawImage { width, height, pixels, layer: None, layers: Vec::new(), primaries, window: None, projection: None, exposure })
