@@ -249,8 +249,9 @@ pub struct WriterArgs {
     /// does not turn a referenced layer's axes into the stage's.
     #[arg(long, value_enum, value_name = "A", default_value = "y")]
     pub usd_up_axis: crate::units::UpAxis,
-    /// Distance of positioned lights (USD sphere lights, POV-Ray light positions), scene units.
-    #[arg(long, value_name = "D", default_value_t = 1000.0, allow_negative_numbers = true, value_parser = positive)]
+    /// Distance of positioned lights (USD sphere lights, POV-Ray light positions), scene units,
+    /// from 1e-30 to 1e30.
+    #[arg(long, value_name = "D", default_value_t = 1000.0, allow_negative_numbers = true, value_parser = distance)]
     pub distance: f64,
     /// How many fill lights carry the residual in glTF and POV-Ray (0: none).
     #[arg(long, value_name = "N", default_value_t = 16)]
@@ -406,9 +407,15 @@ fn finite(s: &str) -> Result<f64, String> {
     s.trim().parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| "not a finite number".to_string())
 }
 
-/// A finite number above zero (`--epsilon`, `--distance`).
+/// A finite number above zero (`--epsilon`).
 fn positive(s: &str) -> Result<f64, String> {
     finite(s).ok().filter(|&x| x > 0.0).ok_or_else(|| "not a number above zero".to_string())
+}
+
+/// `--distance`: a USD sphere light's radius, a small fraction of it, is a 32-bit float, which
+/// past these bounds overflows or underflows (1e300 wrote a radius of 3.4e297).
+fn distance(s: &str) -> Result<f64, String> {
+    finite(s).ok().filter(|x| (1e-30..=1e30).contains(x)).ok_or_else(|| "not a distance from 1e-30 to 1e30".to_string())
 }
 
 /// An error between 0 and 1, as a fraction or a percentage (`--target-error` 0.02 or 2%). A bare

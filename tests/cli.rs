@@ -744,6 +744,8 @@ fn bad_usage_exits_2() {
         ("--distance", "0"),
         ("--distance", "-5"),
         ("--distance", "NaN"),
+        ("--distance", "1e300"),
+        ("--distance", "1e-40"),
         ("--lights", "30001"),
     ] {
         let out = extract(option, value);
