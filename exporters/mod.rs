@@ -102,14 +102,18 @@ impl Default for Options {
     }
 }
 
+/// The distances lights may be placed at: nearer than 0 they would sit at the origin or behind
+/// it, and a USD sphere light's radius, a small fraction of the distance, is a 32-bit float,
+/// which past these bounds underflows or overflows (1e300 wrote a radius USD reads as inf).
+pub const LIGHT_DISTANCES: std::ops::RangeInclusive<f64> = 1e-30..=1e30;
+
 impl Options {
-    /// `distance`, refused unless finite and above zero: a light placed at it would sit at the
-    /// origin, behind it or at NaN.
+    /// `distance`, refused outside [`LIGHT_DISTANCES`] (NaN included).
     pub fn light_distance(&self) -> Result<f64> {
-        if self.distance.is_finite() && self.distance > 0.0 {
+        if LIGHT_DISTANCES.contains(&self.distance) {
             Ok(self.distance)
         } else {
-            Err(Error::invalid(format!("the light distance must be a finite number above zero, not {}", self.distance)))
+            Err(Error::invalid(format!("the light distance must be from 1e-30 to 1e30, not {}", self.distance)))
         }
     }
 
@@ -349,10 +353,11 @@ pub(crate) fn c_quoted(s: &str, other: impl Fn(char, &mut String)) -> String {
     out
 }
 
-/// Shortest round-trip decimal of a float, never in exponent form only where a target needs it:
-/// Rust's `Display` for f64 is shortest round-trip and never uses an exponent.
+/// Shortest round-trip decimal of a float (Rust's `Display` and `LowerExp` both are), with an
+/// exponent from 1e15 on: USD reads digits without a point as an integer, and past 64 bits
+/// warns ("consider exponential notation"); POV-Ray and Mitsuba read "3.4e27" as well.
 pub(crate) fn num(x: f64) -> String {
-    let s = format!("{x}");
+    let s = if x.abs() < 1e15 { format!("{x}") } else { format!("{x:e}") };
     if s == "-0" {
         "0".into()
     } else {

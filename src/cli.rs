@@ -412,10 +412,10 @@ fn positive(s: &str) -> Result<f64, String> {
     finite(s).ok().filter(|&x| x > 0.0).ok_or_else(|| "not a number above zero".to_string())
 }
 
-/// `--distance`: a USD sphere light's radius, a small fraction of it, is a 32-bit float, which
-/// past these bounds overflows or underflows (1e300 wrote a radius of 3.4e297).
+/// `--distance`, within [`crate::exporters::LIGHT_DISTANCES`].
 fn distance(s: &str) -> Result<f64, String> {
-    finite(s).ok().filter(|x| (1e-30..=1e30).contains(x)).ok_or_else(|| "not a distance from 1e-30 to 1e30".to_string())
+    let range = crate::exporters::LIGHT_DISTANCES;
+    finite(s).ok().filter(|x| range.contains(x)).ok_or_else(|| format!("not a distance from {:e} to {:e}", range.start(), range.end()))
 }
 
 /// An error between 0 and 1, as a fraction or a percentage (`--target-error` 0.02 or 2%). A bare

@@ -51,11 +51,11 @@ fn the_same_rig_gives_byte_identical_files() {
 }
 
 /// Writers that place lights at a distance refuse one that would put them at the origin, behind
-/// it or at NaN; the others do not read it.
+/// it, at NaN or past what a USD radius holds; the others do not read it.
 #[test]
-fn a_light_distance_must_be_finite_and_above_zero() {
+fn a_light_distance_must_be_within_its_range() {
     let rig = sample_rig();
-    for distance in [0.0, -5.0, f64::NAN, f64::INFINITY] {
+    for distance in [0.0, -5.0, f64::NAN, f64::INFINITY, 1e-31, 2e30] {
         let options = Options { distance, ..Options::default() };
         for writer in REGISTRY {
             let written = writer.write(&rig, &options);
@@ -66,6 +66,23 @@ fn a_light_distance_must_be_finite_and_above_zero() {
                 assert!(written.is_ok(), "{}", writer.name());
             }
         }
+    }
+}
+
+/// At the farthest distance allowed, numbers are written with an exponent (USD warns of a run
+/// of digits past 64 bits, as Display writes 1e27), and read back as the same floats.
+#[test]
+fn large_numbers_are_written_with_an_exponent() {
+    let rig = sample_rig();
+    let options = Options { distance: *exporters::LIGHT_DISTANCES.end(), ..Options::default() };
+    // USD's positions are D × a direction, POV-Ray's a direction × LightRig_Distance.
+    for (name, far) in [("usda", 1e28), ("povray", 1e30)] {
+        let written = exporters::by_name(name).unwrap().write(&rig, &options).unwrap();
+        let text = String::from_utf8(written.main).unwrap();
+        let numbers: Vec<&str> = text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '.' || c == '-')).collect();
+        let longest = numbers.iter().map(|n| n.trim_start_matches('-').bytes().take_while(u8::is_ascii_digit).count()).max().unwrap();
+        assert!(longest <= 17, "{name}: a number of {longest} digits");
+        assert!(numbers.iter().any(|n| n.contains('e') && n.parse::<f64>().is_ok_and(|x| x.abs() >= far)), "{name}: no distance in e form");
     }
 }
 

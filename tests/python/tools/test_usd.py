@@ -62,6 +62,24 @@ def test_sphere_lights_subtend_the_light_and_give_its_irradiance(request, rig_of
     assert any(item["angular_diameter"] > math.radians(8.0) for item in rig["lights"]), "the cap is exercised"
 
 
+def test_sphere_lights_at_the_nearest_and_farthest_distance_read_back_without_a_warning(exported, tmp_path, capfd):
+    """--distance's bounds (1e-30, 1e30) keep the 32-bit radius normal and finite, and numbers
+    from 1e15 on are written with an exponent, which USD reads without a warning (a 28-digit
+    radius was "an integer literal out of range")."""
+    for distance in (1e-30, 1e30):
+        out = tmp_path / f"at-{distance:g}.usda"
+        lightrig("-q", "export", exported["json"], "-o", out, "--distance", distance)
+        capfd.readouterr()
+        stage = open_stage(out)
+        assert capfd.readouterr().err == ""
+        for item in exported["rig"]["lights"]:
+            prim = stage.GetPrimAtPath("/LightRig/" + item["id"].replace("-", "_"))
+            position = UsdGeom.Xformable(prim).ComputeLocalToWorldTransform(Usd.TimeCode.Default()).ExtractTranslation()
+            assert position.GetLength() == pytest.approx(distance, rel=1e-6)
+            r = UsdLux.SphereLight(prim).GetRadiusAttr().Get()
+            assert 2 * math.asin(r / distance) == pytest.approx(min(item["angular_diameter"], math.radians(8.0)), rel=1e-5)
+
+
 def test_distant_lights_follow_the_usdlux_spec(exported, tmp_path):
     out = tmp_path / "distant.usda"
     lightrig("-q", "export", exported["json"], "-o", out, "--usd-lights", "distant")
