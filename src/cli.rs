@@ -183,9 +183,8 @@ pub struct ExtractArgs {
     #[allow(missing_docs)]
     pub map: MapArgs,
     /// Batch mode: write each map's outputs into DIR (made if missing), named after the map
-    /// (DIR/NAME.json ...).
-    /// Maps are processed in parallel; a bad map is reported and skipped, and the exit code is 1
-    /// if any failed.
+    /// (DIR/NAME.json ...). Maps are processed in parallel; a bad map is reported and skipped,
+    /// and the exit code is 1 if any failed.
     #[arg(long, help_heading = "Batch mode", value_name = "DIR", conflicts_with = "format")]
     pub out_dir: Option<PathBuf>,
     /// The formats to write for each map, by extension (json, gltf, glb, usda, inc, py, xml),
