@@ -1,14 +1,14 @@
 //! Benchmark: decode, extraction and `--measure` times and peak memories on 1K, 4K and 8K maps,
-//! the published methods' times on the same maps, then the time to read cube maps and angular
-//! probes, which are resampled onto a lat-long grid.
+//! the published methods' times on the same maps, the 8K map read from each file format, then
+//! the time to read cube maps and angular probes, which are resampled onto a lat-long grid.
 //!
 //! Run with `cargo bench --bench extract` (BENCHMARKS.md records the figures). The maps are made
 //! at run time by upsampling ../shared/hdri/blender-data_sunrise.exr (nearest texel, so the
 //! radiance distribution and the sun are kept) and written as ZIP-compressed OpenEXR files in a
 //! temporary folder. Each size is measured in a fresh child process, so that its peak resident
-//! memory (VmHWM) is its own. The cube maps and probes sample the same map at their pixels'
-//! directions, nearest texel, and are written as PFM; `-- resampling` times them alone, and
-//! `-- methods` the methods alone.
+//! memory (VmHWM) is its own, and so is each format's read. The cube maps and probes sample the
+//! same map at their pixels' directions, nearest texel, and are written as PFM; `-- resampling`
+//! times them alone, `-- methods` the methods alone and `-- formats` the formats alone.
 
 use lightrig::input::resample::Projected;
 use lightrig::input::{cube::CubeMap, load, probe::Probe, EnvMap, LoadOptions, Projection};
@@ -27,6 +27,10 @@ fn main() {
         child(Path::new(&args[i + 1]));
         return;
     }
+    if let Some(i) = args.iter().position(|a| a == "--read") {
+        read(Path::new(&args[i + 1]));
+        return;
+    }
     let source = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/hdri/blender-data_sunrise.exr");
     let original = load(&source, &LoadOptions::default()).expect("shared map loads").map;
     let dir = tempfile::tempdir().expect("temporary folder");
@@ -37,6 +41,10 @@ fn main() {
     }
     if args.iter().any(|a| a == "methods") {
         methods(&original, dir.path());
+        return;
+    }
+    if args.iter().any(|a| a == "formats") {
+        formats(&original, dir.path());
         return;
     }
     println!(
@@ -62,6 +70,7 @@ fn main() {
         );
     }
     methods(&original, dir.path());
+    formats(&original, dir.path());
     resampling(&original, dir.path());
 }
 
@@ -104,6 +113,44 @@ fn methods(original: &EnvMap, dir: &Path) {
             .collect();
         println!("| {width}x{} | {} |", width / 2, times.join(" | "));
     }
+}
+
+/// Reads the 8K map as each format lightrig reads, each in a child of its own: the file's size,
+/// the best of RUNS reads and the peak memory of one.
+fn formats(original: &EnvMap, dir: &Path) {
+    let width = SIZES[SIZES.len() - 1];
+    let exr = upsampled(original, width, dir);
+    let map = load(&exr, &LoadOptions::default()).unwrap().map;
+    let (hdr, pfm) = (dir.join(format!("sunrise_{width}.hdr")), dir.join(format!("sunrise_{width}.pfm")));
+    let rgb: Vec<image::Rgb<f32>> = map.pixels.iter().map(|&p| image::Rgb(p)).collect();
+    let file = std::io::BufWriter::new(std::fs::File::create(&hdr).unwrap());
+    image::codecs::hdr::HdrEncoder::new(file).encode(&rgb, map.grid.width, map.grid.height).unwrap();
+    std::fs::write(&pfm, lightrig::input::pfm::encode(map.grid.width, map.grid.height, &map.pixels)).unwrap();
+    drop((map, rgb));
+    println!();
+    println!("| {width}x{} map as | file (MiB) | read (s) | peak RSS (MiB) |", width / 2);
+    println!("|---|---|---|---|");
+    for (format, path) in [("OpenEXR, ZIP", exr), ("Radiance HDR, run-length", hdr), ("PFM", pfm)] {
+        let out = Command::new(std::env::current_exe().unwrap()).args(["--read", path.to_str().unwrap()]).output().expect("child runs");
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let fields: Vec<f64> = String::from_utf8(out.stdout).unwrap().split_whitespace().map(|f| f.parse().unwrap()).collect();
+        let file_mib = std::fs::metadata(&path).unwrap().len() as f64 / (1024.0 * 1024.0);
+        println!("| {format} | {file_mib:.0} | {:.3} | {:.0} |", fields[0], fields[1]);
+    }
+}
+
+/// Reads `path` RUNS times, one map in memory at a time; prints the best time and the VmHWM.
+fn read(path: &Path) {
+    let best = (0..RUNS)
+        .map(|_| {
+            let t = Instant::now();
+            let loaded = load(path, &LoadOptions::default()).unwrap();
+            let seconds = t.elapsed().as_secs_f64();
+            drop(loaded);
+            seconds
+        })
+        .fold(f64::MAX, f64::min);
+    println!("{best} {}", peak_mib());
 }
 
 /// Times reading cube maps and angular probes of `original`, best of RUNS.
