@@ -82,6 +82,31 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
     }
 }
 
+/// A map whose every pixel with a value is negative or NaN holds no light once clamped: it is
+/// refused, naming how many pixels were clamped, and nothing is written (a black map, with
+/// nothing clamped, is a map of no light: tests/pipeline.rs). Its fraction clamped was
+/// infinite, written as null, and the rig file could not be read back.
+#[test]
+fn a_map_clamping_leaves_without_light_is_refused_and_nothing_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let (w, h) = (64, 32);
+    let mut black_but_one = vec![[0.0f32; 3]; w * h];
+    black_but_one[70] = [-1.0, -1.0, -1.0];
+    for (name, pixels, clamped) in
+        [("negative", vec![[-1.0f32; 3]; w * h], w * h), ("nan", vec![[f32::NAN; 3]; w * h], w * h), ("black-but-one", black_but_one, 1)]
+    {
+        let map = dir.path().join(format!("{name}.pfm"));
+        std::fs::write(&map, pfm::encode(w, h, &pixels)).unwrap();
+        let (rig, gltf) = (dir.path().join(format!("{name}.json")), dir.path().join(format!("{name}.gltf")));
+        let out = lightrig(&[os("extract"), map.as_os_str(), os("-o"), rig.as_os_str(), os("-o"), gltf.as_os_str()]);
+        let said = format!(
+            "{name}.pfm: the map holds no light once its negative and non-finite values are clamped to zero ({clamped} of its 2048 pixels)"
+        );
+        assert!(out.status.code() == Some(1) && stderr(&out).contains(&said), "{}", stderr(&out));
+        assert!(!rig.exists() && !gltf.exists());
+    }
+}
+
 /// Half the sphere black and half 3.7: μ and σ are both 1.85, and τ = μ − σ comes to −2.2e-16,
 /// printed as 0 rather than −0; so are the elevations of lights on the horizon, a hair below it.
 #[test]

@@ -419,7 +419,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
             let mut map = EnvMap::new(raw.width, raw.height, raw.pixels);
             // Solid angles from the table: two sines per texel were a tenth of a 4K decode.
             let (table, width) = (&map.table, map.grid.width);
-            let clamped = sanitize(&mut map.pixels, |i| table.solid_angle(i / width));
+            let clamped = sanitize(&mut map.pixels, |i| table.solid_angle(i / width))?;
             (map, clamped)
         }
         Projection::Angular | Projection::Mirrorball => {
@@ -431,7 +431,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
                     raw.height
                 )));
             }
-            resampled(&probe::Probe::new(projection, raw.width), raw.width, raw.pixels)
+            resampled(&probe::Probe::new(projection, raw.width), raw.width, raw.pixels)?
         }
         Projection::Cube => {
             if raw.height != 6 * raw.width {
@@ -442,7 +442,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
                 )));
             }
             let cube = cube::CubeMap::new(raw.width);
-            resampled(&cube, cube.latlong_width(), raw.pixels)
+            resampled(&cube, cube.latlong_width(), raw.pixels)?
         }
     };
     Ok(Loaded { map, source, clamped, layers, window, exposure })
@@ -450,10 +450,10 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
 
 /// A map of another projection, sanitised with its pixels' solid angles and resampled onto a
 /// lat-long grid `width` wide.
-fn resampled(source: &impl resample::Projected, width: usize, mut pixels: Vec<[f32; 3]>) -> (EnvMap, Clamped) {
+fn resampled(source: &impl resample::Projected, width: usize, mut pixels: Vec<[f32; 3]>) -> Result<(EnvMap, Clamped)> {
     let solid_angles = source.pixel_solid_angles();
-    let clamped = sanitize(&mut pixels, |i| solid_angles[i]);
-    (resample::to_latlong(source, width, &pixels, &solid_angles), clamped)
+    let clamped = sanitize(&mut pixels, |i| solid_angles[i])?;
+    Ok((resample::to_latlong(source, width, &pixels, &solid_angles), clamped))
 }
 
 fn decode(format: Format, bytes: &[u8], options: &LoadOptions) -> Result<RawImage> {
@@ -473,8 +473,9 @@ fn decode(format: Format, bytes: &[u8], options: &LoadOptions) -> Result<RawImag
 }
 
 /// Sets negative and non-finite channels to zero (real maps have DWAB ringing and half-float
-/// overflow, ../shared/hdri/README.md) and reports how much luminance energy that removed.
-fn sanitize(pixels: &mut [[f32; 3]], solid_angle: impl Fn(usize) -> f64) -> Clamped {
+/// overflow, ../shared/hdri/README.md) and reports how much luminance energy that removed;
+/// refuses a map that clamping leaves without light.
+fn sanitize(pixels: &mut [[f32; 3]], solid_angle: impl Fn(usize) -> f64) -> Result<Clamped> {
     let mut clamped = Clamped::default();
     let mut removed = 0.0f64;
     let mut kept = 0.0f64;
@@ -498,8 +499,17 @@ fn sanitize(pixels: &mut [[f32; 3]], solid_angle: impl Fn(usize) -> f64) -> Clam
         }
         kept += crate::units::luminance(p.map(f64::from)) * solid_angle(i);
     }
-    clamped.energy_fraction = if removed > 0.0 { removed / kept.max(f64::MIN_POSITIVE) } else { 0.0 };
-    clamped
+    // What clamping left must hold light, for the fraction to be one, and for the map to be one
+    // rather than a corrupt file (every pixel negative or NaN).
+    if clamped.pixels > 0 && kept == 0.0 {
+        return Err(Error::invalid(format!(
+            "the map holds no light once its negative and non-finite values are clamped to zero ({} of its {})",
+            clamped.pixels,
+            crate::report::count(pixels.len(), "pixel")
+        )));
+    }
+    clamped.energy_fraction = if removed > 0.0 { removed / kept } else { 0.0 };
+    Ok(clamped)
 }
 
 fn hex(bytes: &[u8]) -> String {
