@@ -89,6 +89,10 @@ pub struct Fill {
     pub irradiance: [f64; 3],
 }
 
+/// The most fill lights `--fill-lights` takes: the residual is evaluated on 128 × 64 texels for
+/// them, so more cells would mostly be empty (and a billion would take three arrays of 24 GB).
+pub const MAX_FILL_LIGHTS: usize = 4096;
+
 /// `count` fill lights for the residual: the sphere is cut into the nearest-point cells of
 /// `count` Fibonacci-sphere points, each cell's residual energy becomes one light at the cell's
 /// energy-weighted mean direction. Cells without energy give no light.

@@ -252,8 +252,8 @@ pub struct WriterArgs {
     /// from 1e-30 to 1e30.
     #[arg(long, value_name = "D", default_value_t = 1000.0, allow_negative_numbers = true, value_parser = distance)]
     pub distance: f64,
-    /// How many fill lights carry the residual in glTF and POV-Ray (0: none).
-    #[arg(long, value_name = "N", default_value_t = 16)]
+    /// How many fill lights carry the residual in glTF and POV-Ray (0: none, at most 4096).
+    #[arg(long, value_name = "N", default_value_t = 16, allow_negative_numbers = true, value_parser = fill_light_count)]
     pub fill_lights: usize,
     /// POV-Ray: circular area lights as wide as each light, for soft shadows.
     #[arg(long)]
@@ -399,6 +399,12 @@ fn batch_format(s: &str) -> Result<String, String> {
     let named = if ext == "rig" { Some("json") } else { by_name(&ext).map(|w| w.info().extensions[0]) };
     let hint = named.map(|e| format!("; {ext} files end in .{e}: --formats {e}")).unwrap_or_default();
     Err(format!("not an extension batch mode writes ({}){hint}", known.join(", ")))
+}
+
+/// `--fill-lights`: 0 to [`crate::exporters::residual::MAX_FILL_LIGHTS`].
+fn fill_light_count(s: &str) -> Result<usize, String> {
+    let most = crate::exporters::residual::MAX_FILL_LIGHTS;
+    s.trim().parse::<usize>().ok().filter(|&n| n <= most).ok_or_else(|| format!("not a count from 0 to {most}"))
 }
 
 /// A finite number (`--lambda`).

@@ -746,6 +746,8 @@ fn bad_usage_exits_2() {
         ("--distance", "NaN"),
         ("--distance", "1e300"),
         ("--distance", "1e-40"),
+        ("--fill-lights", "4097"),
+        ("--fill-lights", "-1"),
         ("--lights", "30001"),
     ] {
         let out = extract(option, value);
