@@ -167,7 +167,7 @@ pub struct ExtractArgs {
     #[arg(long, help_heading = "Lights", value_name = "X", conflicts_with = "epsilon", allow_negative_numbers = true, value_parser = error_fraction)]
     pub target_error: Option<f64>,
     /// Instead of --lights: split every bright region until each light covers less than E
-    /// steradians (the seed method's ε).
+    /// steradians (the seed method's ε); an E that must make over 100000 lights is refused.
     #[arg(long, help_heading = "Lights", value_name = "E", allow_negative_numbers = true, value_parser = positive)]
     pub epsilon: Option<f64>,
     /// Threshold τ = μ + λσ: how many standard deviations above the mean luminance a texel must
@@ -375,7 +375,7 @@ impl WriterArgs {
 /// The most lights `--lights` asks for. The seed method's cost grows as the count squared
 /// (choosing between its candidates sums over every pair of lights; each insertion visits every
 /// cluster): 50 s at 30000 lights on a 1K map on 2 cores, 6.6 minutes at 100000 (BENCHMARKS).
-/// `--epsilon` makes more, in seconds.
+/// `--epsilon` makes more, faster, up to [`crate::pipeline::MAX_EPSILON_LIGHTS`].
 const MAX_LIGHTS: usize = 30_000;
 
 /// A light count, 1 to [`MAX_LIGHTS`] (`--lights`).

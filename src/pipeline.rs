@@ -52,6 +52,10 @@ pub const DEFAULT_LAMBDA: f64 = -1.0;
 pub const DEFAULT_LIGHTS: usize = 64;
 /// Highest SH order accepted.
 pub const MAX_SH_ORDER: usize = 8;
+/// The most lights `--epsilon` may be bound to make: the clustering's cost grows as the count
+/// squared (55 thousand lights on a 1K map in 5.5 s, 189 thousand in 86 s; ε = 1e-9, a light a
+/// texel, ran for over ten minutes), and no consumer takes a rig of more.
+pub const MAX_EPSILON_LIGHTS: usize = 100_000;
 
 /// Relative tolerance of the energy check (map = lights + residual, per channel).
 pub const ENERGY_TOLERANCE: f64 = 1e-6;
@@ -397,6 +401,20 @@ impl Bright {
     }
 }
 
+/// A lower bound of the lights ε-mode clustering makes of `point_sets`: a piece is under ε or a
+/// single point, so a point of ε or more is a light alone and the rest of a component takes at
+/// least its solid angle over ε.
+fn fewest_epsilon_lights(point_sets: &[Vec<Point>], eps: f64) -> usize {
+    point_sets
+        .iter()
+        .map(|points| {
+            let (alone, rest) =
+                points.iter().fold((0, 0.0), |(n, o), p| if p.solid_angle >= eps { (n + 1, o) } else { (n, o + p.solid_angle) });
+            alone + (rest / eps).ceil() as usize
+        })
+        .sum()
+}
+
 /// The seed method's lights: components above τ, cut by farthest-point clustering; in count
 /// mode refined by weighted Lloyd iterations (crate::refine), chosen between insertion weights
 /// by the validation measure, then descended on the metrics' expected error, with split and
@@ -413,6 +431,15 @@ fn sis_lights(
         Budget::Epsilon(eps) => {
             if !(eps.is_finite() && eps > 0.0) {
                 return Err(Error::invalid("--epsilon must be a positive solid angle"));
+            }
+            let fewest = fewest_epsilon_lights(point_sets, eps);
+            if fewest > MAX_EPSILON_LIGHTS {
+                let area: f64 = point_sets.iter().flatten().map(|p| p.solid_angle).sum();
+                return Err(Error::invalid(format!(
+                    "--epsilon {eps:e} cuts the {area:.3} sr above τ into at least {fewest} lights, more than \
+                     {MAX_EPSILON_LIGHTS}: give ε above {:.2e} sr, or --lights N",
+                    area / MAX_EPSILON_LIGHTS as f64
+                )));
             }
             point_sets
                 .par_iter()
@@ -518,6 +545,26 @@ mod tests {
             }
             union.sort_unstable();
             assert_eq!(union, texels);
+        }
+    }
+
+    /// The bound `--epsilon` is refused by is at most what the clustering makes, down to ε below
+    /// a point's solid angle, where every point is a light; and it is near what it makes.
+    #[test]
+    fn the_fewest_epsilon_lights_bound_what_the_clustering_makes() {
+        let grid = LatLong::new(64, 32);
+        let pixels = (0..grid.len()).map(|i| [(1 + (i * 7919) % 13) as f32, 1.0, 0.5]).collect();
+        let map = EnvMap::new(grid.width, grid.height, pixels);
+        let bright = Bright::new(&map, &Threshold::measure(&map, 0.0), &|_| {});
+        for eps in [1.0, 0.1, 0.01, 3e-3, 1e-3, 1e-6] {
+            let made: usize = bright
+                .points
+                .iter()
+                .zip(&bright.seeds)
+                .map(|(points, &seed)| partition::farthest_point_clusters(points, seed, Stop::SolidAngle(eps)).len())
+                .sum();
+            let fewest = fewest_epsilon_lights(&bright.points, eps);
+            assert!(fewest <= made && made <= 4 * fewest, "ε {eps}: at least {fewest}, made {made}");
         }
     }
 }

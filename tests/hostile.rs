@@ -107,6 +107,26 @@ fn a_map_clamping_leaves_without_light_is_refused_and_nothing_is_written() {
     }
 }
 
+/// An ε below what a texel covers makes a light of every texel: on a 1K map half a million,
+/// which the clustering took over ten minutes to make. Refused at once, saying what ε would do.
+#[test]
+fn an_epsilon_that_would_make_a_light_a_texel_is_refused_at_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let rig = dir.path().join("rig.json");
+    let out = lightrig(&[
+        os("extract"),
+        shared_hdri("blender-data_sunrise.exr").as_os_str(),
+        os("-o"),
+        rig.as_os_str(),
+        os("--epsilon"),
+        os("1e-9"),
+    ]);
+    let said =
+        "--epsilon 1e-9 cuts the 12.566 sr above τ into at least 524288 lights, more than 100000: give ε above 1.26e-4 sr, or --lights N";
+    assert!(out.status.code() == Some(1) && stderr(&out).contains(said), "{}", stderr(&out));
+    assert!(!rig.exists());
+}
+
 /// Half the sphere black and half 3.7: μ and σ are both 1.85, and τ = μ − σ comes to −2.2e-16,
 /// printed as 0 rather than −0; so are the elevations of lights on the horizon, a hair below it.
 #[test]
