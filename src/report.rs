@@ -9,8 +9,8 @@ use crate::threshold::Threshold;
 use crate::units::luminance;
 use std::fmt::Write;
 
-/// Azimuth and elevation in degrees of a rig-frame direction (azimuth 0 = +X, 90 = +Y).
-/// Azimuth and elevation in degrees, as the tables print them (to two places).
+/// Azimuth and elevation in degrees of a rig-frame direction (azimuth 0 = +X, 90 = +Y), as the
+/// tables print them (to two places).
 fn az_el(d: [f64; 3]) -> (f64, f64) {
     (zero_if_rounded_away(d[1].atan2(d[0]).to_degrees(), 2), zero_if_rounded_away(d[2].clamp(-1.0, 1.0).asin().to_degrees(), 2))
 }
