@@ -113,7 +113,8 @@ impl Options {
         if LIGHT_DISTANCES.contains(&self.distance) {
             Ok(self.distance)
         } else {
-            Err(Error::invalid(format!("the light distance must be from 1e-30 to 1e30, not {}", self.distance)))
+            let (nearest, farthest) = LIGHT_DISTANCES.into_inner();
+            Err(Error::invalid(format!("the light distance must be from {nearest:e} to {farthest:e}, not {}", self.distance)))
         }
     }
 
