@@ -253,8 +253,9 @@ pub struct WriterArgs {
     #[arg(long, value_name = "D", default_value_t = 1000.0, allow_negative_numbers = true, value_parser = distance)]
     pub distance: f64,
     /// How many fill lights carry the residual in glTF and POV-Ray (0: none, at most 4096).
-    #[arg(long, value_name = "N", default_value_t = 16, allow_negative_numbers = true, value_parser = fill_light_count)]
-    pub fill_lights: usize,
+    #[arg(long, value_name = "N", default_value_t = 16, allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u64).range(0..=crate::exporters::residual::MAX_FILL_LIGHTS as u64))]
+    pub fill_lights: u64,
     /// POV-Ray: circular area lights as wide as each light, for soft shadows.
     #[arg(long)]
     pub pov_area_lights: bool,
@@ -340,7 +341,7 @@ impl WriterArgs {
             usd_lights: self.usd_lights,
             usd_up_axis: self.usd_up_axis,
             distance: self.distance,
-            fill_lights: self.fill_lights,
+            fill_lights: self.fill_lights as usize,
             pov_area_lights: self.pov_area_lights,
             pov_residual: self.pov_residual,
             blender_world: !self.keep_world,
@@ -399,12 +400,6 @@ fn batch_format(s: &str) -> Result<String, String> {
     let named = if ext == "rig" { Some("json") } else { by_name(&ext).map(|w| w.info().extensions[0]) };
     let hint = named.map(|e| format!("; {ext} files end in .{e}: --formats {e}")).unwrap_or_default();
     Err(format!("not an extension batch mode writes ({}){hint}", known.join(", ")))
-}
-
-/// `--fill-lights`: 0 to [`crate::exporters::residual::MAX_FILL_LIGHTS`].
-fn fill_light_count(s: &str) -> Result<usize, String> {
-    let most = crate::exporters::residual::MAX_FILL_LIGHTS;
-    s.trim().parse::<usize>().ok().filter(|&n| n <= most).ok_or_else(|| format!("not a count from 0 to {most}"))
 }
 
 /// A finite number (`--lambda`).
