@@ -54,9 +54,7 @@ fn main() {
     for width in SIZES {
         let height = width / 2;
         let path = upsampled(&original, width, dir.path());
-        let out = Command::new(std::env::current_exe().unwrap()).args(["--child", path.to_str().unwrap()]).output().expect("child runs");
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        let fields: Vec<f64> = String::from_utf8(out.stdout).unwrap().split_whitespace().map(|f| f.parse().unwrap()).collect();
+        let fields = in_child("--child", &path);
         let image_mib = (width * height * 12) as f64 / (1024.0 * 1024.0);
         println!(
             "| {width}x{height} | {:.3} | {:.3} | {:.3} | {:.0} | {:.0} | {:.0} | {:.2} |",
@@ -131,9 +129,7 @@ fn formats(original: &EnvMap, dir: &Path) {
     println!("| {width}x{} map as | file (MiB) | read (s) | peak RSS (MiB) |", width / 2);
     println!("|---|---|---|---|");
     for (format, path) in [("OpenEXR, ZIP", exr), ("Radiance HDR, run-length", hdr), ("PFM", pfm)] {
-        let out = Command::new(std::env::current_exe().unwrap()).args(["--read", path.to_str().unwrap()]).output().expect("child runs");
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        let fields: Vec<f64> = String::from_utf8(out.stdout).unwrap().split_whitespace().map(|f| f.parse().unwrap()).collect();
+        let fields = in_child("--read", &path);
         let file_mib = std::fs::metadata(&path).unwrap().len() as f64 / (1024.0 * 1024.0);
         println!("| {format} | {file_mib:.0} | {:.3} | {:.0} |", fields[0], fields[1]);
     }
@@ -221,6 +217,14 @@ fn child(path: &Path) {
         assert!(measured.metrics.occlusion < 0.02, "{:?}", measured.metrics);
     }
     println!("{decode} {work} {measure} {extraction_peak} {}", peak_mib());
+}
+
+/// Runs this bench as a child process in `mode` (`--child`, `--read`) on `path`, so that its
+/// peak memory is its own; the numbers it prints.
+fn in_child(mode: &str, path: &Path) -> Vec<f64> {
+    let out = Command::new(std::env::current_exe().unwrap()).args([mode, path.to_str().unwrap()]).output().expect("child runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout).unwrap().split_whitespace().map(|f| f.parse().unwrap()).collect()
 }
 
 /// This process's peak resident memory so far (VmHWM), MiB.
