@@ -66,18 +66,18 @@ mod tests {
     }
 
     fn components_of(map: &EnvMap) -> Vec<Component> {
-        find(map, &Threshold::measure(map, 1.0))
+        find(map, &Threshold::measure(map, 1.0).unwrap())
     }
 
     #[test]
     fn when_every_texel_is_above_tau_the_sphere_is_one_component() {
         let map = map_with(64, &[(3, 4), (40, 20)]);
-        let all = find(&map, &Threshold::measure(&map, -1.0));
+        let all = find(&map, &Threshold::measure(&map, -1.0).unwrap());
         assert_eq!(all, vec![Component { texels: (0..64 * 32).collect() }]);
         // One dark texel less above τ: labelling runs, and still finds one component.
         let mut holed = map.clone();
         holed.pixels[100] = [0.0; 3];
-        let threshold = Threshold { tau: 0.05, ..Threshold::measure(&holed, 0.0) };
+        let threshold = Threshold { tau: 0.05, ..Threshold::measure(&holed, 0.0).unwrap() };
         let found = find(&holed, &threshold);
         assert_eq!(found.len(), 1);
         assert_eq!(found[0].texels.len(), 64 * 32 - 1);

@@ -397,7 +397,7 @@ fn info(args: &InfoArgs) -> Result<()> {
         return Err(in_file(Error::invalid("a map: --map measures a rig file against its map")));
     }
     let loaded = input::load_read(&args.map, &bytes, &load_options(&args.map_options))?;
-    print!("{}", report::info(&loaded, args.lambda, args.spots));
+    print!("{}", report::info(&loaded, args.lambda, args.spots).map_err(in_file)?);
     Ok(())
 }
 

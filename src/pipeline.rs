@@ -86,11 +86,8 @@ pub struct Prepared<'a> {
 impl<'a> Prepared<'a> {
     /// Measures the threshold of `loaded` at `lambda` (`stage` is told).
     pub fn new(loaded: &'a Loaded, lambda: f64, stage: &(dyn Fn(&str) + Sync)) -> Result<Self> {
-        if !(lambda.is_finite()) {
-            return Err(Error::invalid("--lambda must be a finite number"));
-        }
         stage("threshold");
-        Ok(Prepared { loaded, threshold: Threshold::measure(&loaded.map, lambda), bright: OnceLock::new() })
+        Ok(Prepared { loaded, threshold: Threshold::measure(&loaded.map, lambda)?, bright: OnceLock::new() })
     }
 
     /// The map's rig for `params`, whose λ must be this map's, and each light's texels.
@@ -555,7 +552,7 @@ mod tests {
         let grid = LatLong::new(64, 32);
         let pixels = (0..grid.len()).map(|i| [(1 + (i * 7919) % 13) as f32, 1.0, 0.5]).collect();
         let map = EnvMap::new(grid.width, grid.height, pixels);
-        let bright = Bright::new(&map, &Threshold::measure(&map, 0.0), &|_| {});
+        let bright = Bright::new(&map, &Threshold::measure(&map, 0.0).unwrap(), &|_| {});
         for eps in [1.0, 0.1, 0.01, 3e-3, 1e-3, 1e-6] {
             let made: usize = bright
                 .points

@@ -63,6 +63,16 @@ fn value(x: f64) -> String {
     }
 }
 
+/// A number the user gave (λ, ε) as they would write it: the shortest that reads back, with an
+/// exponent outside 1e-4..1e6, where `Display` has none (λ = 1e-30 printed 30 zeros).
+fn given(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 /// "1 light", "2 lights": `n` and `noun`, plural but for one.
 pub fn count(n: usize, noun: &str) -> String {
     if n == 1 {
@@ -134,7 +144,7 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
             src.projection.name(),
             value(t.tau),
             value(t.mean),
-            t.lambda,
+            given(t.lambda),
             value(t.sigma),
             count(p.components, "bright component")
         );
@@ -210,7 +220,7 @@ fn light_table<'a>(s: &mut String, lights: impl IntoIterator<Item = &'a RigLight
 fn budget(p: &Parameters) -> String {
     match (p.lights_requested, p.epsilon) {
         (Some(n), _) => format!(" ({n} requested)"),
-        (_, Some(e)) => format!(" (ε = {e} sr)"),
+        (_, Some(e)) => format!(" (ε = {} sr)", given(e)),
         _ => String::new(),
     }
 }
@@ -262,7 +272,7 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
         }
     }
     let p = rig.parameters.as_ref();
-    let method = p.map(|p| format!("{}, λ {}", p.method, p.lambda)).unwrap_or_else(|| "none named".into());
+    let method = p.map(|p| format!("{}, λ {}", p.method, given(p.lambda))).unwrap_or_else(|| "none named".into());
     let _ = writeln!(s, "method      {method}; residual SH order {}", rig.residual.sh_order);
     let e = &rig.energy;
     let _ = writeln!(s, "energy      R {}  G {}  B {}  (the map's, Σ L·Ω)", value(e.map[0]), value(e.map[1]), value(e.map[2]));
@@ -325,7 +335,7 @@ pub fn errors(metrics: &Metrics, render_error: f64) -> String {
 
 /// What `info` prints: the file, its energy, clamping, and the `spots` brightest components
 /// above τ = μ + `lambda`·σ.
-pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
+pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> crate::Result<String> {
     let mut s = String::new();
     let src = &loaded.source;
     let map = &loaded.map;
@@ -354,13 +364,13 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
     let _ = writeln!(s, "sha256      {}", src.sha256);
     let _ = writeln!(s, "energy      R {}  G {}  B {}  (Σ L·Ω)", value(energy[0]), value(energy[1]), value(energy[2]));
     clamped_line(&mut s, &loaded.clamped);
-    let threshold = Threshold::measure(map, lambda);
+    let threshold = Threshold::measure(map, lambda)?;
     let _ = writeln!(s, "luminance   μ {}  σ {}", value(threshold.mean), value(threshold.sigma));
     let mut found: Vec<Light> =
         components::find(map, &threshold).into_iter().enumerate().map(|(i, c)| Light::from_texels(map, c.texels, i)).collect();
     found.sort_by(Light::brightest_first);
     let shown = if spots > 0 && !found.is_empty() { "; the brightest:" } else { "" };
-    let _ = writeln!(s, "bright spots {} above τ(λ = {}) {}{shown}", found.len(), threshold.lambda, value(threshold.tau));
+    let _ = writeln!(s, "bright spots {} above τ(λ = {}) {}{shown}", found.len(), given(threshold.lambda), value(threshold.tau));
     for spot in found.iter().take(spots) {
         let (az, el) = az_el(spot.direction.to_array());
         let (u, v) = crate::sphere::uv_from_dir(spot.direction);
@@ -375,7 +385,7 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> String {
             percent(spot.power(), luminance(energy))
         );
     }
-    s
+    Ok(s)
 }
 
 /// What `export` says of lights an edit left with a radiance that is not irradiance / solid_angle

@@ -4,6 +4,7 @@
 
 use crate::input::EnvMap;
 use crate::units::luminance_f32;
+use crate::{Error, Result};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -22,8 +23,13 @@ pub struct Threshold {
 }
 
 impl Threshold {
-    /// Measures μ and σ on `map` (two passes, for a σ that does not cancel) and sets τ.
-    pub fn measure(map: &EnvMap, lambda: f64) -> Self {
+    /// Measures μ and σ on `map` (two passes, for a σ that does not cancel) and sets τ; refuses
+    /// a λ that is not finite or that puts τ past the largest number (it would be written as
+    /// `null`, which no reader of a rig takes).
+    pub fn measure(map: &EnvMap, lambda: f64) -> Result<Self> {
+        if !lambda.is_finite() {
+            return Err(Error::invalid("--lambda must be a finite number"));
+        }
         let grid = map.grid;
         let weighted_sum = |f: &(dyn Fn(f64) -> f64 + Sync)| -> f64 {
             let rows: Vec<f64> = map
@@ -39,7 +45,14 @@ impl Threshold {
         };
         let mean = weighted_sum(&|y| y);
         let sigma = weighted_sum(&|y| (y - mean) * (y - mean)).sqrt();
-        Threshold { mean, sigma, lambda, tau: mean + lambda * sigma }
+        let tau = mean + lambda * sigma;
+        if !tau.is_finite() {
+            return Err(Error::invalid(format!(
+                "--lambda {lambda:e} puts τ = μ + λσ past the largest number (σ = {sigma:.4e}): on this map |λ| must be below {:.3e}",
+                f64::MAX / sigma
+            )));
+        }
+        Ok(Threshold { mean, sigma, lambda, tau })
     }
 
     /// True for texels that belong to a light: luminance strictly above τ, so that a black or

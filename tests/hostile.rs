@@ -127,6 +127,45 @@ fn an_epsilon_that_would_make_a_light_a_texel_is_refused_at_once() {
     assert!(!rig.exists());
 }
 
+/// A λ that puts τ = μ + λσ past the largest number is refused, by extract, compare and info
+/// alike, and nothing is written: τ was written as null, and the rig file could not be read back.
+/// A λ or ε far from 1 is printed with an exponent, as given, not as 300 digits.
+#[test]
+fn a_lambda_past_the_largest_tau_is_refused_and_far_numbers_print_short() {
+    let dir = tempfile::tempdir().unwrap();
+    let (w, h) = (64, 32);
+    let pixels: Vec<[f32; 3]> = (0..w * h).map(|i| if i == 700 { [50.0; 3] } else { [0.5; 3] }).collect();
+    let map = dir.path().join("spot.pfm");
+    std::fs::write(&map, pfm::encode(w, h, &pixels)).unwrap();
+    let (rig, report) = (dir.path().join("spot.json"), dir.path().join("report"));
+    for command in [&["extract", "-o", rig.to_str().unwrap()][..], &["compare", "-o", report.to_str().unwrap()], &["info"]] {
+        let args: Vec<&std::ffi::OsStr> =
+            [&command[..1], &[map.to_str().unwrap(), "--lambda", "1.5e308"], &command[1..]].concat().into_iter().map(os).collect();
+        let out = lightrig(&args);
+        let said = "spot.pfm: --lambda 1.5e308 puts τ = μ + λσ past the largest number";
+        assert!(
+            out.status.code() == Some(1) && stderr(&out).contains(said) && stderr(&out).contains("|λ| must be below"),
+            "{}",
+            stderr(&out)
+        );
+    }
+    assert!(!rig.exists() && !report.exists());
+
+    let extract = |option: &str, value: &str| {
+        let out = lightrig(&[os("extract"), map.as_os_str(), os(option), os(value), os("-o"), rig.as_os_str()]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let info = lightrig(&[os("info"), rig.as_os_str()]);
+        assert!(info.status.success(), "{}", stderr(&info));
+        (stderr(&out), String::from_utf8(info.stdout).unwrap())
+    };
+    let (said, info) = extract("--lambda", "1e-30");
+    assert!(said.contains("(μ 0.5326 + λ 1e-30 × σ 1.2690)") && info.contains("method      sis, λ 1e-30;"), "{said}{info}");
+    let (said, _) = extract("--lambda", "1e300");
+    assert!(said.contains("; τ = 1.2690e300 (μ 0.5326 + λ 1e300 × σ 1.2690), 0 bright components"), "{said}");
+    let (said, _) = extract("--epsilon", "1e300");
+    assert!(said.contains("1 light (ε = 1e300 sr)"), "{said}");
+}
+
 /// Half the sphere black and half 3.7: μ and σ are both 1.85, and τ = μ − σ comes to −2.2e-16,
 /// printed as 0 rather than −0; so are the elevations of lights on the horizon, a hair below it.
 #[test]
