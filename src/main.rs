@@ -26,8 +26,9 @@ fn main() -> ExitCode {
         Command::Compare(args) => compare(&cli, args),
         Command::Info(args) => info(args),
         Command::Completions(args) => {
-            clap_complete::generate(args.shell, &mut <Cli as clap::CommandFactory>::command(), "lightrig", &mut std::io::stdout());
-            Ok(())
+            let mut script = Vec::new();
+            clap_complete::generate(args.shell, &mut <Cli as clap::CommandFactory>::command(), "lightrig", &mut script);
+            stdio::print(&script)
         }
     };
     match outcome {
@@ -397,8 +398,7 @@ fn info(args: &InfoArgs) -> Result<()> {
         return Err(in_file(Error::invalid("a map: --map measures a rig file against its map")));
     }
     let loaded = input::load_read(&args.map, &bytes, &load_options(&args.map_options))?;
-    print!("{}", report::info(&loaded, args.lambda, args.spots).map_err(in_file)?);
-    Ok(())
+    stdio::print(report::info(&loaded, args.lambda, args.spots).map_err(in_file)?.as_bytes())
 }
 
 /// `info RIG.json`: the rig, and with `--map` its errors.
@@ -421,8 +421,7 @@ fn info_of_rig(args: &InfoArgs, bytes: &[u8]) -> Result<()> {
     }
     let rig = Rig::from_json(bytes).map_err(in_file)?;
     let measured = args.against.as_deref().map(|map| measure_rig(args, &rig, map)).transpose()?;
-    print!("{}{}", report::rig_info(&rig, &args.map, args.spots), measured.unwrap_or_default());
-    Ok(())
+    stdio::print((report::rig_info(&rig, &args.map, args.spots) + &measured.unwrap_or_default()).as_bytes())
 }
 
 /// What `info RIG --map MAP` adds, once `--preview`'s picture is written.

@@ -73,6 +73,11 @@ fn is_character_device(_: &Path) -> bool {
     false
 }
 
+/// Writes `bytes` to standard output, as [`write_stream`] does: `| head` is no error.
+pub fn print(bytes: &[u8]) -> Result<()> {
+    write_stream(Path::new("-"), bytes)
+}
+
 /// Writes `bytes` to the stream `path` ([`is_stream`]) and flushes it. A reader that closed
 /// the pipe early (`| head`) wanted no more: that is not an error.
 pub fn write_stream(path: &Path, bytes: &[u8]) -> Result<()> {

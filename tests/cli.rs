@@ -4,7 +4,7 @@ mod common;
 
 use common::shared_hdri;
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::{Command, Output, Stdio};
 
 fn lightrig(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_lightrig")).args(args).output().expect("the binary runs")
@@ -1105,9 +1105,9 @@ fn lightrig_in(dir: &Path, args: &[&str], input: &[u8]) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_lightrig"))
         .args(args)
         .current_dir(dir)
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
         .spawn()
         .expect("the binary runs");
     // A writer thread, so that a child that fails before reading cannot block the test.
@@ -1149,6 +1149,28 @@ fn a_dash_reads_standard_input_and_writes_standard_output() {
     let mut names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     names.sort();
     assert_eq!(names, ["a.gltf", "a.json"], "no file named -");
+}
+
+/// A reader that closes standard output at once (`| head`, `| true`) wanted no more: each command
+/// that writes there ends as it would have, where `info` and `completions` panicked ("failed
+/// printing to stdout", exit 101).
+#[test]
+fn a_reader_that_stops_early_is_no_error() {
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let rig = "samples/sunrise.rig.json";
+    for args in [
+        &["info", path(&map)][..],
+        &["info", rig, "--spots", "64"],
+        &["completions", "zsh"],
+        &["extract", path(&map), "--lights", "6", "-o", "-"],
+        &["export", rig, "-o", "-", "--format", "usda"],
+    ] {
+        let mut child =
+            Command::new(env!("CARGO_BIN_EXE_lightrig")).args(args).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        assert!(out.status.success() && !stderr(&out).contains("panicked"), "{args:?}: {}", stderr(&out));
+    }
 }
 
 #[test]
