@@ -226,14 +226,20 @@ fn notes(map: &Path, loaded: &Loaded, rig: &Rig, export: &WriterArgs, targets: &
     read_as.chain(export.notes(rig, targets)).collect()
 }
 
+/// Refuses, before the work, a folder for `what` that is a file or would be made under one.
+fn folder_can_be_made(dir: &Path, what: &str) -> Result<()> {
+    match dir.ancestors().find(|a| a.exists()).filter(|a| !a.is_dir()) {
+        Some(file) => Err(Error::invalid(format!("is a file, not a folder for {what}")).in_file(file)),
+        None => Ok(()),
+    }
+}
+
 /// `extract MAP... --out-dir DIR`: every map in parallel under the memory budget; a summary
 /// table at the end; exit code 1 if any map failed.
 fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let dir = args.out_dir.as_deref().expect("batch mode has --out-dir");
     // The folder is made, as compare's is, when the first map's files are written.
-    if let Some(file) = dir.ancestors().find(|a| a.exists()).filter(|a| !a.is_dir()) {
-        return Err(Error::invalid("is a file, not a folder for the maps' outputs").in_file(file));
-    }
+    folder_can_be_made(dir, "the maps' outputs")?;
     let outputs_of = |map: &Path| -> Vec<PathBuf> {
         let stem = map.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         args.formats.iter().map(|ext| dir.join(format!("{stem}.{ext}"))).collect()
@@ -356,10 +362,7 @@ fn report_written(written: &[PathBuf]) {
 }
 
 fn compare(cli: &Cli, args: &CompareArgs) -> Result<()> {
-    // Where the report cannot go is known before the work.
-    if args.output.exists() && !args.output.is_dir() {
-        return Err(Error::invalid("is a file, not a folder for the report").in_file(&args.output));
-    }
+    folder_can_be_made(&args.output, "the report")?;
     let progress = Progress::new(cli);
     progress.stage(&format!("reading {}", args.map.display()));
     let loaded = input::load(&args.map, &load_options(&args.map_options))?;

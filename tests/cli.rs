@@ -848,10 +848,14 @@ fn an_unwritable_output_is_an_error_and_an_old_file_survives() {
     assert!(!stderr(&out).contains("reading"), "refused before the work: {}", stderr(&out));
     let file = dir.path().join("a-file");
     std::fs::write(&file, b"mine").unwrap();
-    let out = lightrig(&["-v", "compare", path(&map), "--lights", "4", "-o", path(&file)]);
-    assert_eq!(out.status.code(), Some(1));
-    assert!(stderr(&out).contains("a-file: is a file, not a folder"), "{}", stderr(&out));
-    assert!(!stderr(&out).contains("reading"), "refused before the work: {}", stderr(&out));
+    // A report folder that is a file, or would be made under one, is refused before the work
+    // (under one, it was "Not a directory" once the comparison had run).
+    for report in [file.clone(), file.join("report")] {
+        let out = lightrig(&["-v", "compare", path(&map), "--lights", "4", "-o", path(&report)]);
+        assert_eq!(out.status.code(), Some(1));
+        assert!(stderr(&out).contains("a-file: is a file, not a folder for the report"), "{}", stderr(&out));
+        assert!(!stderr(&out).contains("reading"), "refused before the work: {}", stderr(&out));
+    }
     assert_eq!(std::fs::read(&file).unwrap(), b"mine");
 
     // A failed run leaves the previous rig in place, untouched.
