@@ -88,15 +88,19 @@ impl FileSet {
     }
 }
 
-/// Refuses a target whose folder is missing, that is itself a folder or that is one of the
+/// Refuses a target whose folder is missing or a file, that is itself a folder or that is one of the
 /// command's `inputs`. [`FileSet::commit`] checks every target before it stages any; a command
 /// may check first, before its work.
 pub fn check_target(path: &Path, inputs: &[&Path]) -> Result<()> {
     if stdio::is_stream(path) {
         return Ok(());
     }
-    if !folder_of(path).is_dir() {
-        return Err(Error::invalid(format!("output folder {} does not exist", folder_of(path).display())).in_file(path));
+    let folder = folder_of(path);
+    if folder.exists() && !folder.is_dir() {
+        return Err(Error::invalid(format!("{} is a file, not a folder", folder.display())).in_file(path));
+    }
+    if !folder.is_dir() {
+        return Err(Error::invalid(format!("output folder {} does not exist", folder.display())).in_file(path));
     }
     not_a_folder(path)?;
     if let Some(input) = inputs.iter().find(|input| replaces(path, input)) {
