@@ -88,9 +88,9 @@ impl FileSet {
     }
 }
 
-/// Refuses a target whose folder is missing or a file, that is itself a folder or that is one of the
-/// command's `inputs`. [`FileSet::commit`] checks every target before it stages any; a command
-/// may check first, before its work.
+/// Refuses a target whose folder is missing or a file, that is itself a folder or that is one
+/// of the command's `inputs`. [`FileSet::commit`] checks every target before it stages any; a
+/// command may check first, before its work.
 pub fn check_target(path: &Path, inputs: &[&Path]) -> Result<()> {
     if stdio::is_stream(path) {
         return Ok(());
