@@ -856,8 +856,6 @@ fn an_unwritable_output_is_an_error_and_an_old_file_survives() {
         assert!(stderr(&out).contains("a-file: is a file, not a folder for the report"), "{}", stderr(&out));
         assert!(!stderr(&out).contains("reading"), "refused before the work: {}", stderr(&out));
     }
-    let out = lightrig(&["extract", path(&map), "-o", path(&file.join("rig.json"))]);
-    assert!(stderr(&out).contains("a-file/rig.json: ") && stderr(&out).ends_with("a-file is a file, not a folder\n"), "{}", stderr(&out));
     assert_eq!(std::fs::read(&file).unwrap(), b"mine");
 
     // A failed run leaves the previous rig in place, untouched.

@@ -227,6 +227,8 @@ fn an_output_under_a_file_is_an_error() {
     let done = lightrig(&[os("extract"), map.as_os_str(), os("-o"), out.as_os_str()]);
     assert_eq!(done.status.code(), Some(1));
     assert_eq!(stderr(&done).lines().count(), 1, "{}", stderr(&done));
+    let said = format!("{}: {} is a file, not a folder\n", out.display(), file.display());
+    assert!(stderr(&done).ends_with(&said), "{}", stderr(&done));
 }
 
 #[test]
