@@ -86,7 +86,18 @@ pub fn count(n: usize, noun: &str) -> String {
 /// the target (both fractions).
 pub fn against_target(n: usize, occlusion: f64, target: f64) -> String {
     let side = if occlusion < target { "below" } else { "not below" };
-    format!("{}: occlusion error {:.3}%, {side} the target {:.3}%", count(n, "light"), 100.0 * occlusion, 100.0 * target)
+    format!("{}: occlusion error {:.3}%, {side} the target {}", count(n, "light"), 100.0 * occlusion, target_percent(target))
+}
+
+/// `--target-error` as a percentage, to three places, or with an exponent where those would
+/// show nothing (1e-9 was "the target 0.000%").
+fn target_percent(target: f64) -> String {
+    let percent = 100.0 * target;
+    if percent >= 1e-3 {
+        format!("{percent:.3}%")
+    } else {
+        format!("{percent:.1e}%")
+    }
 }
 
 /// What `extract --target-error` found: the count it chose, `occlusion` its error, and that one
@@ -111,8 +122,8 @@ pub fn target_missed(rig: &Rig, n: usize, occlusion: f64, target: f64) -> String
         (format!(" of up to {}", count(n, "light")), "")
     };
     let mut s = format!(
-        "no rig{tried} has an occlusion error below the target {:.3}%: with {} it is {:.3}%{why}",
-        100.0 * target,
+        "no rig{tried} has an occlusion error below the target {}: with {} it is {:.3}%{why}",
+        target_percent(target),
         count(n, "light"),
         100.0 * occlusion
     );

@@ -1081,6 +1081,9 @@ fn a_target_error_no_count_can_meet_says_why_and_writes_nothing() {
     assert!(error.contains(", and too few texels above τ give light to cut into more; the residual, 41."), "{error}");
     assert!(error.ends_with("% of the map's light, casts no shadow (a lower λ, --lambda, puts more of the map in lights)"), "{error}");
     assert!(!rig_path.exists());
+    // A target too small for three places is named with an exponent (it read "0.000%").
+    let out = lightrig(&["extract", "samples/sunrise.exr", "-o", path(&rig_path), "--lambda", "4", "--target-error", "1e-9"]);
+    assert!(stderr(&out).contains(": no rig has an occlusion error below the target 1.0e-7%: with 14 lights"), "{}", stderr(&out));
 }
 
 #[test]
