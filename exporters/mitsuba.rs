@@ -52,7 +52,9 @@ fn scene(rig: &Rig, residual_image: Option<&str>, stem: &str) -> std::io::Result
     let from = rig.source.as_ref().map(|s| format!(" from {} (sha256 {})", s.path, s.sha256)).unwrap_or_default();
     w.write_event(Event::Comment(BytesText::from_escaped(comment_safe(&format!(" Light rig written by {GENERATOR}{from} ")))))?;
     w.write_event(Event::Start(BytesStart::new("scene").with_attributes([("version", "3.0.0")])))?;
-    for (light, name) in rig.lights.iter().zip(light_names(rig, RESIDUAL_ID, str::to_owned)) {
+    // Mitsuba substitutes a scene parameter for `$name` in every attribute, and `$` has no
+    // escape: an id "Price $5" failed to load ("undefined parameter: $5").
+    for (light, name) in rig.lights.iter().zip(light_names(rig, RESIDUAL_ID, |id| id.replace('$', "_"))) {
         let travel = mitsuba_travel_from_rig(DVec3::from_array(light.direction));
         let id = format!("{stem}_{name}");
         w.write_event(Event::Start(BytesStart::new("emitter").with_attributes([("type", "directional"), ("id", id.as_str())])))?;

@@ -92,9 +92,18 @@ def hostile(tmp_path_factory, request):
 
 
 # Ids an artist may give lights in an edited rig: two that meet as USD prim names, the USD
-# DomeLight's and the Mitsuba envmap's names, and some that try to break out of a comment, a
-# string or an id.
-RENAMED_IDS = ["Key light", "Key_light", "Residual", "residual", 'sun" -- --> #declare X = 1; // {brace} \\', "Sonne é ☀"]
+# DomeLight's and the Mitsuba envmap's names, some that try to break out of a comment, a
+# string or an id, and two that meet as Mitsuba ids ($ would name a scene parameter there).
+RENAMED_IDS = [
+    "Key light",
+    "Key_light",
+    "Residual",
+    "residual",
+    'sun" -- --> #declare X = 1; // {brace} \\',
+    "Sonne é ☀",
+    "Price $5 ${x}",
+    "Price _5 _{x}",
+]
 
 
 @pytest.fixture(scope="session")

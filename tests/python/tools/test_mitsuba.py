@@ -177,9 +177,11 @@ def test_renamed_lights_keep_their_ids(renamed):
         ids = [e.id() for e in mi.load_file(str(renamed["xml"])).emitters()]
     finally:
         os.chdir(cwd)
-    # The light named residual takes the next free id: the envmap has that one.
-    lights = ["renamed_" + light["id"] for light in renamed["rig"]["lights"]]
+    # The light named residual takes the next free id: the envmap has that one. A $ is a _
+    # (Mitsuba reads $name as a scene parameter), so the second "Price" light is _2.
+    lights = ["renamed_" + light["id"].replace("$", "_") for light in renamed["rig"]["lights"]]
     lights[lights.index("renamed_residual")] = "renamed_residual_2"
+    lights[lights.index("renamed_Price _5 _{x}", lights.index("renamed_Price _5 _{x}") + 1)] = "renamed_Price _5 _{x}_2"
     assert sorted(ids) == sorted(lights + ["renamed_residual"])
 
 
