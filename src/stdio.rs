@@ -33,14 +33,32 @@ pub fn output_name(path: &Path) -> &Path {
 }
 
 /// Every byte of the file at `path`, or of standard input for [`DASH`]. Errors name the file.
+/// A stream (standard input, a FIFO, a device) is read no further than its first bytes when
+/// they begin nothing lightrig reads or knows ([`crate::input::may_begin_a_known_file`]), so
+/// that the error on them comes at once: `/dev/zero` given as a map was read until memory ran
+/// out.
 pub fn read(path: &Path) -> Result<Vec<u8>> {
     let bytes = if is_dash(path) {
-        let mut bytes = Vec::new();
-        std::io::stdin().lock().read_to_end(&mut bytes).map(|_| bytes)
+        read_stream(std::io::stdin().lock())
+    } else if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
+        std::fs::File::open(path).and_then(read_stream)
     } else {
         std::fs::read(path)
     };
     bytes.map_err(|e| Error::from(e).in_file(input_name(path)))
+}
+
+/// How many bytes of a stream are read before deciding whether to read the rest: enough for
+/// the longest way a written file begins (Mitsuba's, 71 bytes).
+const FIRST_BYTES: u64 = 256;
+
+fn read_stream(mut stream: impl Read) -> std::io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    (&mut stream).take(FIRST_BYTES).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 == FIRST_BYTES && crate::input::may_begin_a_known_file(&bytes) {
+        stream.read_to_end(&mut bytes)?;
+    }
+    Ok(bytes)
 }
 
 /// Whether an output `path` is a stream, written as it is rather than replaced by a new file:

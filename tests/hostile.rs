@@ -166,6 +166,27 @@ fn a_lambda_past_the_largest_tau_is_refused_and_far_numbers_print_short() {
     assert!(said.contains("1 light (ε = 1e300 sr)"), "{said}");
 }
 
+/// An endless stream given as a map or a rig, as a device or on standard input, is refused by
+/// its first bytes; `/dev/zero` was read until memory ran out.
+#[cfg(unix)]
+#[test]
+fn an_endless_stream_is_refused_by_its_first_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let rig = dir.path().join("rig.json");
+    let map_error = ": not an OpenEXR, Radiance HDR or PFM file (unknown magic bytes)";
+    for (args, said) in [
+        (&["extract", "/dev/zero", "-o", rig.to_str().unwrap()][..], format!("/dev/zero{map_error}")),
+        (&["info", "/dev/urandom"], format!("/dev/urandom{map_error}")),
+        (&["export", "/dev/zero", "-o", rig.to_str().unwrap()], "/dev/zero: not a rig file".into()),
+        (&["extract", "-", "-o", rig.to_str().unwrap()], format!("standard input{map_error}")),
+    ] {
+        let zeros = std::fs::File::open("/dev/zero").unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_lightrig")).args(args).stdin(zeros).output().unwrap();
+        assert!(out.status.code() == Some(1) && stderr(&out).contains(&said), "{args:?}: {}", stderr(&out));
+    }
+    assert!(!rig.exists());
+}
+
 /// Half the sphere black and half 3.7: μ and σ are both 1.85, and τ = μ − σ comes to −2.2e-16,
 /// printed as 0 rather than −0; so are the elevations of lights on the horizon, a hair below it.
 #[test]

@@ -86,6 +86,17 @@ fn other_image(bytes: &[u8]) -> Option<&'static str> {
     kinds.iter().find(|(magic, _)| bytes.starts_with(magic)).map(|&(_, kind)| kind).or(webp.then_some("a WebP image"))
 }
 
+/// Whether `first`, the first bytes of a file, may begin a map, a rig file or a file a writer
+/// writes (named in the error on it): not an image of another kind, named by its first bytes
+/// alone, nor bytes that begin nothing lightrig knows.
+pub fn may_begin_a_known_file(first: &[u8]) -> bool {
+    let text = first.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(first);
+    Format::sniff(first).is_ok()
+        || is_json(first)
+        || text.iter().all(u8::is_ascii_whitespace)
+        || crate::exporters::recognise(first).is_some()
+}
+
 /// True when `bytes` are a JSON object, as a rig file is: the one file lightrig reads that is
 /// not a map. A UTF-8 byte-order mark and white space may come first.
 pub fn is_json(bytes: &[u8]) -> bool {
