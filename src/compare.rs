@@ -558,7 +558,7 @@ pub enum Found<T> {
 /// The smallest count n ≤ [`MAX_TARGET_LIGHTS`] whose `attempt(n)` (what it made, its error and
 /// how many lights it made) has an error below `target`, with what it made: counts double from 1
 /// until one is below, then the bracket between the last miss and the first hit narrows
-/// ([`next_count`]) until they are one apart. The error falls with the count up to noise, so the
+/// (`next_count`) until they are one apart. The error falls with the count up to noise, so the
 /// count kept is below the target and one fewer is not, but a count further down may be below
 /// too. An attempt that makes fewer lights than asked ends the doubling: more would make the
 /// same.

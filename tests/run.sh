@@ -65,9 +65,11 @@ join() {
     [ "$status" = 0 ] || { echo "$what failed" >&2; exit 1; }
 }
 
-step "lint: rustfmt (rustfmt.toml) and clippy, warnings as errors"
+step "lint: rustfmt (rustfmt.toml), clippy and rustdoc, warnings as errors"
 cargo fmt --check
 cargo clippy --release --all-targets --quiet -- -D warnings
+# --release: rustdoc reads the dependencies clippy has just checked instead of checking them again.
+RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps --quiet
 
 # The fuzz targets build beside the tests: rustc checks each crate on one core, so either
 # leaves a core idle much of the time.
