@@ -266,9 +266,8 @@ pub struct WriterArgs {
     /// Blender script: leave the scene's world alone instead of making the residual the world.
     #[arg(long)]
     pub keep_world: bool,
-    /// Width in pixels of the residual's lat-long image (height is half).
-    #[arg(long, value_name = "W", default_value_t = 64,
-          value_parser = clap::value_parser!(u64).range(4..=4096))]
+    /// Width in pixels of the residual's lat-long image, even, from 4 to 4096 (height is half).
+    #[arg(long, value_name = "W", default_value_t = 64, allow_negative_numbers = true, value_parser = residual_width)]
     pub residual_width: u64,
 }
 
@@ -385,6 +384,12 @@ fn light_count(s: &str) -> Result<usize, String> {
         Ok(n) if (1..=MAX_LIGHTS).contains(&n) => Ok(n),
         _ => Err(format!("not a light count from 1 to {MAX_LIGHTS}")),
     }
+}
+
+/// `--residual-width`: even, so that the image is 2:1 as a lat-long map is (a width of 5 made a
+/// 5 × 2 image, which lightrig itself would refuse to read back).
+fn residual_width(s: &str) -> Result<u64, String> {
+    s.trim().parse::<u64>().ok().filter(|w| (4..=4096).contains(w) && w % 2 == 0).ok_or_else(|| "not an even width from 4 to 4096".into())
 }
 
 /// An extension batch mode writes (`--formats`): the rig's json, a writer's, or png for the

@@ -748,6 +748,10 @@ fn bad_usage_exits_2() {
         ("--distance", "1e-40"),
         ("--fill-lights", "4097"),
         ("--fill-lights", "-1"),
+        ("--residual-width", "2"),
+        ("--residual-width", "65"),
+        ("--residual-width", "4098"),
+        ("--residual-width", "-64"),
         ("--lights", "30001"),
     ] {
         let out = extract(option, value);
