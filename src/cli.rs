@@ -68,7 +68,7 @@ pub struct CompareArgs {
     #[arg(value_name = "MAP")]
     pub map: PathBuf,
     /// Light counts to compare.
-    #[arg(long, value_name = "N,...", value_delimiter = ',', default_value = "16,64,256", value_parser = light_count)]
+    #[arg(long, allow_negative_numbers = true, value_name = "N,...", value_delimiter = ',', default_value = "16,64,256", value_parser = light_count)]
     pub lights: Vec<usize>,
     /// Methods to compare.
     #[arg(long, value_enum, value_name = "M,...", value_delimiter = ',', default_value = "sis,median-cut,variance-min,kmeans,importance")]
@@ -87,12 +87,12 @@ pub struct CompareArgs {
     /// so at 16 lights a figure moves by several per cent from one draw to another; 262144
     /// cases measure the expected error to about 1% (four seeds on a sun map at 16 lights:
     /// 4.86–4.94%), at 20–30 s more on the shared maps. At most 1048576: time grows with N.
-    #[arg(long, value_name = "N", default_value_t = Cases::PUBLISHED.count as u64,
+    #[arg(long, allow_negative_numbers = true, value_name = "N", default_value_t = Cases::PUBLISHED.count as u64,
           value_parser = clap::value_parser!(u64).range(1..=1 << 20))]
     pub occlusion_cases: u64,
     /// Seed of the occlusion cases' generator (SplitMix64). With the metric's own seed, the
     /// first 4000 cases are the metric's own.
-    #[arg(long, value_name = "S", default_value_t = Cases::PUBLISHED.seed)]
+    #[arg(long, allow_negative_numbers = true, value_name = "S", default_value_t = Cases::PUBLISHED.seed)]
     pub occlusion_seed: u64,
     /// The output folder (created if missing).
     #[arg(short, long, value_name = "DIR")]
@@ -113,7 +113,7 @@ pub struct MapArgs {
     #[arg(long, value_enum, value_name = "P")]
     pub projection: Option<Projection>,
     /// Refuse images with more pixels than this (checked before decoding).
-    #[arg(long, value_name = "N", default_value_t = crate::input::Limits::default().max_pixels)]
+    #[arg(long, allow_negative_numbers = true, value_name = "N", default_value_t = crate::input::Limits::default().max_pixels)]
     pub max_pixels: u64,
     /// The layer of a multilayer or multi-part OpenEXR file to read, by name ("ViewLayer.DiffCol",
     /// or its last part when only one layer ends so: "DiffCol"). By default the file's own R, G,
@@ -157,7 +157,7 @@ pub struct ExtractArgs {
     /// goes where it removes the most energy² × radius, and the clusters are then refined (up to
     /// 1024 lights also by a descent on the fidelity metrics, the longest stage: 1–2 s at 64
     /// lights, 5–16 s at 1024 on the shared 1K maps).
-    #[arg(long, help_heading = "Lights", value_name = "N", default_value_t = DEFAULT_LIGHTS, conflicts_with = "epsilon", value_parser = light_count)]
+    #[arg(long, allow_negative_numbers = true, help_heading = "Lights", value_name = "N", default_value_t = DEFAULT_LIGHTS, conflicts_with = "epsilon", value_parser = light_count)]
     pub lights: usize,
     /// Instead of --lights: the smallest number of lights whose occlusion error (see
     /// `lightrig compare`) is below X, a fraction or a percentage (0.02 or 2%), found by doubling
@@ -176,7 +176,7 @@ pub struct ExtractArgs {
     #[arg(long, help_heading = "Lights", value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true, value_parser = finite)]
     pub lambda: f64,
     /// Order of the spherical-harmonic residual ((K+1)² coefficients per channel).
-    #[arg(long, help_heading = "Lights", value_name = "K", default_value_t = 2,
+    #[arg(long, allow_negative_numbers = true, help_heading = "Lights", value_name = "K", default_value_t = 2,
           value_parser = clap::value_parser!(u64).range(0..=crate::pipeline::MAX_SH_ORDER as u64))]
     pub sh_order: u64,
     #[command(flatten)]
@@ -200,11 +200,18 @@ pub struct ExtractArgs {
     )]
     pub formats: Vec<String>,
     /// How many maps at once (default: the number of cores).
-    #[arg(long, help_heading = "Batch mode", value_name = "N", conflicts_with = "output")]
+    #[arg(long, allow_negative_numbers = true, help_heading = "Batch mode", value_name = "N", conflicts_with = "output")]
     pub jobs: Option<std::num::NonZeroUsize>,
     /// Memory the maps in flight may use together, in MiB (estimated from each header before
     /// decoding; a map larger than this runs alone).
-    #[arg(long, help_heading = "Batch mode", value_name = "MIB", default_value_t = 4096, conflicts_with = "output")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        help_heading = "Batch mode",
+        value_name = "MIB",
+        default_value_t = 4096,
+        conflicts_with = "output"
+    )]
     pub max_memory: u64,
     #[command(flatten)]
     #[allow(missing_docs)]
@@ -279,7 +286,7 @@ pub struct InfoArgs {
     #[arg(value_name = "MAP|RIG.json")]
     pub map: PathBuf,
     /// How many bright spots (of a map) or lights (of a rig, brightest first) to list.
-    #[arg(long, value_name = "N", default_value_t = 5)]
+    #[arg(long, allow_negative_numbers = true, value_name = "N", default_value_t = 5)]
     pub spots: usize,
     /// With a rig file: the map to measure it against, with the errors `compare` reports
     /// (unshadowed irradiance, occlusion, preview render, energy kept). The map is read with the

@@ -760,6 +760,23 @@ fn bad_usage_exits_2() {
     }
     let out = lightrig(&["extract", "x.exr", "y.exr", "--out-dir", "d", "--jobs", "0"]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    // A negative number is read as the option's value, refused as a bad one if it is, never as
+    // an unexpected argument (with clap's tip to write "-- -1", which would make it a map).
+    use clap::CommandFactory;
+    let cli = lightrig::cli::Cli::command();
+    for command in ["extract", "export", "compare", "info"] {
+        // The options that take numbers, by their value names.
+        let number = |name: &clap::builder::Str| ["N", "N,...", "K", "L", "E", "X", "D", "W", "S", "MIB"].contains(&name.as_str());
+        let numbers = cli
+            .find_subcommand(command)
+            .unwrap()
+            .get_arguments()
+            .filter(|a| a.get_long().is_some() && a.get_value_names().is_some_and(|names| names.iter().all(number)));
+        for option in numbers.map(|a| format!("--{}", a.get_long().unwrap())) {
+            let out = lightrig(&[command, "x.exr", "y.exr", "-o", "y.json", &option, "-1"]);
+            assert!(!stderr(&out).contains("unexpected argument '-1'"), "{command} {option} -1: {}", stderr(&out));
+        }
+    }
     // --formats takes extensions, and answers a writer's name with its extension.
     for (formats, hint) in
         [("json,rig", "; rig files end in .json: --formats json"), ("POVRAY", "; povray files end in .inc"), ("gltf,foo", ")\n")]
