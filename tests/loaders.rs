@@ -338,6 +338,21 @@ fn pfm_reads_back_in_both_byte_orders_and_grey() {
     assert_eq!(loaded.map.pixels, vec![[3.5; 3], [0.25; 3]]);
 }
 
+/// A PFM header whose scale line ends in more than one byte (a "\r\n", or text after the
+/// scale) leaves bytes past the samples, every sample read shifted, as noise: refused, saying
+/// how many bytes are over.
+#[test]
+fn a_pfm_longer_than_its_samples_is_refused_not_read_shifted() {
+    let samples = pfm::encode(8, 4, &test_pixels(8, 4))["PF\n8 4\n-1.0\n".len()..].to_vec();
+    for (header, over) in [("PF\r\n8 4\r\n-1.0\r\n", "1 byte"), ("PF\n8 4\n-1.0 extra\n", "6 bytes")] {
+        let err = load_bytes(&[header.as_bytes(), &samples].concat(), "a.pfm", &LoadOptions::default()).unwrap_err().to_string();
+        assert!(
+            err.starts_with(&format!("PFM file has {over} past its 8x4 samples: its header must end in one white-space byte")),
+            "{err}"
+        );
+    }
+}
+
 #[test]
 fn truncated_files_fail_cleanly_at_many_lengths() {
     let exr = std::fs::read(shared_hdri("pmndrs-assets_warehouse.exr")).unwrap();

@@ -37,6 +37,15 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
     if data.len() < expected {
         return Err(Error::invalid(format!("truncated PFM file: {} of {expected} sample bytes", data.len())));
     }
+    // Bytes past the samples mean the header was longer than read (a "\r\n", or text after the
+    // scale): every sample would be read shifted, as noise.
+    if data.len() > expected {
+        return Err(Error::invalid(format!(
+            "PFM file has {} past its {width}x{height} samples: its header must end in one white-space byte after \
+             the scale (a \\r\\n, or more text there, shifts every sample)",
+            crate::report::count(data.len() - expected, "byte")
+        )));
+    }
     let little_endian = scale < 0.0;
     let sample = |i: usize| {
         let b = [data[4 * i], data[4 * i + 1], data[4 * i + 2], data[4 * i + 3]];
