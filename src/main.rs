@@ -113,9 +113,11 @@ fn errors_of(loaded: &Loaded, rig: &Rig) -> (lightrig::metrics::Metrics, f64) {
     (measured.metrics, measured.render_error)
 }
 
-/// Refuses a picture's `path` (given with `option`) that does not end in .png.
+/// Refuses a picture's `path` (given with `option`) that does not end in .png, or is a stream.
 fn png_named(option: &str, path: &Path) -> Result<()> {
-    if lightrig::output::is_png(path) {
+    if stdio::is_stream(path) {
+        Err(Error::invalid(format!("{option} {}: the picture is written to a file (FILE.png), not to a stream", path.display())))
+    } else if lightrig::output::is_png(path) {
         Ok(())
     } else {
         Err(Error::invalid(format!("{option} {}: the picture is a PNG (FILE.png)", path.display())))

@@ -1036,6 +1036,10 @@ fn overlay_draws_the_rig_on_its_map_and_refuses_other_formats_before_writing() {
     assert_eq!(refused.status.code(), Some(1), "{}", stderr(&refused));
     assert!(stderr(&refused).contains("PNG"), "{}", stderr(&refused));
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
+    // Standard output is no place for it, and says so (it said "the picture is a PNG").
+    let refused = lightrig(&args("-"));
+    assert!(stderr(&refused).contains("--overlay -: the picture is written to a file (FILE.png), not to a stream"), "{}", stderr(&refused));
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
 
     let out = lightrig(&args(path(&png)));
     assert!(out.status.success(), "{}", stderr(&out));
