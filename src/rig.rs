@@ -228,7 +228,16 @@ impl Rig {
                 )))
             }
         }
-        let mut rig: Rig = serde_json::from_slice(bytes).map_err(|e| Error::invalid(format!("invalid rig file: {e}")))?;
+        let mut rig: Rig = serde_json::from_slice(bytes).map_err(|e| {
+            // The tag has read the whole document, so serde's "trailing characters" here is an
+            // array of three given more (an RGBA irradiance), named as such.
+            let what = if e.to_string().starts_with("trailing characters") {
+                format!("more than three values at line {} column {} (a direction is x, y, z and a colour R, G, B)", e.line(), e.column())
+            } else {
+                e.to_string()
+            };
+            Error::invalid(format!("invalid rig file: {what}"))
+        })?;
         if tag.energy.is_none() {
             // A rig written by hand holds what its lights and residual hold, and no more.
             let (lights, residual) = (rig.light_energy(), rig.residual.energy);

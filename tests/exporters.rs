@@ -194,6 +194,8 @@ fn rig_files_are_validated_on_read() {
         (good.replacen("\"light-001\"", "\"light-000\"", 1), "two lights have this id"),
         (good.replacen("\"light-001\"", "\"\"", 1), "not empty"),
         (good.replacen("\"light-001\"", "\"sun\\nlight_source { 0 }\"", 1), "one line"),
+        // An RGBA colour is named as an array of three given more (serde said "trailing characters").
+        (good.replacen("\"irradiance\": [\n        1.", "\"irradiance\": [\n        1, 1.", 1), "more than three values at line"),
         ("{]".to_string(), "JSON"),
     ];
     // A file an editor saved with a byte-order mark and Windows line ends reads as the rig.
