@@ -18,6 +18,10 @@ const BUILDER: &str = include_str!("../blender_addon/lightrig/rig_builder.py");
 pub struct BlenderScript;
 
 impl Exporter for BlenderScript {
+    fn reads(&self) -> &'static [&'static str] {
+        &["--keep-world", "--residual-width"]
+    }
+
     fn info(&self) -> FormatInfo {
         FormatInfo {
             name: "blender",

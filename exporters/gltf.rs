@@ -25,6 +25,10 @@ pub struct Gltf {
 }
 
 impl Exporter for Gltf {
+    fn reads(&self) -> &'static [&'static str] {
+        &["--gltf-units", "--fill-lights"]
+    }
+
     fn is_binary(&self) -> bool {
         self.binary
     }

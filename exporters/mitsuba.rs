@@ -19,6 +19,10 @@ use quick_xml::Writer;
 pub struct Mitsuba;
 
 impl Exporter for Mitsuba {
+    fn reads(&self) -> &'static [&'static str] {
+        &["--residual-width"]
+    }
+
     fn info(&self) -> FormatInfo {
         FormatInfo {
             name: "mitsuba",

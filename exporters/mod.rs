@@ -108,6 +108,25 @@ impl Default for Options {
 pub const LIGHT_DISTANCES: std::ops::RangeInclusive<f64> = 1e-30..=1e30;
 
 impl Options {
+    /// The options in which these differ from `base`, by their command-line names (the names
+    /// [`Exporter::reads`] gives); the stem is no option.
+    pub fn changed_from(&self, base: &Options) -> Vec<&'static str> {
+        [
+            ("--gltf-units", self.gltf_units != base.gltf_units),
+            ("--usd-lights", self.usd_lights != base.usd_lights),
+            ("--usd-up-axis", self.usd_up_axis != base.usd_up_axis),
+            ("--distance", self.distance != base.distance),
+            ("--fill-lights", self.fill_lights != base.fill_lights),
+            ("--pov-area-lights", self.pov_area_lights != base.pov_area_lights),
+            ("--pov-residual", self.pov_residual != base.pov_residual),
+            ("--keep-world", self.blender_world != base.blender_world),
+            ("--residual-width", self.residual_width != base.residual_width),
+        ]
+        .into_iter()
+        .filter_map(|(option, changed)| changed.then_some(option))
+        .collect()
+    }
+
     /// `distance`, refused outside [`LIGHT_DISTANCES`] (NaN included).
     pub fn light_distance(&self) -> Result<f64> {
         if LIGHT_DISTANCES.contains(&self.distance) {
@@ -191,6 +210,9 @@ pub trait Exporter: Sync {
     fn info(&self) -> FormatInfo;
     /// Writes `rig`.
     fn write(&self, rig: &Rig, options: &Options) -> Result<Written>;
+    /// The options its files depend on, by their command-line names ([`Options::changed_from`]):
+    /// one given for no output that reads it is said to change nothing.
+    fn reads(&self) -> &'static [&'static str];
     /// Short name used by `--format`.
     fn name(&self) -> &'static str {
         self.info().name

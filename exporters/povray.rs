@@ -23,6 +23,10 @@ use std::fmt::Write;
 pub struct PovRay;
 
 impl Exporter for PovRay {
+    fn reads(&self) -> &'static [&'static str] {
+        &["--distance", "--fill-lights", "--pov-area-lights", "--pov-residual", "--residual-width"]
+    }
+
     fn info(&self) -> FormatInfo {
         FormatInfo {
             name: "povray",

@@ -26,6 +26,10 @@ use std::fmt::Write;
 pub struct Usda;
 
 impl Exporter for Usda {
+    fn reads(&self) -> &'static [&'static str] {
+        &["--usd-lights", "--usd-up-axis", "--distance", "--residual-width"]
+    }
+
     fn info(&self) -> FormatInfo {
         FormatInfo {
             name: "usda",

@@ -355,6 +355,23 @@ impl WriterArgs {
         }
     }
 
+    /// A note for each writer option given that changes none of `targets` (`--pov-area-lights`
+    /// with no .inc among them), said before the work, so that a mistaken run can be stopped.
+    pub fn unread(&self, targets: &[Target]) -> Vec<String> {
+        use crate::exporters::{Options, REGISTRY};
+        let given = self.options_for(std::path::Path::new("rig")).changed_from(&Options::default());
+        let read_by = |option: &str, writer: &dyn crate::exporters::Exporter| writer.reads().contains(&option);
+        given
+            .into_iter()
+            .filter(|option| !targets.iter().any(|(_, writer)| writer.is_some_and(|w| read_by(option, w))))
+            .map(|option| {
+                let files: Vec<String> =
+                    REGISTRY.iter().filter(|w| read_by(option, **w)).map(|w| format!(".{}", w.info().extensions[0])).collect();
+                format!("note: {option} changes none of the outputs: it is for {} files", files.join(", "))
+            })
+            .collect()
+    }
+
     /// A line for each target that leaves `rig`'s residual out (`report::left_out`).
     pub fn notes(&self, rig: &crate::rig::Rig, targets: &[Target]) -> Vec<String> {
         targets

@@ -185,6 +185,9 @@ fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     for path in targets.iter().map(|(path, _)| path).chain(&args.overlay) {
         lightrig::output::check_target(path, &[map])?;
     }
+    if !cli.quiet {
+        report_notes(&args.export.unread(&targets));
+    }
     let progress = Progress::new(cli);
     let (loaded, rig, texels, found) = rig_of(map, args, &|name| progress.stage(name))?;
     // Drawn before anything is written, so that a failure writes nothing.
@@ -275,6 +278,10 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         }
         targets_of.insert(*map, (targets, overlays.into_iter().next()));
     }
+    // Every map has the same formats, so what no output reads is said once.
+    if let (false, Some((targets, _))) = (cli.quiet, targets_of.values().next()) {
+        report_notes(&args.export.unread(targets));
+    }
     let workers = args.jobs.or_else(|| std::thread::available_parallelism().ok()).map_or(1, std::num::NonZeroUsize::get);
     let budget = MemoryBudget::new(args.max_memory.saturating_mul(1 << 20));
     let progress = Progress::of_maps(cli, args.maps.len());
@@ -324,6 +331,9 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     let bytes = stdio::read(&args.rig)?;
     let rig = not_written(&bytes).and_then(|()| Rig::from_json(&bytes)).map_err(|e| e.in_file(stdio::input_name(&args.rig)))?;
     let targets = args.export.targets(&args.output)?;
+    if !cli.quiet {
+        report_notes(&args.export.unread(&targets));
+    }
     let written = args.export.files(&rig, &targets, &[&args.rig])?.commit()?;
     if !cli.quiet {
         if cli.verbose {

@@ -234,7 +234,9 @@ fn an_output_that_leaves_the_residual_out_says_so() {
     std::fs::create_dir(dir.path().join("out")).unwrap();
     let batch = ["extract", path(&map), path(&sunrise), "--lights", "4", "--lambda", "0", "--out-dir", "out", "--formats", "gltf,inc,json"];
     let batch_notes = notes(&[&batch[..], &options].concat());
-    let said: Vec<(&str, &str)> = batch_notes
+    // No .py among them, so --keep-world changes none: said once, before the work.
+    assert_eq!(batch_notes[0], "lightrig: note: --keep-world changes none of the outputs: it is for .py files");
+    let said: Vec<(&str, &str)> = batch_notes[1..]
         .iter()
         .map(|note| {
             let (file, rest) = note.strip_prefix("lightrig: note: ").unwrap().split_once(" leaves out the residual, ").unwrap();
@@ -255,7 +257,7 @@ fn an_output_that_leaves_the_residual_out_says_so() {
             (inc[1].as_str(), "--pov-residual none)")
         ]
     );
-    assert!(batch_notes[0].contains(&percent), "the sky's share as extract alone gives it: {}", batch_notes[0]);
+    assert!(batch_notes[1].contains(&percent), "the sky's share as extract alone gives it: {}", batch_notes[1]);
 }
 
 /// `lightrig args` run in a pseudo-terminal by util-linux's `script`: its exit status and what
@@ -720,6 +722,30 @@ fn a_radiance_exposure_is_said_and_not_applied() {
     let extract = lightrig(&["extract", path(&map), "-o", path(&dir.path().join("r.json")), "--lights", "4"]);
     let note = format!("lightrig: note: {}: {said}\n", map.display());
     assert!(extract.status.success() && stderr(&extract).contains(&note), "{}", stderr(&extract));
+}
+
+/// A writer option given for no output that reads it is said to change nothing, once and
+/// before the work, naming the files it is for; one an output reads is not mentioned.
+#[test]
+fn a_writer_option_no_output_reads_is_said_to_change_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let gltf = dir.path().join("rig.gltf");
+    let rig = "samples/sunrise.rig.json";
+    let note = "lightrig: note: --pov-area-lights changes none of the outputs: it is for .inc files\n";
+    let out = lightrig(&["export", rig, "-o", path(&gltf), "--pov-area-lights", "--fill-lights", "4"]);
+    assert!(out.status.success() && stderr(&out).starts_with(note) && stderr(&out).matches("note:").count() == 1, "{}", stderr(&out));
+    let out = lightrig(&["export", rig, "-o", path(&gltf), "-o", path(&dir.path().join("rig.inc")), "--pov-area-lights"]);
+    assert!(out.status.success() && !stderr(&out).contains("note:"), "{}", stderr(&out));
+    let out = lightrig(&["-q", "export", rig, "-o", path(&gltf), "--pov-area-lights"]);
+    assert!(out.status.success() && out.stderr.is_empty(), "{}", stderr(&out));
+    // Batch mode says it once, not once a map; extract alone, before its summary.
+    let map = shared_hdri("pmndrs-assets_sky.exr");
+    let batch = ["extract", path(&map), "samples/sunrise.exr", "--lights", "4", "--out-dir", path(dir.path()), "--keep-world"];
+    let out = lightrig(&batch);
+    let note = "lightrig: note: --keep-world changes none of the outputs: it is for .py files\n";
+    assert!(out.status.success() && stderr(&out).matches(note).count() == 1, "{}", stderr(&out));
+    let out = lightrig(&["extract", path(&map), "--lights", "4", "-o", path(&gltf), "--keep-world"]);
+    assert!(out.status.success() && stderr(&out).starts_with(note), "{}", stderr(&out));
 }
 
 #[test]

@@ -179,6 +179,42 @@ fn the_gltf_alone_reproduces_the_diffuse_lighting() {
     assert!(with_fills < 0.03, "fill lights bring it to {with_fills}");
 }
 
+/// Each writer names the options its files depend on (`Exporter::reads`), as a run given one
+/// that no output reads says it changes nothing: every option that changes a writer's files,
+/// on a rig with a residual, is among those it names, and each option is some writer's.
+#[test]
+fn each_writer_names_the_options_that_change_its_files() {
+    use lightrig::exporters::{GltfUnits, UsdLights};
+    let rig = rig_with_residual();
+    let base = Options::default();
+    let changed = [
+        Options { gltf_units: GltfUnits::Unitless, ..base.clone() },
+        Options { usd_lights: UsdLights::Distant, ..base.clone() },
+        Options { usd_up_axis: lightrig::units::UpAxis::Z, ..base.clone() },
+        Options { distance: 10.0, ..base.clone() },
+        Options { fill_lights: 4, ..base.clone() },
+        Options { pov_area_lights: true, ..base.clone() },
+        Options { pov_residual: PovResidual::Sky, ..base.clone() },
+        Options { blender_world: false, ..base.clone() },
+        Options { residual_width: 32, ..base.clone() },
+    ];
+    let mut read = std::collections::BTreeSet::new();
+    for options in &changed {
+        let [option] = options.changed_from(&base)[..] else { panic!("one option changed: {options:?}") };
+        for writer in REGISTRY {
+            let files = |options: &Options| {
+                let written = writer.write(&rig, options).unwrap();
+                (written.main, written.sidecars)
+            };
+            if files(options) != files(&base) {
+                assert!(writer.reads().contains(&option), "{option} changes {}'s files, which it does not name", writer.name());
+            }
+        }
+        read.extend(REGISTRY.iter().filter(|w| w.reads().contains(&option)).map(|_| option));
+    }
+    assert_eq!(read.len(), changed.len(), "an option no writer reads: {read:?}");
+}
+
 #[test]
 fn rig_files_are_validated_on_read() {
     let good = String::from_utf8(sample_rig().to_json()).unwrap();
