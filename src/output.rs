@@ -109,9 +109,11 @@ pub fn check_target(path: &Path, inputs: &[&Path]) -> Result<()> {
     Ok(())
 }
 
-/// Refuses a target that is a folder, before its extension is asked for a format.
+/// Refuses a target that is a folder, or is named as one (`out/`), before its extension is
+/// asked for a format.
 pub fn not_a_folder(path: &Path) -> Result<()> {
-    if path.is_dir() {
+    let named_as_folder = path.as_os_str().as_encoded_bytes().ends_with(std::path::MAIN_SEPARATOR_STR.as_bytes());
+    if path.is_dir() || named_as_folder {
         return Err(Error::invalid("is a folder, not a file: -o takes a file name (--out-dir a folder, for several maps)").in_file(path));
     }
     Ok(())

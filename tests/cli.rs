@@ -985,10 +985,13 @@ fn outputs_are_written_all_or_none() {
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(gltf.is_file() && blocked.is_file() && std::fs::read(&rig_path).unwrap() != b"old");
 
-    // A folder named as -o is said to be one, not a file of no known extension.
-    let out = lightrig(&["export", path(&rig_path), "-o", path(dir.path())]);
-    let said = stderr(&out);
-    assert!(out.status.code() == Some(1) && said.contains("is a folder, not a file: -o takes a file name"), "{said}");
+    // A folder named as -o is said to be one, not a file of no known extension; so is a name
+    // ending in a slash, a folder to be.
+    for folder in [path(dir.path()).to_string(), format!("{}/", path(&dir.path().join("new")))] {
+        let out = lightrig(&["export", path(&rig_path), "-o", &folder]);
+        let said = stderr(&out);
+        assert!(out.status.code() == Some(1) && said.contains("is a folder, not a file: -o takes a file name"), "{said}");
+    }
 }
 
 /// `lightrig COMMAND --help` as its headed sections: each heading ("Options", "Lights") with the
