@@ -153,10 +153,10 @@ pub struct ExtractArgs {
     /// alternatives, lights only).
     #[arg(long, help_heading = "Lights", value_enum, value_name = "M", default_value = "sis")]
     pub method: crate::methods::Method,
-    /// Make exactly N lights (fewer when fewer texels are above the threshold): each next light
-    /// goes where it removes the most energy² × radius, and the clusters are then refined (up to
-    /// 1024 lights also by a descent on the fidelity metrics, the longest stage: 1–2 s at 64
-    /// lights, 5–16 s at 1024 on the shared 1K maps).
+    /// Make exactly N lights, at most 30000 (fewer when fewer texels are above the threshold):
+    /// each next light goes where it removes the most energy² × radius, and the clusters are
+    /// then refined (up to 1024 lights also by a descent on the fidelity metrics, the longest
+    /// stage: 1–2 s at 64 lights, 5–16 s at 1024 on the shared 1K maps).
     #[arg(long, allow_negative_numbers = true, help_heading = "Lights", value_name = "N", default_value_t = DEFAULT_LIGHTS, conflicts_with = "epsilon", value_parser = light_count)]
     pub lights: usize,
     /// Instead of --lights: the smallest number of lights whose occlusion error (see
@@ -175,7 +175,7 @@ pub struct ExtractArgs {
     /// the original method's τ = μ, the rest left to the SH residual.
     #[arg(long, help_heading = "Lights", value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true, value_parser = finite)]
     pub lambda: f64,
-    /// Order of the spherical-harmonic residual ((K+1)² coefficients per channel).
+    /// Order of the spherical-harmonic residual, 0 to 8 ((K+1)² coefficients per channel).
     #[arg(long, allow_negative_numbers = true, help_heading = "Lights", value_name = "K", default_value_t = 2,
           value_parser = clap::value_parser!(u64).range(0..=crate::pipeline::MAX_SH_ORDER as u64))]
     pub sh_order: u64,
