@@ -227,8 +227,9 @@ pub struct ExportArgs {
     /// needs only "schema", "frame" and "lights". `-` reads it from standard input.
     #[arg(value_name = "RIG.json")]
     pub rig: PathBuf,
-    /// Where to write; the format follows the extension unless --format says otherwise. May be
-    /// given several times. `-` is standard output (the rig file unless --format says otherwise).
+    /// Where to write; the format follows the extension (--format names it where the name does
+    /// not). May be given several times. `-` is standard output (the rig file unless --format
+    /// says otherwise).
     #[arg(short, long, value_name = "OUT", required = true)]
     pub output: Vec<PathBuf>,
     #[command(flatten)]
@@ -320,6 +321,7 @@ impl WriterArgs {
             .filter(|path| seen.insert(*path))
             .map(|path| {
                 crate::output::not_a_folder(path)?;
+                self.format_fits_extension(path)?;
                 let is_rig = match self.format.as_deref() {
                     Some(f) => f == "rig",
                     None => crate::stdio::is_dash(path) || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")),
@@ -337,6 +339,25 @@ impl WriterArgs {
                 Ok((path.clone(), writer))
             })
             .collect()
+    }
+
+    /// Refuses `--format` for an output whose extension names another format, which would give
+    /// a file a name its contents belie (USDA in a .gltf); it is for outputs whose name does not
+    /// say (`-`, no extension or another).
+    fn format_fits_extension(&self, path: &std::path::Path) -> crate::Result<()> {
+        let Some(format) = self.format.as_deref().filter(|f| *f == "rig" || crate::exporters::by_name(f).is_some()) else {
+            return Ok(());
+        };
+        let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+        let named = if ext.as_deref() == Some("json") { Some("rig") } else { crate::exporters::by_extension(path).map(|w| w.name()) };
+        match named {
+            Some(named) if named != format => Err(crate::Error::invalid(format!(
+                "-o {}: its extension says {named} and --format says {format}; --format is for outputs whose name does not \
+                 say (-o -): name the file for its format",
+                path.display()
+            ))),
+            _ => Ok(()),
+        }
     }
 
     /// The writers' options for an output at `path`.

@@ -1239,12 +1239,22 @@ fn what_standard_streams_cannot_carry_is_refused_and_nothing_is_written() {
     let dir = tempfile::tempdir().unwrap();
     let map = shared_hdri("blender-data_sunrise.exr");
     // λ = 0 leaves a residual, which USD carries as an image beside its file.
-    let args = ["extract", path(&map), "--lambda", "0", "--lights", "4", "-o", "r.json", "-o", "-", "--format", "usda"];
+    let args = ["extract", path(&map), "--lambda", "0", "--lights", "4", "-o", "r.usda", "-o", "-", "--format", "usda"];
     let out = lightrig_in(dir.path(), &args, b"");
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     assert!(stderr(&out).contains("standard output: usda output puts the residual in an image beside its file"), "{}", stderr(&out));
     assert!(out.stdout.is_empty());
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "not even the rig file");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "not even the file");
+    // --format names what a name does not say; a file named for another format is refused
+    // (r.json was written as USDA), one named for none is written in it.
+    let args = ["extract", path(&map), "--lights", "4", "-o", "r.json", "-o", "-", "--format", "usda"];
+    let out = lightrig_in(dir.path(), &args, b"");
+    let said = "-o r.json: its extension says rig and --format says usda; --format is for outputs whose name does not say (-o -)";
+    assert!(out.status.code() == Some(1) && stderr(&out).contains(said), "{}", stderr(&out));
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
+    let out = lightrig_in(dir.path(), &["-q", "extract", path(&map), "--lights", "4", "-o", "r", "--format", "usda"], b"");
+    assert!(out.status.success() && std::fs::read(dir.path().join("r")).unwrap().starts_with(b"#usda 1.0"), "{}", stderr(&out));
+    std::fs::remove_file(dir.path().join("r")).unwrap();
 
     let empty = lightrig_in(dir.path(), &["extract", "-", "-o", "r.json"], b"");
     assert_eq!(empty.status.code(), Some(1));
