@@ -308,6 +308,11 @@ pub struct InfoArgs {
     pub map_options: MapArgs,
 }
 
+/// Whether `path` is named as a rig file is, `.json`.
+fn is_rig_name(path: &std::path::Path) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json"))
+}
+
 /// A destination: the rig file itself (`None`) or a writer.
 pub type Target = (PathBuf, Option<&'static dyn crate::exporters::Exporter>);
 
@@ -324,7 +329,7 @@ impl WriterArgs {
                 self.format_fits_extension(path)?;
                 let is_rig = match self.format.as_deref() {
                     Some(f) => f == "rig",
-                    None => crate::stdio::is_dash(path) || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")),
+                    None => crate::stdio::is_dash(path) || is_rig_name(path),
                 };
                 let writer = if is_rig { None } else { Some(crate::exporters::choose(path, self.format.as_deref())?) };
                 if let Some(binary) = writer.filter(|w| w.is_binary() && crate::stdio::is_terminal(path)) {
@@ -348,8 +353,7 @@ impl WriterArgs {
         let Some(format) = self.format.as_deref().filter(|f| *f == "rig" || crate::exporters::by_name(f).is_some()) else {
             return Ok(());
         };
-        let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
-        let named = if ext.as_deref() == Some("json") { Some("rig") } else { crate::exporters::by_extension(path).map(|w| w.name()) };
+        let named = if is_rig_name(path) { Some("rig") } else { crate::exporters::by_extension(path).map(|w| w.name()) };
         match named {
             Some(named) if named != format => Err(crate::Error::invalid(format!(
                 "-o {}: its extension says {named} and --format says {format}; --format is for outputs whose name does not \
