@@ -321,11 +321,25 @@ pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter
                      (`--formats png` in batch mode)",
                     path.display()
                 ))
+            } else if let Some(hint) = near_miss(path) {
+                Error::invalid(format!("{}: {hint}", path.display()))
             } else {
                 Error::invalid(format!("{}: cannot tell the format from the extension; use --format ({})", path.display(), names()))
             }
         }),
     }
+}
+
+/// What to name a file given an extension of a target lightrig writes in another form (binary
+/// USD, a POV-Ray scene, a Blender file).
+fn near_miss(path: &Path) -> Option<&'static str> {
+    let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+    Some(match ext.as_str() {
+        "usd" | "usdc" | "usdz" => "lightrig writes USD as text: name it .usda (a stage references or sublayers a .usda as it does a .usd)",
+        "pov" => "lightrig writes POV-Ray include files: name it .inc and #include it from the .pov scene",
+        "blend" => "lightrig writes a Blender script: name it .py and run it in Blender (or use the add-on's button)",
+        _ => return None,
+    })
 }
 
 /// Adds `rig` as written by `exporter` for `path` to `files`: side files first, then the main
