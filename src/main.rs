@@ -233,7 +233,7 @@ fn notes(map: &Path, loaded: &Loaded, rig: &Rig, export: &WriterArgs, targets: &
 
 /// Refuses, before the work, a folder for `what` that is a file or would be made under one.
 fn folder_can_be_made(dir: &Path, what: &str) -> Result<()> {
-    match dir.ancestors().find(|a| a.exists()).filter(|a| !a.is_dir()) {
+    match lightrig::output::file_in_the_way(dir) {
         Some(file) => Err(Error::invalid(format!("is a file, not a folder for {what}")).in_file(file)),
         None => Ok(()),
     }

@@ -88,16 +88,16 @@ impl FileSet {
     }
 }
 
-/// Refuses a target whose folder is missing or a file, that is itself a folder or that is one
-/// of the command's `inputs`. [`FileSet::commit`] checks every target before it stages any; a
-/// command may check first, before its work.
+/// Refuses a target whose folder is missing, or is a file or under one, that is itself a
+/// folder or that is one of the command's `inputs`. [`FileSet::commit`] checks every target
+/// before it stages any; a command may check first, before its work.
 pub fn check_target(path: &Path, inputs: &[&Path]) -> Result<()> {
     if stdio::is_stream(path) {
         return Ok(());
     }
     let folder = folder_of(path);
-    if folder.exists() && !folder.is_dir() {
-        return Err(Error::invalid(format!("{} is a file, not a folder", folder.display())).in_file(path));
+    if let Some(file) = file_in_the_way(folder) {
+        return Err(Error::invalid(format!("{} is a file, not a folder", file.display())).in_file(path));
     }
     if !folder.is_dir() {
         return Err(Error::invalid(format!("output folder {} does not exist", folder.display())).in_file(path));
@@ -107,6 +107,12 @@ pub fn check_target(path: &Path, inputs: &[&Path]) -> Result<()> {
         return Err(Error::invalid(format!("would write over the input {}: name the output otherwise", input.display())).in_file(path));
     }
     Ok(())
+}
+
+/// The file that stands where `dir`, or a folder above it, would be: its nearest ancestor that
+/// exists, when that is no folder.
+pub fn file_in_the_way(dir: &Path) -> Option<&Path> {
+    dir.ancestors().find(|a| a.exists()).filter(|a| !a.is_dir())
 }
 
 /// Refuses a target that is a folder, or is named as one (`out/`), before its extension is
