@@ -166,12 +166,13 @@ pub struct ExtractArgs {
     /// tried is logged with -v.
     #[arg(long, help_heading = "Lights", value_name = "X", conflicts_with = "epsilon", allow_negative_numbers = true, value_parser = error_fraction)]
     pub target_error: Option<f64>,
-    /// Instead of --lights: split every bright region until each light covers less than E
-    /// steradians (the seed method's ε); an E that must make over 100000 lights is refused.
+    /// Instead of --lights, for the sis method: split every bright region until each light
+    /// covers less than E steradians (the seed method's ε); an E that must make over 100000
+    /// lights is refused.
     #[arg(long, help_heading = "Lights", value_name = "E", allow_negative_numbers = true, value_parser = positive)]
     pub epsilon: Option<f64>,
-    /// Threshold τ = μ + λσ: how many standard deviations above the mean luminance a texel must
-    /// be to belong to a light. The default −1 puts every texel of a real map in a light; 0 is
+    /// The sis method's threshold τ = μ + λσ: how many standard deviations above the mean
+    /// luminance a texel must be to belong to a light. The default −1 puts every texel of a real map in a light; 0 is
     /// the original method's τ = μ, the rest left to the SH residual.
     #[arg(long, help_heading = "Lights", value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true, value_parser = finite)]
     pub lambda: f64,

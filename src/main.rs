@@ -19,6 +19,13 @@ use std::time::Duration;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Err((command, e)) = options_fit(&cli.command) {
+        // A usage error as clap's own are, with the command's usage line and exit code 2.
+        let mut cli = <Cli as clap::CommandFactory>::command();
+        cli.build();
+        let command = cli.find_subcommand_mut(command).expect("a subcommand of lightrig");
+        command.error(clap::error::ErrorKind::ArgumentConflict, e).exit();
+    }
     let outcome = match &cli.command {
         Command::Extract(args) if args.out_dir.is_some() => extract_batch(&cli, args),
         Command::Extract(args) => extract(&cli, args),
@@ -37,6 +44,16 @@ fn main() -> ExitCode {
             eprintln!("lightrig: error: {e}");
             ExitCode::from(1)
         }
+    }
+}
+
+/// Refuses, before any file is read, options that the methods asked for do not use; the error
+/// names its subcommand.
+fn options_fit(command: &Command) -> std::result::Result<(), (&'static str, Error)> {
+    match command {
+        Command::Extract(args) => pipeline::sis_only(&[args.method], args.epsilon.is_some(), args.lambda).map_err(|e| ("extract", e)),
+        Command::Compare(args) => pipeline::sis_only(&args.methods, false, args.lambda).map_err(|e| ("compare", e)),
+        _ => Ok(()),
     }
 }
 

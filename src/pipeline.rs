@@ -60,6 +60,23 @@ pub const MAX_EPSILON_LIGHTS: usize = 100_000;
 /// Relative tolerance of the energy check (map = lights + residual, per channel).
 pub const ENERGY_TOLERANCE: f64 = 1e-6;
 
+/// Refuses the sis method's own options, `--epsilon` and a λ other than the default, for a run
+/// of `methods` that leaves sis out: the published methods make N lights of the whole map,
+/// whatever τ, so ε would have no region to split and λ would change only the rig's record.
+pub fn sis_only(methods: &[Method], epsilon: bool, lambda: f64) -> Result<()> {
+    let option = match (epsilon, lambda != DEFAULT_LAMBDA) {
+        _ if methods.contains(&Method::Sis) => return Ok(()),
+        (true, _) => "--epsilon",
+        (_, true) => "--lambda",
+        _ => return Ok(()),
+    };
+    let names: Vec<&str> = methods.iter().map(|m| m.name()).collect();
+    Err(Error::invalid(format!(
+        "{option} is for the sis method, not {}: the published methods make --lights N lights of the whole map, whatever τ",
+        names.join(", ")
+    )))
+}
+
 /// Runs the pipeline on a loaded map. `stage` is told the name of each stage as it starts.
 pub fn extract(loaded: &Loaded, params: &Params, stage: &(dyn Fn(&str) + Sync)) -> Result<Rig> {
     extract_with_texels(loaded, params, stage).map(|(rig, _)| rig)
@@ -114,6 +131,8 @@ fn make_rig(prepared: &Prepared, params: &Params, stage: &(dyn Fn(&str) + Sync))
     if params.sh_order > MAX_SH_ORDER {
         return Err(Error::invalid(format!("--sh-order must be at most {MAX_SH_ORDER}")));
     }
+    // λ is the caller's to check: compare prepares one threshold for every method it runs.
+    sis_only(&[params.method], matches!(params.budget, Budget::Epsilon(_)), DEFAULT_LAMBDA)?;
     let (loaded, threshold) = (prepared.loaded, prepared.threshold);
     let map = &loaded.map;
     let grid = map.grid;
@@ -121,7 +140,7 @@ fn make_rig(prepared: &Prepared, params: &Params, stage: &(dyn Fn(&str) + Sync))
     let exact = params.method != Method::Importance;
     let (mut lights, components, components_in_residual) = match (params.method, params.budget) {
         (Method::Sis, _) => sis_lights(map, prepared.bright(stage), params.budget, stage)?,
-        (_, Budget::Epsilon(_)) => return Err(Error::invalid(format!("--epsilon is for the sis method, not {}", params.method.name()))),
+        (_, Budget::Epsilon(_)) => unreachable!("sis_only refuses --epsilon for the other methods"),
         (method, Budget::Lights(n)) => {
             stage(method.name());
             let clusters = match method {

@@ -3,6 +3,7 @@
 use crate::components;
 use crate::input::{Clamped, Loaded};
 use crate::lights::Light;
+use crate::methods::Method;
 use crate::metrics::Metrics;
 use crate::rig::{Parameters, Rig, RigLight};
 use crate::threshold::Threshold;
@@ -144,20 +145,28 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     let p = rig.parameters.as_ref();
     if let (Some(src), Some(p)) = (&rig.source, p) {
         let t = &p.threshold;
+        // The published methods take the whole map: their rigs record a τ they did not use.
+        let how = if p.method == Method::Sis.name() {
+            format!(
+                "τ = {} (μ {} + λ {} × σ {}), {}",
+                value(t.tau),
+                value(t.mean),
+                given(t.lambda),
+                value(t.sigma),
+                count(p.components, "bright component")
+            )
+        } else {
+            format!("{} over the whole map", p.method)
+        };
         let _ = writeln!(
             s,
-            "{}: {}x{} {}{}, {}; τ = {} (μ {} + λ {} × σ {}), {}",
+            "{}: {}x{} {}{}, {}; {how}",
             src.path,
             src.width,
             src.height,
             src.format.name(),
             src.layer.as_ref().map(|l| format!(" layer {l}")).unwrap_or_default(),
             src.projection.name(),
-            value(t.tau),
-            value(t.mean),
-            given(t.lambda),
-            value(t.sigma),
-            count(p.components, "bright component")
         );
         if let Some(primaries) = &src.primaries {
             let _ = writeln!(s, "  converted from {primaries} primaries to linear Rec. 709");
@@ -182,15 +191,22 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     }
     let e = &rig.energy;
     let (map_y, lights_y, residual_y) = (luminance(e.map), luminance(e.lights), luminance(e.residual));
+    let disagreement =
+        (0..3).map(|c| ((e.lights[c] + e.residual[c] - e.map[c]) / e.map[c].max(f64::MIN_POSITIVE)).abs()).fold(0.0, f64::max);
+    // Importance sampling conserves luminance alone (crate::methods::importance).
+    let agreement = if p.is_some_and(|p| p.method == Method::Importance.name()) {
+        format!("luminance exact; colours are Monte Carlo estimates, within {disagreement:.1e}")
+    } else {
+        format!("sums agree to {disagreement:.1e}")
+    };
     let _ = writeln!(
         s,
-        "energy R {} G {} B {} = lights {:.2}% + residual {:.2}% (sums agree to {:.1e})",
+        "energy R {} G {} B {} = lights {:.2}% + residual {:.2}% ({agreement})",
         value(e.map[0]),
         value(e.map[1]),
         value(e.map[2]),
         percent(lights_y, map_y),
         percent(residual_y, map_y),
-        (0..3).map(|c| ((e.lights[c] + e.residual[c] - e.map[c]) / e.map[c].max(f64::MIN_POSITIVE)).abs()).fold(0.0, f64::max)
     );
     if let Some(c) = rig.clamped.filter(|c| c.pixels > 0) {
         let _ = writeln!(
@@ -283,7 +299,11 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
         }
     }
     let p = rig.parameters.as_ref();
-    let method = p.map(|p| format!("{}, λ {}", p.method, given(p.lambda))).unwrap_or_else(|| "none named".into());
+    let method = match p {
+        Some(p) if p.method == Method::Sis.name() => format!("{}, λ {}", p.method, given(p.lambda)),
+        Some(p) => p.method.clone(),
+        None => "none named".into(),
+    };
     let _ = writeln!(s, "method      {method}; residual SH order {}", rig.residual.sh_order);
     let e = &rig.energy;
     let _ = writeln!(s, "energy      R {}  G {}  B {}  (the map's, Σ L·Ω)", value(e.map[0]), value(e.map[1]), value(e.map[2]));

@@ -748,6 +748,72 @@ fn a_writer_option_no_output_reads_is_said_to_change_nothing() {
     assert!(out.status.success() && stderr(&out).starts_with(note), "{}", stderr(&out));
 }
 
+/// ε and λ are the sis method's: given for a run without it, either is a usage error before any
+/// map is read (x.exr does not exist), said once for a batch, not once a map.
+#[test]
+fn the_sis_methods_own_options_are_refused_for_the_other_methods() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("out");
+    for (args, said) in [
+        (
+            vec!["extract", "x.exr", "-o", "y.json", "--method", "kmeans", "--epsilon", "0.1"],
+            "--epsilon is for the sis method, not kmeans: ",
+        ),
+        (
+            vec!["extract", "x.exr", "z.exr", "--out-dir", path(&out_dir), "--method", "median-cut", "--lambda", "0"],
+            "--lambda is for the sis method, not median-cut: ",
+        ),
+        (
+            vec!["compare", "x.exr", "--methods", "kmeans,importance", "--lambda", "0", "-o", path(&out_dir)],
+            "--lambda is for the sis method, not kmeans, importance: ",
+        ),
+    ] {
+        let out = lightrig(&args);
+        let message = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {message}");
+        assert!(message.starts_with(&format!("error: {said}")) && message.matches("error").count() == 1, "{args:?}: {message}");
+        assert!(message.contains(&format!("Usage: lightrig {} [OPTIONS]", args[0])) && !message.contains("x.exr"), "{args:?}: {message}");
+    }
+    assert!(!out_dir.exists());
+    // The default λ given, or sis among compare's methods, is no conflict; the summary and info
+    // of a published method's rig name no τ, which it did not use.
+    let rig = dir.path().join("k.json");
+    let out = lightrig(&["extract", "samples/sunrise.exr", "--method", "kmeans", "--lambda", "-1", "--lights", "4", "-o", path(&rig)]);
+    assert!(
+        out.status.success() && stderr(&out).starts_with("samples/sunrise.exr: 1024x512 OpenEXR, lat-long; kmeans over the whole map\n"),
+        "{}",
+        stderr(&out)
+    );
+    let info = lightrig(&["info", path(&rig)]);
+    assert!(
+        String::from_utf8_lossy(&info.stdout).contains("\nmethod      kmeans; residual SH order 2\n"),
+        "{}",
+        String::from_utf8_lossy(&info.stdout)
+    );
+    // Importance sampling's colours are estimates: the summary says so rather than that the
+    // channels' sums agree to a few percent.
+    let out = lightrig(&["extract", "samples/sunrise.exr", "--method", "importance", "--lights", "4", "-o", path(&rig)]);
+    assert!(
+        out.status.success() && stderr(&out).contains("(luminance exact; colours are Monte Carlo estimates, within "),
+        "{}",
+        stderr(&out)
+    );
+    let out = lightrig(&[
+        "-q",
+        "compare",
+        "samples/sunrise.exr",
+        "--methods",
+        "kmeans,sis",
+        "--lambda",
+        "0",
+        "--lights",
+        "2",
+        "-o",
+        path(&out_dir),
+    ]);
+    assert!(out.status.success() && out_dir.join("report.json").exists(), "{}", stderr(&out));
+}
+
 #[test]
 fn bad_usage_exits_2() {
     assert_eq!(lightrig(&["extract"]).status.code(), Some(2));

@@ -32,7 +32,7 @@ pub enum Method {
     VarianceMin,
     /// Weighted k-means on directions (HDR Shop's LightGen).
     Kmeans,
-    /// N samples drawn ∝ luminance × solid angle.
+    /// N samples drawn ∝ luminance × solid angle: luminance exact, colours estimated.
     Importance,
 }
 
