@@ -263,8 +263,13 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     // The folder is made, as compare's is, when the first map's files are written.
     folder_can_be_made(dir, "the maps' outputs")?;
     let outputs_of = |map: &Path| -> Vec<PathBuf> {
-        let stem = map.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-        args.formats.iter().map(|ext| dir.join(format!("{stem}.{ext}"))).collect()
+        let stem = map.file_stem().unwrap_or_default();
+        let named = |ext: &String| {
+            let mut name = stem.to_os_string();
+            name.push(format!(".{ext}"));
+            dir.join(name)
+        };
+        args.formats.iter().map(named).collect()
     };
     // Each map's outputs are resolved once, and name clashes, unknown formats and outputs over
     // maps refused, before any work.

@@ -156,7 +156,12 @@ fn folder_of(path: &Path) -> &Path {
 /// Writes `bytes` to a temporary file beside `path` and flushes it; returns the temporary's path.
 fn stage(path: &Path, bytes: &[u8]) -> Result<PathBuf> {
     let name = path.file_name().ok_or_else(|| Error::invalid("output path has no file name").in_file(path))?;
-    let tmp = folder_of(path).join(format!(".{}.lightrig-{}.tmp", name.to_string_lossy(), std::process::id()));
+    // The name's own bytes, not a lossy copy: two names that differ only in bytes that are not
+    // UTF-8 must not share a temporary file.
+    let mut tmp_name = std::ffi::OsString::from(".");
+    tmp_name.push(name);
+    tmp_name.push(format!(".lightrig-{}.tmp", std::process::id()));
+    let tmp = folder_of(path).join(tmp_name);
     let result = (|| {
         let mut file = std::fs::File::create(&tmp)?;
         file.write_all(bytes)?;
@@ -211,6 +216,19 @@ mod tests {
         assert_eq!(std::fs::read(&a).unwrap(), b"third");
         assert_eq!(std::fs::read(&b).unwrap(), b"b");
         assert_eq!(names(dir.path()), ["a.txt", "b.txt", "here"], "no temporary file left");
+    }
+
+    #[test]
+    fn names_that_differ_only_in_bytes_that_are_not_utf8_are_two_files() {
+        use std::os::unix::ffi::OsStrExt;
+        let dir = tempfile::tempdir().unwrap();
+        let (a, b) = (dir.path().join(std::ffi::OsStr::from_bytes(b"\xff.txt")), dir.path().join(std::ffi::OsStr::from_bytes(b"\xfe.txt")));
+        let mut files = FileSet::default();
+        files.add(&a, b"a".to_vec());
+        files.add(&b, b"b".to_vec());
+        files.commit().unwrap();
+        assert_eq!((std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap()), (b"a".to_vec(), b"b".to_vec()));
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2, "no temporary file left");
     }
 
     #[test]

@@ -950,6 +950,25 @@ fn batch_mode_makes_its_folder_once_a_map_is_written() {
     assert!(!said.contains("reading") && !said.contains("FAILED"), "refused before the work: {said}");
 }
 
+/// A map's name is bytes on Unix: batch mode names its outputs with those bytes, so that maps
+/// whose names differ only in bytes that are not UTF-8 neither clash nor lose their names.
+#[test]
+fn batch_mode_names_outputs_with_the_maps_own_bytes() {
+    use std::os::unix::ffi::OsStrExt;
+    let dir = tempfile::tempdir().unwrap();
+    let named = |bytes: &[u8]| dir.path().join(std::ffi::OsStr::from_bytes(bytes));
+    let maps = [named(b"\xff.pfm"), named(b"\xfe.pfm")];
+    for map in &maps {
+        std::fs::write(map, lightrig::input::pfm::encode(64, 32, &vec![[0.5, 0.5, 0.5]; 64 * 32])).unwrap();
+    }
+    let out_dir = dir.path().join("out");
+    let batch = Command::new(env!("CARGO_BIN_EXE_lightrig")).arg("extract").args(&maps).arg("--out-dir").arg(&out_dir).output().unwrap();
+    assert!(batch.status.success(), "{}", stderr(&batch));
+    let mut made: Vec<_> = std::fs::read_dir(&out_dir).unwrap().map(|e| e.unwrap().file_name().as_bytes().to_vec()).collect();
+    made.sort();
+    assert_eq!(made, [b"\xfe.json".to_vec(), b"\xff.json".to_vec()]);
+}
+
 #[test]
 fn an_unwritable_output_is_an_error_and_an_old_file_survives() {
     let dir = tempfile::tempdir().unwrap();
