@@ -356,7 +356,12 @@ fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
     if !cli.quiet {
         report_notes(&args.export.unread(&targets));
     }
-    let written = args.export.files(&rig, &targets, &[&args.rig])?.commit()?;
+    // The map the rig was made from is kept too, where its path, as given to extract, leads from
+    // here or from the rig's folder: a residual image beside an output could be named as it is.
+    let map = rig.source.as_ref().map(|src| Path::new(&src.path)).filter(|map| !stdio::is_dash(map));
+    let beside_the_rig = map.zip(args.rig.parent()).map(|(map, folder)| folder.join(map));
+    let inputs: Vec<&Path> = [Some(args.rig.as_path()), map, beside_the_rig.as_deref()].into_iter().flatten().collect();
+    let written = args.export.files(&rig, &targets, &inputs)?.commit()?;
     if !cli.quiet {
         if cli.verbose {
             eprint!("{}", report::lights(&rig));

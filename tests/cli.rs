@@ -1043,6 +1043,19 @@ fn no_output_writes_over_an_input() {
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     assert!(stderr(&out).contains("would write over the input"), "{}", stderr(&out));
     assert_eq!(std::fs::read(&rig).unwrap(), written);
+
+    // Nor is the map a rig was made from written over by a residual image beside an export,
+    // whether the map's path, as extract was given it, leads there from here or from the rig's
+    // folder.
+    let made_here = lightrig_in(dir.path(), &["extract", "grey.residual.exr", "--lambda", "0", "-q", "-o", "grey.json"], b"");
+    assert!(made_here.status.success(), "{}", stderr(&made_here));
+    for here in [dir.path(), Path::new(env!("CARGO_MANIFEST_DIR"))] {
+        let out = lightrig_in(here, &["export", path(&rig), "-o", path(&usda)], b"");
+        assert_eq!(out.status.code(), Some(1), "from {}: {}", here.display(), stderr(&out));
+        assert!(stderr(&out).contains("puts the residual in grey.residual.exr beside it, and that is the input"), "{}", stderr(&out));
+        assert_eq!(std::fs::read(&map).unwrap(), bytes, "from {}", here.display());
+        assert!(!usda.exists());
+    }
 }
 
 #[test]
