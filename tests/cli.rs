@@ -922,6 +922,16 @@ fn bad_input_exits_1_names_the_file_and_writes_nothing() {
         assert!(!message.contains("panicked"));
         assert!(!rig_path.exists());
     }
+    // A folder given for a map or a rig is said to be one, not "Is a directory (os error 21)".
+    for args in [
+        vec!["extract", path(dir.path()), "-o", path(&rig_path)],
+        vec!["export", path(dir.path()), "-o", "x.usda"],
+        vec!["info", path(dir.path())],
+    ] {
+        let (out, command) = (lightrig(&args), args[0]);
+        let message = stderr(&out);
+        assert!(out.status.code() == Some(1) && message.ends_with(": is a folder, not a file\n"), "{command}: {message}");
+    }
 }
 
 /// Batch mode makes its folder, parents too, as compare does, but only once a map's files are
