@@ -76,6 +76,28 @@ fn a_luminance_chroma_exr_is_refused_rather_than_read_as_grey() {
     assert_eq!(load_bytes(&exr_of_channels(&rgb_too), "rgb.exr", &LoadOptions::default()).unwrap().map.pixels[0], [1.0, 2.0, 3.0]);
 }
 
+/// OpenEXR 3's newer compressions (HTJ2K, ZSTD) are refused by name, with what to save the map
+/// with instead: the exr crate calls some "unimplemented" and others a broken file.
+#[test]
+fn an_exr_in_a_compression_lightrig_cannot_decode_is_refused_by_name() {
+    let bytes = exr_of_channels(&layer("", "RGB", &[1.0, 2.0, 3.0]));
+    let attribute = b"compression\0compression\0\x01\0\0\0";
+    let at = bytes.windows(attribute.len()).position(|w| w == attribute).unwrap() + attribute.len();
+    let compressed_with = |code: u8| {
+        let mut bytes = bytes.clone();
+        bytes[at] = code;
+        load_bytes(&bytes, "new.exr", &LoadOptions::default())
+    };
+    for (code, named) in
+        [(10, "HTJ2K256 compression"), (11, "HTJ2K32 compression"), (13, "ZSTD compression"), (200, "compression method 200")]
+    {
+        let err = compressed_with(code).unwrap_err();
+        let said = format!("unsupported: OpenEXR file uses {named}, which lightrig's OpenEXR reader does not decode: save the map with ZIP, PIZ or DWAA compression");
+        assert_eq!(err.to_string(), said);
+    }
+    assert_eq!(compressed_with(bytes[at]).unwrap().map.pixels[0], [1.0, 2.0, 3.0]);
+}
+
 #[test]
 fn an_exr_without_colour_channels_is_refused_by_name() {
     use exr::prelude::*;

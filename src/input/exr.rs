@@ -89,9 +89,37 @@ fn cropped(header: &Header) -> Option<String> {
     })
 }
 
+/// The file's headers, once its compression is known to be one the exr crate decodes.
+fn headers(bytes: &[u8]) -> Result<exr::meta::MetaData> {
+    compression_is_decoded(bytes)?;
+    exr::meta::MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(from_exr)
+}
+
+/// OpenEXR's compression codes past DWAB (9), the last the exr crate decodes, as OpenEXR 3.5
+/// names them: the crate calls a file that uses one "unimplemented" or, past 11, "invalid".
+const NEWER_COMPRESSIONS: [&str; 4] = ["HTJ2K256", "HTJ2K32", "LJ2K", "ZSTD"];
+
+/// Refuses, by name, a file whose first header gives a compression the exr crate cannot decode.
+/// The attribute is required and comes before any pixel, so its first match is the header's.
+fn compression_is_decoded(bytes: &[u8]) -> Result<()> {
+    const ATTRIBUTE: &[u8] = b"compression\0compression\0\x01\0\0\0";
+    let at = bytes.windows(ATTRIBUTE.len()).position(|w| w == ATTRIBUTE);
+    match at.and_then(|at| bytes.get(at + ATTRIBUTE.len())).map(|&code| code as usize) {
+        Some(code) if code > 9 => {
+            let name = NEWER_COMPRESSIONS
+                .get(code - 10)
+                .map_or_else(|| format!("compression method {code}"), |name| format!("{name} compression"));
+            Err(Error::unsupported(format!(
+                "OpenEXR file uses {name}, which lightrig's OpenEXR reader does not decode: save the map with ZIP, PIZ or DWAA compression"
+            )))
+        }
+        _ => Ok(()),
+    }
+}
+
 /// Width and height of the layer [`decode`] would read, from the headers alone.
 pub(super) fn dimensions(head: &[u8], wanted: Option<&str>) -> Result<(usize, usize)> {
-    let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(head), false).map_err(from_exr)?;
+    let meta = headers(head)?;
     let header = colour_layer(&meta.headers, wanted)?.header;
     Ok((header.layer_size.width(), header.layer_size.height()))
 }
@@ -173,7 +201,7 @@ fn colour_layer<'m>(headers: &'m [Header], wanted: Option<&str>) -> Result<Layer
 }
 
 pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Result<RawImage> {
-    let meta = exr::meta::MetaData::read_from_buffered(Cursor::new(bytes), false).map_err(from_exr)?;
+    let meta = headers(bytes)?;
     let layer = colour_layer(&meta.headers, wanted)?;
     let (width, height) = (layer.header.layer_size.width(), layer.header.layer_size.height());
     limits.check(width, height)?;
