@@ -526,7 +526,13 @@ def environment_texture(background):
 def _upstream(background, node_type):
     """The Fed of the first node of `node_type` found walking upstream of `background`'s (a Fed)
     colour, or None."""
-    stack = [feed(background.socket.node.inputs["Color"], background.path)]
+    start = feed(background.socket.node.inputs["Color"], background.path)
+    return next((fed for fed in _feeding(start) if fed.socket.node.type == node_type), None)
+
+
+def _feeding(start):
+    """The Fed `start` and every Fed upstream of it, each node (in its groups) once."""
+    stack = [start]
     seen = set()
     while stack:
         fed = stack.pop()
@@ -537,7 +543,18 @@ def _upstream(background, node_type):
         if key in seen:
             continue
         seen.add(key)
-        if node.type == node_type:
-            return fed
+        yield fed
         stack.extend(feed(socket, fed.path) for socket in node.inputs)
-    return None
+
+
+def missing_files(world):
+    """The files, not on disk, of the images that feed `world`'s output (in node groups too) and
+    that Cycles reads from disk (bake.renders_from_file): it renders each as magenta, its colour
+    for a missing image, and a bake would make lights of that."""
+    output = rig_builder.world_output(world.node_tree) if world.node_tree is not None else None
+    if output is None:
+        return []
+    images = (getattr(fed.socket.node, "image", None) for fed in _feeding(feed(output.inputs["Surface"])))
+    paths = {bpy.path.abspath(image.filepath, library=image.library) for image in images
+             if image is not None and image.source == "FILE" and bake.renders_from_file(image)}
+    return sorted(path for path in paths if not os.path.isfile(path))

@@ -698,6 +698,27 @@ def test_a_world_the_image_alone_cannot_give_is_baked_with_what_its_nodes_do(add
     assert suns[0].parent.matrix_world.to_3x3() == Matrix.Identity(3), "a bake is in the world's own frame"
 
 
+def test_a_bake_of_an_image_whose_file_is_missing_is_refused(addon, tmp_path):
+    """Cycles renders an image whose file is not on disk as magenta: a bake would make lights of
+    that. An image on a node that feeds nothing is no matter."""
+    shown, unused = tmp_path / "shown.exr", tmp_path / "unused.exr"
+    for copy in (shown, unused):
+        copy.write_bytes(pathlib.Path(SUNRISE).read_bytes())
+    scene = world_with_hdri(image=shown)
+    multiplied_colour(scene)  # a world that Automatic bakes
+    aside = scene.world.node_tree.nodes.new("ShaderNodeTexImage")
+    aside.image = bpy.data.images.load(str(unused))
+    unused.unlink()
+    assert bpy.ops.lightrig.extract_lights(lights=4) == {"FINISHED"}
+    assert len(rig_suns()) == 4
+    shown.unlink()
+    for source in ("AUTO", "BAKE"):
+        with pytest.raises(RuntimeError, match=re.escape("The world's image %s is not on disk: Cycles would bake it as "
+                                                         "magenta" % shown)):
+            bpy.ops.lightrig.extract_lights(lights=4, source=source)
+    assert len(rig_suns()) == 4, "the rig made before is left as it was"
+
+
 def test_of_two_world_outputs_the_one_cycles_renders_is_read_and_rewired(addon):
     scene = world_with_hdri()
     tree = scene.world.node_tree
