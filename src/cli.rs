@@ -15,7 +15,7 @@ use std::path::PathBuf;
 /// "Structured Importance Sampling of Environment Maps", 2003) and keeps everything else as a
 /// spherical-harmonic residual. Energy is conserved exactly: lights + residual = map.
 #[derive(Debug, Parser)]
-#[command(name = "lightrig", version, max_term_width = 100)]
+#[command(name = "lightrig", version, max_term_width = 100, after_long_help = EXAMPLES)]
 pub struct Cli {
     /// Print nothing but errors.
     #[arg(short, long, global = true, conflicts_with = "verbose", display_order = 900)]
@@ -27,6 +27,15 @@ pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
 }
+
+/// What `lightrig --help` ends with: a session's commands, from a map to the tools' files.
+const EXAMPLES: &str = "\
+Examples:
+  lightrig extract samples/sunrise.exr -o sunrise.rig.json -o sunrise.gltf --overlay sunrise.png
+  lightrig info sunrise.rig.json
+  lightrig export sunrise.rig.json -o sunrise.usda -o sunrise.inc -o sunrise.py
+  lightrig extract day.exr night.exr --out-dir rigs --formats json,gltf,png
+  lightrig compare samples/sunrise.exr --methods sis,kmeans -o compare";
 
 /// The subcommands.
 #[derive(Debug, Subcommand)]
@@ -46,6 +55,8 @@ pub enum Command {
     Compare(CompareArgs),
     /// Describe a map (size, format, energy and its brightest spots) or a rig file (the map it
     /// came from, its lights and their share of the map's light).
+    ///
+    /// Example: lightrig info samples/sunrise.exr
     Info(InfoArgs),
     /// Print a shell's completion script for lightrig.
     ///

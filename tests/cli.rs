@@ -748,6 +748,42 @@ fn a_writer_option_no_output_reads_is_said_to_change_nothing() {
     assert!(out.status.success() && stderr(&out).starts_with(note), "{}", stderr(&out));
 }
 
+/// Every example the help gives runs as written, in a folder holding the sample map where it
+/// says samples/sunrise.exr (and copies of it for day.exr and night.exr), and writes what it
+/// names: the top level's in their order (each needs what the one before wrote), then each
+/// subcommand's.
+#[test]
+fn every_example_in_the_help_runs_and_writes_what_it_names() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("samples")).unwrap();
+    for copy in ["samples/sunrise.exr", "day.exr", "night.exr"] {
+        std::fs::copy("samples/sunrise.exr", dir.path().join(copy)).unwrap();
+    }
+    let help = |args: &[&str]| String::from_utf8(lightrig(args).stdout).unwrap();
+    let top = help(&["--help"]);
+    let (_, listed) = top.split_once("\nExamples:\n").expect("lightrig --help ends with examples");
+    let mut examples: Vec<String> = listed.lines().map(|l| l.trim().to_owned()).collect();
+    for command in ["extract", "export", "compare", "info", "completions"] {
+        let line = help(&[command, "--help"]).lines().find_map(|l| l.strip_prefix("Example: ").map(str::to_owned));
+        examples.push(line.unwrap_or_else(|| panic!("{command} --help gives an example")));
+    }
+    assert_eq!(examples.len(), 10, "{examples:?}");
+    for example in &examples {
+        let words: Vec<&str> = example.split_whitespace().collect();
+        assert_eq!(words[0], "lightrig", "{example}");
+        // A shell's redirection (completions > FILE) is the shell's: the script must be printed.
+        let args = &words[1..words.iter().position(|&w| w == ">").unwrap_or(words.len())];
+        let out = lightrig_in(dir.path(), args, b"");
+        assert!(out.status.success(), "{example}: {}", stderr(&out));
+        assert!(args.len() == words.len() - 1 || !out.stdout.is_empty(), "{example} prints what it redirects");
+        let named = args.windows(2).filter(|w| ["-o", "--overlay", "--out-dir"].contains(&w[0])).map(|w| w[1]);
+        for path in named {
+            assert!(dir.path().join(path).exists(), "{example} writes {path}");
+        }
+    }
+    assert!(dir.path().join("rigs/night.gltf").is_file() && dir.path().join("compare/report.md").is_file());
+}
+
 /// ε and λ are the sis method's: given for a run without it, either is a usage error before any
 /// map is read (x.exr does not exist), said once for a batch, not once a map.
 #[test]
