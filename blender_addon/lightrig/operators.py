@@ -82,10 +82,6 @@ class Extraction:
         # or runs; a world with edits only this Blender renders (a packed image's) is baked here,
         # Blender waiting.
         self.timer, self.run, self.baking = None, None, bool(self.baked_because)
-        missing = world.missing_files(self.original) if self.baking else []
-        if missing:
-            raise ValueError("The world's image %s is not on disk: Cycles would bake it as magenta, its colour for a "
-                             "missing image" % ", ".join(missing))
         self.unsaved = bake.edited_images(self.original)[0] if self.baking else []
         self.bake_here = bool(self.unsaved)
         self.bake_width, self.frame = int(bake_size), context.scene.frame_current

@@ -71,7 +71,12 @@ def plan(world, source="AUTO"):
 def baked(world, because):
     """The Reading of `world` baked (bake.py): in the world's own frame at strength 1, leaving
     out only what a bake cannot see (`_beyond_a_bake`) and what the Light Path tells rays other
-    than the camera's."""
+    than the camera's. Raises ValueError for a world with an image whose file is missing, which
+    Cycles would bake as magenta (`missing_files`)."""
+    missing = missing_files(world)
+    if missing:
+        raise ValueError("The world's image %s is not on disk: Cycles would bake it as magenta, its colour for a "
+                         "missing image" % ", ".join(missing))
     notes = _beyond_a_bake(world)
     for name in sorted(bake.light_path_outputs(world.node_tree) - {"Is Camera Ray"}):
         notes.append("the Light Path's %s, baked as a camera ray sees it" % name)

@@ -712,10 +712,13 @@ def test_a_bake_of_an_image_whose_file_is_missing_is_refused(addon, tmp_path):
     assert bpy.ops.lightrig.extract_lights(lights=4) == {"FINISHED"}
     assert len(rig_suns()) == 4
     shown.unlink()
+    said = "The world's image %s is not on disk: Cycles would bake it as magenta, its colour for a missing image" % shown
     for source in ("AUTO", "BAKE"):
-        with pytest.raises(RuntimeError, match=re.escape("The world's image %s is not on disk: Cycles would bake it as "
-                                                         "magenta" % shown)):
+        with pytest.raises(RuntimeError, match=re.escape(said)):
             bpy.ops.lightrig.extract_lights(lights=4, source=source)
+        scene.lightrig.source = source  # and the panel says so before the click
+        row, _ = the_button(layout := draw_panel(addon))
+        assert row.enabled is False and [(k["text"], k["icon"]) for k, _ in layout.drawn("label")][0] == (said, "ERROR")
     assert len(rig_suns()) == 4, "the rig made before is left as it was"
 
 
