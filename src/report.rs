@@ -64,9 +64,10 @@ fn value(x: f64) -> String {
     }
 }
 
-/// A number the user gave (λ, ε) as they would write it: the shortest that reads back, with an
-/// exponent outside 1e-4..1e6, where `Display` has none (λ = 1e-30 printed 30 zeros).
-fn given(x: f64) -> String {
+/// A number the user gave (λ, ε, a rig's direction's length) as they would write it: the
+/// shortest that reads back, with an exponent outside 1e-4..1e6, where `Display` has none (λ =
+/// 1e-30 printed 30 zeros).
+pub fn given(x: f64) -> String {
     if x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
         format!("{x}")
     } else {

@@ -279,8 +279,12 @@ impl Rig {
             if !d.iter().all(|x| x.is_finite()) {
                 return bad(format!("light {id}: direction is not finite"));
             }
-            let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            // Scaled by the largest component, so that no square underflows or overflows: a
+            // length of 1e-160 or 1e200 is said as it is, not as 0 or inf.
+            let scale = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let len = if scale > 0.0 { scale * d.iter().map(|x| (x / scale).powi(2)).sum::<f64>().sqrt() } else { 0.0 };
             if (len - 1.0).abs() > 1e-6 {
+                let len = crate::report::given(format!("{len:.5e}").parse().expect("a number")); // six digits
                 return bad(format!("light {id}: direction is not a unit vector (length {len}; within 1% is read as one)"));
             }
             // A disk on the sphere is at most the whole sphere, 2π across. Checked first: a light

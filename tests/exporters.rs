@@ -242,6 +242,14 @@ fn rig_files_are_validated_on_read() {
     // A file an editor saved with a byte-order mark and Windows line ends reads as the rig.
     let saved = [&b"\xEF\xBB\xBF"[..], good.replace('\n', "\r\n").as_bytes()].concat();
     assert_eq!(Rig::from_json(&saved).unwrap().to_json(), good.as_bytes());
+    // A length far from 1 is said as it is, neither as 0 or inf (a square's underflow or
+    // overflow) nor with hundreds of digits.
+    for (direction, length) in [([1e-160, 0.0, 0.0], "1e-160"), ([0.0, -3e200, 4e200], "5e200"), ([3.0, 4.0, 0.0], "5")] {
+        let mut far: serde_json::Value = serde_json::from_str(&good).unwrap();
+        far["lights"][0]["direction"] = serde_json::json!(direction);
+        let err = Rig::from_json(&serde_json::to_vec(&far).unwrap()).unwrap_err().to_string();
+        assert!(err.ends_with(&format!("direction is not a unit vector (length {length}; within 1% is read as one)")), "{err}");
+    }
     // A direction typed by hand to three decimals is read as the unit vector it means.
     let mut typed: serde_json::Value = serde_json::from_str(&good).unwrap();
     typed["lights"][0]["direction"] = serde_json::json!([0.707, 0.707, 0.0]);
