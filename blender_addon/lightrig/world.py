@@ -132,7 +132,7 @@ def left_out(world, texture, background):
         # (Non-Color); lightrig converts them itself from a space it is told (`primaries_of`).
         working = working_space()
         space = image.colorspace_settings
-        if not space.is_data and space.name not in (working, "scene_linear") and space.name not in WORKING_PRIMARIES:
+        if not space.is_data and space.name not in (working, "scene_linear") and space.name not in LINEAR_PRIMARIES:
             notes.append("Blender's conversion of the image from %s to %s" % (space.name, working))
     colour = feed(background.socket.node.inputs["Color"], background.path)
     if colour.socket.node != texture.socket.node:
@@ -140,8 +140,11 @@ def left_out(world, texture, background):
     return notes
 
 
-# lightrig's --primaries for the working spaces Blender 5.0 offers.
-WORKING_PRIMARIES = {"Linear Rec.709": "rec709", "Linear Rec.2020": "rec2020", "ACEScg": "acescg"}
+# lightrig's --primaries for Blender's linear colour spaces that lightrig converts from as Blender
+# does (to 1e-5 on the sample: the three working spaces Blender 5.0 offers, ACES2065-1, and
+# Linear DCI-P3 D65, Display P3's primaries); from the others Blender converts (`left_out`).
+LINEAR_PRIMARIES = {"Linear Rec.709": "rec709", "Linear Rec.2020": "rec2020", "ACEScg": "acescg",
+                    "ACES2065-1": "aces2065-1", "Linear DCI-P3 D65": "display-p3"}
 
 
 def working_space():
@@ -155,10 +158,10 @@ def working_primaries():
     rig's Rec. 709 and the builder back (rig_builder.sun_strength_and_colour). Raises
     ValueError for a space lightrig does not know."""
     space = working_space()
-    if space not in WORKING_PRIMARIES:
+    if space not in LINEAR_PRIMARIES:
         raise ValueError("lightrig: the file's working space %s is none lightrig converts from (%s)"
-                         % (space, ", ".join(WORKING_PRIMARIES)))
-    return WORKING_PRIMARIES[space]
+                         % (space, ", ".join(LINEAR_PRIMARIES)))
+    return LINEAR_PRIMARIES[space]
 
 
 def primaries_of(texture):
@@ -168,7 +171,7 @@ def primaries_of(texture):
     converts from as Blender does; anything else is in the working space, as Blender decodes it."""
     image = texture.image if texture is not None else None
     if image is not None and read_by_lightrig(image) and not image.colorspace_settings.is_data:
-        return WORKING_PRIMARIES.get(image.colorspace_settings.name) or working_primaries()
+        return LINEAR_PRIMARIES.get(image.colorspace_settings.name) or working_primaries()
     return working_primaries()
 
 

@@ -1143,6 +1143,29 @@ def test_a_file_working_in_acescg_gets_the_light_the_map_holds(addon, tmp_path):
         bpy.ops.wm.set_working_color_space(working_space="Linear Rec.709")
 
 
+@pytest.mark.parametrize("space", ["ACES2065-1", "Linear DCI-P3 D65"])
+def test_an_image_in_another_linear_space_lightrig_converts_from_is_read_as_blender_decodes_it(addon, space):
+    """ACES2065-1 and Linear DCI-P3 D65 (Display P3's primaries) are linear spaces that lightrig
+    converts from as Blender does: the image is read, not baked, and its rig holds the light of
+    Blender's decoding of it, which Cycles renders."""
+    import numpy as np
+    scene = world_with_hdri()
+    image = nodes_of(scene, "TEX_ENVIRONMENT")[0].image
+    image.colorspace_settings.name = space
+    assert importlib.import_module(addon + ".world").plan(scene.world, "AUTO").baked_because == []
+    width, height = image.size
+    pixels = np.empty(width * height * 4, np.float32)
+    image.pixels.foreach_get(pixels)
+    # Σ L·Ω of what Blender decodes, below zero clamped as lightrig clamps; a row's solid angle
+    # is the same counted from the top or, as Blender stores rows, from the bottom.
+    edges = np.cos(np.linspace(0.0, math.pi, height + 1))
+    omega = 2.0 * math.pi / width * (edges[:-1] - edges[1:])
+    decoded = (np.clip(pixels.reshape(height, width, 4)[..., :3], 0.0, None) * omega[:, None, None]).sum(axis=(0, 1))
+    assert bpy.ops.lightrig.extract_lights(lights=8) == {"FINISHED"}
+    total = [sum(o.data.energy * o.data.color[c] for o in rig_suns()) for c in range(3)]
+    assert total == pytest.approx(decoded, rel=1e-3)
+
+
 def test_an_exr_blender_writes_in_acescg_is_read_by_lightrig_in_its_primaries(addon, tmp_path):
     """Blender 5.0 tags the OpenEXR files it writes with a colorInteropID and no chromaticities
     (lin_ap1_scene in an ACEScg file: measured); lightrig on its own reads the primaries from
