@@ -183,8 +183,8 @@ pub struct ExtractArgs {
     #[arg(long, help_heading = "Lights", value_name = "E", allow_negative_numbers = true, value_parser = positive)]
     pub epsilon: Option<f64>,
     /// The sis method's threshold τ = μ + λσ: how many standard deviations above the mean
-    /// luminance a texel must be to belong to a light. The default −1 puts every texel of a real map in a light; 0 is
-    /// the original method's τ = μ, the rest left to the SH residual.
+    /// luminance a texel must be to belong to a light. The default −1 puts every texel of a real
+    /// map in a light; 0 is the original method's τ = μ, the rest left to the SH residual.
     #[arg(long, help_heading = "Lights", value_name = "L", default_value_t = DEFAULT_LAMBDA, allow_negative_numbers = true, value_parser = finite)]
     pub lambda: f64,
     /// Order of the spherical-harmonic residual, 0 to 8 ((K+1)² coefficients per channel).
