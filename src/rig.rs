@@ -76,6 +76,13 @@ pub struct Parameters {
     pub components_in_residual: usize,
 }
 
+impl Parameters {
+    /// Whether the rig was made by `method` (a hand-edited rig may name one lightrig lacks).
+    pub fn made_by(&self, method: crate::methods::Method) -> bool {
+        self.method == method.name()
+    }
+}
+
 /// One distant light.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(from = "LightFields")]
@@ -281,8 +288,9 @@ impl Rig {
             }
             // Scaled by the largest component, so that no square underflows or overflows: a
             // length of 1e-160 or 1e200 is said as it is, not as 0 or inf.
-            let scale = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            let len = if scale > 0.0 { scale * d.iter().map(|x| (x / scale).powi(2)).sum::<f64>().sqrt() } else { 0.0 };
+            let d = glam::DVec3::from_array(d);
+            let scale = d.abs().max_element();
+            let len = if scale > 0.0 { (d / scale).length() * scale } else { 0.0 };
             if (len - 1.0).abs() > 1e-6 {
                 let len = crate::report::given(format!("{len:.5e}").parse().expect("a number")); // six digits
                 return bad(format!("light {id}: direction is not a unit vector (length {len}; within 1% is read as one)"));
