@@ -147,7 +147,7 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     if let (Some(src), Some(p)) = (&rig.source, p) {
         let t = &p.threshold;
         // The published methods take the whole map: their rigs record a τ they did not use.
-        let how = if p.method == Method::Sis.name() {
+        let how = if p.made_by(Method::Sis) {
             format!(
                 "τ = {} (μ {} + λ {} × σ {}), {}",
                 value(t.tau),
@@ -195,7 +195,7 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     let disagreement =
         (0..3).map(|c| ((e.lights[c] + e.residual[c] - e.map[c]) / e.map[c].max(f64::MIN_POSITIVE)).abs()).fold(0.0, f64::max);
     // Importance sampling conserves luminance alone (crate::methods::importance).
-    let agreement = if p.is_some_and(|p| p.method == Method::Importance.name()) {
+    let agreement = if p.is_some_and(|p| p.made_by(Method::Importance)) {
         format!("luminance exact; colours are Monte Carlo estimates, within {disagreement:.1e}")
     } else {
         format!("sums agree to {disagreement:.1e}")
@@ -301,7 +301,7 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
     }
     let p = rig.parameters.as_ref();
     let method = match p {
-        Some(p) if p.method == Method::Sis.name() => format!("{}, λ {}", p.method, given(p.lambda)),
+        Some(p) if p.made_by(Method::Sis) => format!("{}, λ {}", p.method, given(p.lambda)),
         Some(p) => p.method.clone(),
         None => "none named".into(),
     };
