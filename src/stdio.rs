@@ -40,12 +40,12 @@ pub fn output_name(path: &Path) -> &Path {
 pub fn read(path: &Path) -> Result<Vec<u8>> {
     let bytes = if is_dash(path) {
         read_stream(std::io::stdin().lock())
-    } else if path.is_dir() {
-        return Err(Error::invalid("is a folder, not a file").in_file(path));
-    } else if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
-        std::fs::File::open(path).and_then(read_stream)
     } else {
-        std::fs::read(path)
+        match std::fs::metadata(path).map(|m| m.file_type()) {
+            Ok(kind) if kind.is_dir() => return Err(Error::invalid("is a folder, not a file").in_file(path)),
+            Ok(kind) if !kind.is_file() => std::fs::File::open(path).and_then(read_stream),
+            _ => std::fs::read(path),
+        }
     };
     bytes.map_err(|e| Error::from(e).in_file(input_name(path)))
 }
