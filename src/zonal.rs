@@ -264,7 +264,7 @@ impl Smooth {
         // inverse DFT of the row, turned by a phase per m.
         let turn = |m: usize| {
             let (sin, cos) = (PI * m as f64 / width as f64).sin_cos();
-            let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
+            let sign = if m.is_multiple_of(2) { 1.0 } else { -1.0 };
             Complex::new(sign * cos, sign * sin)
         };
         let mut planner = FftPlanner::<f64>::new();

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up everything the tests need on a fresh Debian 12 machine, then runs them all:
-#   rustfmt and clippy (warnings are errors), cargo tests (unit, pipeline, loaders, CLI, writers,
+#   rustfmt, clippy and rustdoc (warnings are errors), the dependencies against rust-version, cargo tests (unit, pipeline, loaders, CLI, writers,
 #   hostile input, samples), a bounded fuzzing run of every loader (LIGHTRIG_FUZZ_SECONDS each,
 #   default 60), and the Python tests that load every output in its real consumer
 #   (gltf-validator, usd-core, POV-Ray, Mitsuba, bpy) and read maps a real tool wrote (exrenvmap),
@@ -70,6 +70,17 @@ cargo fmt --check
 cargo clippy --release --all-targets --quiet -- -D warnings
 # --release: rustdoc reads the dependencies clippy has just checked instead of checking them again.
 RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps --quiet
+# Cargo.toml's rust-version says which Rust builds lightrig, and clippy holds the code to it;
+# this machine's Rust is newer than any dependency needs, so only this sees a locked dependency
+# that needs a newer one than lightrig says.
+cargo metadata --format-version 1 --locked | python3 -c '
+import json, sys
+version = lambda v: tuple(int(n) for n in (v + ".0.0").split(".")[:3])
+packages = json.load(sys.stdin)["packages"]
+ours = next(p for p in packages if p["name"] == "lightrig")["rust_version"]
+newer = ["%s %s needs Rust %s" % (p["name"], p["version"], p["rust_version"])
+         for p in packages if p["rust_version"] and version(p["rust_version"]) > version(ours)]
+sys.exit("rust-version = %s in Cargo.toml, but %s" % (ours, "; ".join(newer)) if newer else 0)'
 
 # The fuzz targets build beside the tests: rustc checks each crate on one core, so either
 # leaves a core idle much of the time.
