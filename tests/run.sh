@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Sets up everything the tests need on a fresh Debian 12 machine, then runs them all:
-#   rustfmt, clippy and rustdoc (warnings are errors), the dependencies against rust-version, cargo tests (unit, pipeline, loaders, CLI, writers,
-#   hostile input, samples), a bounded fuzzing run of every loader (LIGHTRIG_FUZZ_SECONDS each,
-#   default 60), and the Python tests that load every output in its real consumer
-#   (gltf-validator, usd-core, POV-Ray, Mitsuba, bpy) and read maps a real tool wrote (exrenvmap),
-#   and those marked oldest_blender again in Blender 4.2, the oldest the add-on supports.
+#   rustfmt, clippy and rustdoc (warnings are errors), the locked dependencies against
+#   rust-version, cargo tests (unit, pipeline, loaders, CLI, writers, hostile input, samples), a
+#   bounded fuzzing run of every loader (LIGHTRIG_FUZZ_SECONDS each, default 60), and the Python
+#   tests that load every output in its real consumer (gltf-validator, usd-core, POV-Ray,
+#   Mitsuba, bpy) and read maps a real tool wrote (exrenvmap), and those marked oldest_blender
+#   again in Blender 4.2, the oldest the add-on supports.
 # Installs: povray and openexr (apt; exrenvmap makes cube maps), gltf-validator (npm, into
 # target/node), three virtual environments in target/venvs (bpy==5.0.1 and bpy==4.2.23 apart
 # from usd-core, as REFERENCE.md advises). An intact venv from an earlier run is reused. With
