@@ -139,6 +139,7 @@ pub struct MapArgs {
 
 /// Options of `extract`.
 #[derive(Debug, Args)]
+#[group(id = "destination", required = true, args = ["output", "out_dir"])]
 pub struct ExtractArgs {
     /// The environment maps: OpenEXR, Radiance .hdr or PFM. Several maps need --out-dir. `-`
     /// reads one from standard input.
@@ -147,7 +148,7 @@ pub struct ExtractArgs {
     /// Where to write: a rig file (.json) or any export format, chosen by extension (.gltf,
     /// .glb, .usda, .inc, .py, .xml). May be given several times. `-` is standard output (the
     /// rig file unless --format says otherwise).
-    #[arg(short, long, help_heading = "Output", value_name = "OUT", required_unless_present = "out_dir", conflicts_with = "out_dir")]
+    #[arg(short, long, help_heading = "Output", value_name = "OUT", conflicts_with = "out_dir")]
     pub output: Vec<PathBuf>,
     /// Also draw the rig on its map as a PNG: the map tone-mapped, each light's texels outlined,
     /// a cross where each light points, the residual's texels darkened (batch mode: --formats

@@ -47,10 +47,14 @@ fn main() -> ExitCode {
     }
 }
 
-/// Refuses, before any file is read, options that the methods asked for do not use; the error
-/// names its subcommand.
+/// Refuses, before any file is read, several maps without a folder for their outputs and options
+/// that the methods asked for do not use; the error names its subcommand.
 fn options_fit(command: &Command) -> std::result::Result<(), (&'static str, Error)> {
     match command {
+        Command::Extract(args) if args.out_dir.is_none() && args.maps.len() > 1 => Err((
+            "extract",
+            Error::invalid("several maps need --out-dir DIR, where each map's outputs are named after it: -o is for one map"),
+        )),
         Command::Extract(args) => pipeline::sis_only(&[args.method], args.epsilon.is_some(), args.lambda).map_err(|e| ("extract", e)),
         Command::Compare(args) => pipeline::sis_only(&args.methods, false, args.lambda).map_err(|e| ("compare", e)),
         _ => Ok(()),
@@ -191,9 +195,8 @@ fn rig_of(map: &Path, args: &ExtractArgs, stage: &(dyn Fn(&str) + Sync)) -> Resu
 }
 
 fn extract(cli: &Cli, args: &ExtractArgs) -> Result<()> {
-    let [map] = args.maps.as_slice() else {
-        return Err(Error::invalid("several maps need --out-dir DIR"));
-    };
+    // One map: `options_fit` sends several to --out-dir.
+    let map = &args.maps[0];
     let targets = args.export.targets(&args.output)?;
     if let Some(path) = &args.overlay {
         png_named("--overlay", path)?;

@@ -888,6 +888,15 @@ fn bad_usage_exits_2() {
     }
     let out = lightrig(&["extract", "x.exr", "y.exr", "--out-dir", "d", "--jobs", "0"]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    // Where the outputs go is asked for as one of the two ways to say it, and several maps with
+    // -o are told of the other, before a map is read.
+    let out = lightrig(&["extract", "x.exr", "y.exr"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("<--output <OUT>|--out-dir <DIR>>"), "{}", stderr(&out));
+    let out = lightrig(&["extract", "x.exr", "y.exr", "-o", "y.json"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).starts_with("error: several maps need --out-dir DIR"), "{}", stderr(&out));
+    assert!(stderr(&out).contains("Usage: lightrig extract"), "{}", stderr(&out));
     // A negative number is read as the option's value, refused as a bad one if it is, never as
     // an unexpected argument (with clap's tip to write "-- -1", which would make it a map).
     use clap::CommandFactory;
