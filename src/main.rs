@@ -47,14 +47,18 @@ fn main() -> ExitCode {
     }
 }
 
-/// Refuses, before any file is read, several maps without a folder for their outputs and options
-/// that the methods asked for do not use; the error names its subcommand.
+/// Refuses, before any file is read, maps their outputs' destination cannot take (several for
+/// -o, standard input for --out-dir) and options the methods asked for do not use; the error
+/// names its subcommand.
 fn options_fit(command: &Command) -> std::result::Result<(), (&'static str, Error)> {
     match command {
         Command::Extract(args) if args.out_dir.is_none() && args.maps.len() > 1 => Err((
             "extract",
             Error::invalid("several maps need --out-dir DIR, where each map's outputs are named after it: -o is for one map"),
         )),
+        Command::Extract(args) if args.out_dir.is_some() && args.maps.iter().any(|map| stdio::is_dash(map)) => {
+            Err(("extract", Error::invalid("batch mode reads maps from files, not - (standard input): give the map's path")))
+        }
         Command::Extract(args) => pipeline::sis_only(&[args.method], args.epsilon.is_some(), args.lambda).map_err(|e| ("extract", e)),
         Command::Compare(args) => pipeline::sis_only(&args.methods, false, args.lambda).map_err(|e| ("compare", e)),
         _ => Ok(()),
@@ -280,9 +284,6 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
     let mut targets_of = std::collections::HashMap::new();
     let mut seen = std::collections::BTreeMap::new();
     for map in &maps {
-        if stdio::is_dash(map) {
-            return Err(Error::invalid("batch mode reads maps from files, not - (standard input): give the map's path"));
-        }
         // A PNG is the overlay, which is drawn here rather than by a writer.
         let (overlays, outputs): (Vec<PathBuf>, Vec<PathBuf>) =
             outputs_of(map).into_iter().partition(|path| lightrig::output::is_png(path));

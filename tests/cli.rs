@@ -1413,8 +1413,8 @@ fn what_standard_streams_cannot_carry_is_refused_and_nothing_is_written() {
     assert_eq!(empty.status.code(), Some(1));
     assert_eq!(stderr(&empty), "lightrig: error: standard input: empty: no image to read\n");
     let batch = lightrig_in(dir.path(), &["extract", "-", path(&map), "--out-dir", "."], b"");
-    assert_eq!(batch.status.code(), Some(1));
-    assert!(stderr(&batch).contains("batch mode reads maps from files, not - (standard input)"), "{}", stderr(&batch));
+    assert_eq!(batch.status.code(), Some(2), "a usage error: {}", stderr(&batch));
+    assert!(stderr(&batch).starts_with("error: batch mode reads maps from files, not - (standard input)"), "{}", stderr(&batch));
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 
     // Standard output that cannot be written (a full disk behind `>`) writes no file either.
