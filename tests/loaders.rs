@@ -219,6 +219,22 @@ fn radiance_hdr_matches_the_exr_of_the_same_map() {
     assert!(degrees_between(da, db) < 0.1);
 }
 
+/// "#?RGBE" is the other signature Radiance files carry (Blender and stb_image read both): such a
+/// file reads as the same file signed "#?RADIANCE" does, dimensions from its header included.
+#[test]
+fn a_radiance_file_signed_rgbe_reads_as_one_signed_radiance() {
+    let radiance = std::fs::read(shared_hdri("blender-data_sunrise.hdr")).unwrap();
+    let signed_rgbe = [b"#?RGBE".as_slice(), radiance.strip_prefix(b"#?RADIANCE").expect("signed #?RADIANCE")].concat();
+    let options = LoadOptions::default();
+    let (a, b) = (load_bytes(&radiance, "a.hdr", &options).unwrap(), load_bytes(&signed_rgbe, "b.hdr", &options).unwrap());
+    assert_eq!(b.source.format, lightrig::input::Format::Hdr);
+    assert_eq!((a.map.grid.width, a.map.grid.height), (b.map.grid.width, b.map.grid.height));
+    assert!(a.map.pixels == b.map.pixels, "the same pixels");
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("b.hdr"), &signed_rgbe).unwrap();
+    assert_eq!(lightrig::input::dimensions(&dir.path().join("b.hdr"), &options).unwrap(), (1024, 512));
+}
+
 /// ACEScg → linear Rec. 709 (Bradford), as the ACES reference implementation publishes it: the
 /// tests write maps in AP1 with its inverse, independently of the reader's own matrix.
 const AP1_TO_REC709: [[f64; 3]; 3] = [[1.70505, -0.62179, -0.08326], [-0.13026, 1.14080, -0.01055], [-0.02400, -0.12897, 1.15297]];

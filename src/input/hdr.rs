@@ -7,16 +7,36 @@ use super::{primaries::Chromaticities, Limits, RawImage};
 use crate::error::{Error, Result};
 use image::codecs::hdr::{HdrDecoder, HdrMetadata};
 use image::ImageDecoder;
-use std::io::Cursor;
+use std::io::Read;
 
 /// Width and height, from the header alone.
 pub(super) fn dimensions(head: &[u8]) -> Result<(usize, usize)> {
-    let (w, h) = HdrDecoder::new(Cursor::new(head)).map_err(from_image)?.dimensions();
+    let (w, h) = decoder(head)?.dimensions();
     Ok((w as usize, h as usize))
 }
 
+/// The image crate's decoder over `bytes`. It takes only the "#?RADIANCE" signature; a file
+/// signed "#?RGBE", as some writers sign them (Blender and stb_image read both), is given to it
+/// signed so.
+fn decoder(bytes: &[u8]) -> Result<HdrDecoder<impl Read + '_>> {
+    let (signature, rest): (&[u8], &[u8]) = match bytes.strip_prefix(RGBE) {
+        Some(rest) => (RADIANCE, rest),
+        None => (&[], bytes),
+    };
+    HdrDecoder::new(signature.chain(rest)).map_err(from_image)
+}
+
+/// The signatures a Radiance file begins with: Radiance's own, and the one some writers use.
+const RADIANCE: &[u8] = image::codecs::hdr::SIGNATURE;
+const RGBE: &[u8] = b"#?RGBE";
+
+/// Whether `bytes` begin a Radiance file.
+pub(super) fn is_radiance(bytes: &[u8]) -> bool {
+    bytes.starts_with(RADIANCE) || bytes.starts_with(RGBE)
+}
+
 pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
-    let decoder = HdrDecoder::new(Cursor::new(bytes)).map_err(from_image)?;
+    let decoder = decoder(bytes)?;
     let metadata = decoder.metadata();
     let (width, height) = decoder.dimensions();
     let (width, height) = (width as usize, height as usize);

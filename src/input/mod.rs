@@ -39,7 +39,7 @@ impl Format {
     pub fn sniff(bytes: &[u8]) -> Result<Self> {
         if bytes.starts_with(&[0x76, 0x2f, 0x31, 0x01]) {
             Ok(Format::Exr)
-        } else if bytes.starts_with(b"#?RADIANCE") || bytes.starts_with(b"#?RGBE") {
+        } else if hdr::is_radiance(bytes) {
             Ok(Format::Hdr)
         } else if bytes.starts_with(b"PF") || bytes.starts_with(b"Pf") {
             Ok(Format::Pfm)
