@@ -335,7 +335,9 @@ pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter
 fn near_miss(path: &Path) -> Option<&'static str> {
     let ext = path.extension()?.to_str()?.to_ascii_lowercase();
     Some(match ext.as_str() {
-        "usd" | "usdc" | "usdz" => "lightrig writes USD as text: name it .usda (a stage references or sublayers a .usda as it does a .usd)",
+        // USD reads a .usd as text or binary, whichever it holds; a .usdc must be binary.
+        "usd" => "lightrig writes USD as text: name it .usda, or give --format usda for the text in a .usd, which USD reads as either",
+        "usdc" | "usdz" => "lightrig writes USD as text: name it .usda (a stage references or sublayers a .usda as it does a .usd)",
         "pov" => "lightrig writes POV-Ray include files: name it .inc and #include it from the .pov scene",
         "blend" => "lightrig writes a Blender script: name it .py and run it in Blender (or use the add-on's button)",
         _ => return None,

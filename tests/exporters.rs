@@ -37,7 +37,8 @@ fn every_extension_finds_its_writer() {
     let err = exporters::choose(Path::new("x.fbx"), Some("maya")).err().expect("no writer named maya");
     assert!(err.to_string().contains("known: rig, gltf"), "{err}");
     // A target's other forms say what lightrig writes for it.
-    for (name, hint) in [("x.usd", "name it .usda"), ("x.USDZ", "name it .usda"), ("x.pov", "name it .inc"), ("x.blend", "name it .py")] {
+    let usd = "name it .usda, or give --format usda for the text in a .usd";
+    for (name, hint) in [("x.usd", usd), ("x.USDZ", "name it .usda ("), ("x.pov", "name it .inc"), ("x.blend", "name it .py")] {
         let err = exporters::choose(Path::new(name), None).err().unwrap_or_else(|| panic!("no writer for {name}")).to_string();
         assert!(err.starts_with(&format!("{name}: lightrig writes ")) && err.contains(hint), "{err}");
     }

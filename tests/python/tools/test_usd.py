@@ -98,6 +98,19 @@ def test_distant_lights_follow_the_usdlux_spec(exported, tmp_path):
         assert angle_deg([-s for s in shines], gltf_from_rig(item["direction"])) < 1e-3
 
 
+def test_usda_written_to_a_usd_file_as_the_hint_says_is_the_same_stage(with_residual, tmp_path):
+    """-o x.usd is refused with a hint: .usda, or --format usda for the text in a .usd. USD
+    reads that file as the .usda it is, residual image and all."""
+    out = tmp_path / "sunrise.usd"
+    lightrig("-q", "export", with_residual["json"], "-o", out, "--format", "usda")
+    stage, usda = open_stage(out), open_stage(with_residual["usda"])
+    assert stage.GetRootLayer().GetFileFormat().formatId == "usd"
+    assert validation_errors(stage) == []
+    assert stage.GetRootLayer().ExportToString() == usda.GetRootLayer().ExportToString()
+    dome = UsdLux.DomeLight(stage.GetPrimAtPath("/LightRig/Residual"))
+    assert dome.GetTextureFileAttr().Get().resolvedPath == str(tmp_path / "sunrise.residual.exr")
+
+
 def test_dome_light_points_at_the_residual_image(with_residual):
     stage = open_stage(with_residual["usda"])
     dome = UsdLux.DomeLight(stage.GetPrimAtPath("/LightRig/Residual"))
