@@ -212,10 +212,12 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
     if let Some(c) = rig.clamped.filter(|c| c.pixels > 0) {
         let _ = writeln!(
             s,
-            "clamped {} to zero ({} non-finite), {:.4}% of the energy",
+            "clamped {}{} ({} non-finite), {:.4}% of the energy{}",
             count(c.pixels as usize, "pixel"),
+            if c.infinite == 0 { " to zero" } else { "" },
             c.non_finite,
-            100.0 * c.energy_fraction
+            100.0 * c.energy_fraction,
+            overflowed(&c)
         );
     }
     if verbose {
@@ -263,11 +265,24 @@ pub fn lights(rig: &Rig) -> String {
 fn clamped_line(s: &mut String, c: &Clamped) {
     let _ = writeln!(
         s,
-        "clamped     {} ({} non-finite), {:.4}% of the energy",
+        "clamped     {} ({} non-finite), {:.4}% of the energy{}",
         count(c.pixels as usize, "pixel"),
         c.non_finite,
-        100.0 * c.energy_fraction
+        100.0 * c.energy_fraction,
+        overflowed(c)
     );
+}
+
+/// What a clamped line adds for +∞ samples, which are not set to zero (`input::sanitize`).
+fn overflowed(c: &Clamped) -> String {
+    match c.infinite {
+        0 => String::new(),
+        n => format!(
+            "; +inf channels ({}: past what the file holds) read as their channel's brightest finite value on the map, \
+             the least they held, the others set to zero",
+            count(n as usize, "pixel")
+        ),
+    }
 }
 
 /// What `info` prints of a rig file: the map it was made from and how, the share of the map's

@@ -64,13 +64,14 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
         let rig = lightrig::rig::Rig::from_json(&std::fs::read(&rig_path).unwrap()).unwrap();
         if name == "weird" {
             let clamped = rig.clamped.expect("extract says what it clamped");
-            assert_eq!((clamped.pixels, clamped.non_finite), (3, 3));
+            assert_eq!((clamped.pixels, clamped.non_finite, clamped.infinite), (3, 3, 1));
             assert!(stderr(&out).contains("clamped 3 pixels"), "{}", stderr(&out));
             // σ, 1.6e28 here, in an exponent's form rather than 29 digits.
             let sigma = stderr(&out).split("σ ").nth(1).and_then(|rest| rest.split(')').next()).map(str::to_owned).unwrap_or_default();
             assert!(sigma.contains('e') && sigma.parse::<f64>().is_ok_and(|s| s > 1e6), "σ printed as {sigma:?}");
-            // The 1e30 texel outweighs the rest of the map by 1e29: the first light is it.
-            assert!(rig.lights[0].irradiance[0] / rig.energy.map[0] > 1.0 - 1e-12);
+            // The 1e30 texel outweighs the rest of the map by 1e29 (in G: the +inf texel's R is
+            // read as 1e30 too): the first light is it.
+            assert!(rig.lights[0].irradiance[1] / rig.energy.map[1] > 1.0 - 1e-12);
             let texel = lightrig::sphere::LatLong::new(w, h).texel_mean_dir(200 % w, 200 / w);
             assert!(degrees_between(glam::DVec3::from_array(rig.lights[0].direction), texel) < 1e-6);
         } else if name == "one-nan" {
@@ -80,6 +81,57 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
             assert!((rig.energy.map[0] / (2.0 * 4.0 * std::f64::consts::PI) - 1.0).abs() < 1e-6);
         }
     }
+}
+
+/// A sun past what a half-float file holds (65504) was written as +inf: it is read as the
+/// brightest finite value of its channel on the map, the least it held, not as a black hole
+/// where the sun is, and the run says so; NaN and -inf are still zero.
+#[test]
+fn a_sun_overflowed_to_infinity_is_read_as_the_brightest_finite_value() {
+    use exr::prelude::*;
+    let (w, h) = (128, 64);
+    let core = |x: usize, y: usize| (40..43).contains(&x) && (20..23).contains(&y);
+    let ring = |x: usize, y: usize| (39..44).contains(&x) && (19..24).contains(&y) && !core(x, y);
+    let value = |x: usize, y: usize| match (core(x, y), ring(x, y), (x, y)) {
+        (true, _, _) => [2e5, 1.5e5, 1e5],
+        (_, true, _) => [6e4, 5e4, 4e4],
+        (_, _, (100, 50)) => [f32::NAN, f32::NEG_INFINITY, 0.5],
+        _ => [0.5, 0.5, 0.5],
+    };
+    let channels = SpecificChannels::rgb(|p: Vec2<usize>| {
+        let [r, g, b] = value(p.x(), p.y());
+        (f16::from_f32(r), f16::from_f32(g), f16::from_f32(b))
+    });
+    let layer = Layer::new((w, h), LayerAttributes::default(), Encoding::FAST_LOSSLESS, channels);
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    Image::from_layer(layer).write().to_buffered(&mut bytes).unwrap();
+    let bytes = bytes.into_inner();
+    let loaded = load_bytes(&bytes, "sun.exr", &LoadOptions::default()).unwrap();
+    let brightest = [f16::from_f32(6e4), f16::from_f32(5e4), f16::from_f32(4e4)].map(f16::to_f32);
+    for (i, pixel) in loaded.map.pixels.iter().enumerate() {
+        let (x, y) = (i % w, i / w);
+        let expected = if core(x, y) {
+            brightest
+        } else if (x, y) == (100, 50) {
+            [0.0, 0.0, 0.5]
+        } else {
+            value(x, y).map(|v| f16::from_f32(v).to_f32())
+        };
+        assert_eq!(*pixel, expected, "texel ({x}, {y})");
+    }
+    let c = loaded.clamped;
+    assert_eq!((c.pixels, c.non_finite, c.infinite), (10, 10, 9));
+
+    let dir = tempfile::tempdir().unwrap();
+    let (map, rig) = (dir.path().join("sun.exr"), dir.path().join("sun.json"));
+    std::fs::write(&map, &bytes).unwrap();
+    let out = lightrig(&[os("extract"), map.as_os_str(), os("-o"), rig.as_os_str()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let said = "clamped 10 pixels (10 non-finite), 0.0000% of the energy; +inf channels (9 pixels: past what the file holds) \
+                read as their channel's brightest finite value on the map, the least they held, the others set to zero";
+    assert!(stderr(&out).contains(said), "{}", stderr(&out));
+    let rig = lightrig::rig::Rig::from_json(&std::fs::read(&rig).unwrap()).unwrap();
+    assert_eq!(rig.clamped.map(|c| c.infinite), Some(9));
 }
 
 /// A map whose every pixel with a value is negative or NaN holds no light once clamped: it is

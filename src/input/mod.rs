@@ -270,6 +270,10 @@ pub struct Clamped {
     pub pixels: u64,
     /// Of those, pixels with a NaN or infinite channel.
     pub non_finite: u64,
+    /// Of those, pixels with a +∞ channel, read as that channel's brightest finite value on the
+    /// map (what they held is at least that) rather than as zero.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub infinite: u64,
     /// Luminance energy removed (|negative samples|·Ω, finite ones) over the map's energy after
     /// clamping; 0 when nothing was clamped.
     pub energy_fraction: f64,
@@ -483,13 +487,17 @@ fn decode(format: Format, bytes: &[u8], options: &LoadOptions) -> Result<RawImag
         .unwrap_or_else(|_| Err(Error::invalid(format!("the {} decoder failed on this file", format.name()))))
 }
 
-/// Sets negative and non-finite channels to zero (real maps have DWAB ringing and half-float
-/// overflow, ../shared/hdri/README.md) and reports how much luminance energy that removed;
-/// refuses a map that clamping leaves without light.
+/// Sets negative and NaN channels to zero (real maps have DWAB ringing, ../shared/hdri/README.md)
+/// and reports how much luminance energy that removed; reads a +∞ channel, a value past what the
+/// file could hold (a half-float sun past 65504), as the brightest finite value of that channel
+/// on the sphere, the least it was, rather than as a black hole where the sun is; refuses a map
+/// that leaves without light.
 fn sanitize(pixels: &mut [[f32; 3]], solid_angle: impl Fn(usize) -> f64) -> Result<Clamped> {
     let mut clamped = Clamped::default();
     let mut removed = 0.0f64;
     let mut kept = 0.0f64;
+    let mut brightest = [0.0f32; 3];
+    let mut overflowed = Vec::new();
     for (i, p) in pixels.iter_mut().enumerate() {
         let bad = p.iter().any(|c| !(c.is_finite() && *c >= 0.0));
         if bad {
@@ -497,10 +505,16 @@ fn sanitize(pixels: &mut [[f32; 3]], solid_angle: impl Fn(usize) -> f64) -> Resu
             if p.iter().any(|c| !c.is_finite()) {
                 clamped.non_finite += 1;
             }
+            if p.contains(&f32::INFINITY) {
+                clamped.infinite += 1;
+            }
             let mut negative = [0.0f64; 3];
             for c in 0..3 {
                 if p[c].is_finite() && p[c] < 0.0 {
                     negative[c] = -(p[c] as f64);
+                }
+                if p[c] == f32::INFINITY {
+                    overflowed.push((i, c));
                 }
                 if !(p[c].is_finite() && p[c] >= 0.0) {
                     p[c] = 0.0;
@@ -508,7 +522,17 @@ fn sanitize(pixels: &mut [[f32; 3]], solid_angle: impl Fn(usize) -> f64) -> Resu
             }
             removed += crate::units::luminance(negative) * solid_angle(i);
         }
+        // Texels off the sphere (a probe's corners) hold no light, so set no brightest value.
+        if solid_angle(i) > 0.0 {
+            brightest = std::array::from_fn(|c| brightest[c].max(p[c]));
+        }
         kept += crate::units::luminance(p.map(f64::from)) * solid_angle(i);
+    }
+    for (i, c) in overflowed {
+        pixels[i][c] = brightest[c];
+        let mut channel = [0.0; 3];
+        channel[c] = f64::from(brightest[c]);
+        kept += crate::units::luminance(channel) * solid_angle(i);
     }
     // What clamping left must hold light, for the fraction to be one, and for the map to be one
     // rather than a corrupt file (every pixel negative or NaN).
@@ -521,6 +545,10 @@ fn sanitize(pixels: &mut [[f32; 3]], solid_angle: impl Fn(usize) -> f64) -> Resu
     }
     clamped.energy_fraction = if removed > 0.0 { removed / kept } else { 0.0 };
     Ok(clamped)
+}
+
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }
 
 fn hex(bytes: &[u8]) -> String {
