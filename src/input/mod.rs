@@ -266,7 +266,8 @@ impl EnvMap {
 /// What sanitising the samples changed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Clamped {
-    /// Pixels with at least one negative or non-finite channel, now zero in those channels.
+    /// Pixels with at least one negative or non-finite channel, now zero in those channels but
+    /// the +∞ ones (`infinite`).
     pub pixels: u64,
     /// Of those, pixels with a NaN or infinite channel.
     pub non_finite: u64,
