@@ -491,8 +491,8 @@ fn decode(format: Format, bytes: &[u8], options: &LoadOptions) -> Result<RawImag
 /// Sets negative and NaN channels to zero (real maps have DWAB ringing, ../shared/hdri/README.md)
 /// and reports how much luminance energy that removed; reads a +∞ channel, a value past what the
 /// file could hold (a half-float sun past 65504), as the brightest finite value of that channel
-/// on the sphere, the least it was, rather than as a black hole where the sun is; refuses a map
-/// that leaves without light.
+/// on the sphere, the least it held, rather than as a black hole where the sun is; refuses a map
+/// that this leaves without light.
 fn sanitize(pixels: &mut [[f32; 3]], solid_angle: impl Fn(usize) -> f64) -> Result<Clamped> {
     let mut clamped = Clamped::default();
     let mut removed = 0.0f64;
