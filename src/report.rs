@@ -210,15 +210,7 @@ pub fn summary(rig: &Rig, verbose: bool) -> String {
         percent(residual_y, map_y),
     );
     if let Some(c) = rig.clamped.filter(|c| c.pixels > 0) {
-        let _ = writeln!(
-            s,
-            "clamped {}{} ({} non-finite), {:.4}% of the energy{}",
-            count(c.pixels as usize, "pixel"),
-            if c.infinite == 0 { " to zero" } else { "" },
-            c.non_finite,
-            100.0 * c.energy_fraction,
-            overflowed(&c)
-        );
+        let _ = writeln!(s, "clamped {}", clamped(&c));
     }
     if verbose {
         light_table(&mut s, &rig.lights, map_y);
@@ -262,27 +254,24 @@ pub fn lights(rig: &Rig) -> String {
     s
 }
 
-fn clamped_line(s: &mut String, c: &Clamped) {
-    let _ = writeln!(
-        s,
-        "clamped     {} ({} non-finite), {:.4}% of the energy{}",
-        count(c.pixels as usize, "pixel"),
-        c.non_finite,
-        100.0 * c.energy_fraction,
-        overflowed(c)
-    );
-}
-
-/// What a clamped line adds for +∞ samples, which are not set to zero (`input::sanitize`).
-fn overflowed(c: &Clamped) -> String {
-    match c.infinite {
+/// What was clamped on load, for the summary and `info`: "3 pixels to zero (1 non-finite), 0.0012%
+/// of the energy", and what became of +∞ samples, which are not set to zero (`input::sanitize`).
+fn clamped(c: &Clamped) -> String {
+    let overflowed = match c.infinite {
         0 => String::new(),
         n => format!(
             "; +inf channels ({}: past what the file holds) read as their channel's brightest finite value on the map, \
              the least they held, the others set to zero",
             count(n as usize, "pixel")
         ),
-    }
+    };
+    format!(
+        "{}{} ({} non-finite), {:.4}% of the energy{overflowed}",
+        count(c.pixels as usize, "pixel"),
+        if c.infinite == 0 { " to zero" } else { "" },
+        c.non_finite,
+        100.0 * c.energy_fraction,
+    )
 }
 
 /// What `info` prints of a rig file: the map it was made from and how, the share of the map's
@@ -323,8 +312,8 @@ pub fn rig_info(rig: &Rig, file: &std::path::Path, spots: usize) -> String {
     let _ = writeln!(s, "method      {method}; residual SH order {}", rig.residual.sh_order);
     let e = &rig.energy;
     let _ = writeln!(s, "energy      R {}  G {}  B {}  (the map's, Σ L·Ω)", value(e.map[0]), value(e.map[1]), value(e.map[2]));
-    if let Some(clamped) = &rig.clamped {
-        clamped_line(&mut s, clamped);
+    if let Some(c) = &rig.clamped {
+        let _ = writeln!(s, "clamped     {}", clamped(c));
     }
     let map_y = luminance(e.map);
     let _ = writeln!(s, "residual    {:.2}% of the map's light", percent(luminance(rig.residual.energy), map_y));
@@ -410,7 +399,7 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> crate::Result<String>
     }
     let _ = writeln!(s, "sha256      {}", src.sha256);
     let _ = writeln!(s, "energy      R {}  G {}  B {}  (Σ L·Ω)", value(energy[0]), value(energy[1]), value(energy[2]));
-    clamped_line(&mut s, &loaded.clamped);
+    let _ = writeln!(s, "clamped     {}", clamped(&loaded.clamped));
     let threshold = Threshold::measure(map, lambda)?;
     let _ = writeln!(s, "luminance   μ {}  σ {}", value(threshold.mean), value(threshold.sigma));
     let mut found: Vec<Light> =

@@ -76,6 +76,9 @@ fn odd_but_valid_maps_work_and_say_what_they_did() {
             assert!(degrees_between(glam::DVec3::from_array(rig.lights[0].direction), texel) < 1e-6);
         } else if name == "one-nan" {
             assert!(stderr(&out).contains("clamped 1 pixel to zero (1 non-finite)"), "{}", stderr(&out));
+            let info = lightrig(&[os("info"), map.as_os_str()]);
+            let info = String::from_utf8_lossy(&info.stdout);
+            assert!(info.contains("clamped     1 pixel to zero (1 non-finite)"), "info says it as extract does: {info}");
         } else {
             assert!(rig.lights.is_empty());
             assert!((rig.energy.map[0] / (2.0 * 4.0 * std::f64::consts::PI) - 1.0).abs() < 1e-6);
@@ -130,6 +133,12 @@ fn a_sun_overflowed_to_infinity_is_read_as_the_brightest_finite_value() {
     let said = "clamped 10 pixels (10 non-finite), 0.0000% of the energy; +inf channels (9 pixels: past what the file holds) \
                 read as their channel's brightest finite value on the map, the least they held, the others set to zero";
     assert!(stderr(&out).contains(said), "{}", stderr(&out));
+    // info says it in the same words, of the map and of the rig made from it.
+    let said = said.replacen("clamped ", "clamped     ", 1);
+    for file in [&map, &rig] {
+        let out = lightrig(&[os("info"), file.as_os_str()]);
+        assert!(String::from_utf8_lossy(&out.stdout).contains(&said), "{}", String::from_utf8_lossy(&out.stdout));
+    }
     let rig = lightrig::rig::Rig::from_json(&std::fs::read(&rig).unwrap()).unwrap();
     assert_eq!(rig.clamped.map(|c| c.infinite), Some(9));
 }
