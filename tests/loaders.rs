@@ -101,13 +101,19 @@ fn an_exr_in_a_compression_lightrig_cannot_decode_is_refused_by_name() {
 #[test]
 fn an_exr_without_colour_channels_is_refused_by_name() {
     use exr::prelude::*;
-    let channels = SpecificChannels::build().with_channel("Z").with_pixel_fn(|_: Vec2<usize>| (1.0f32,));
-    let layer = Layer::new((8, 4), LayerAttributes::default(), Encoding::FAST_LOSSLESS, channels);
-    let mut bytes = std::io::Cursor::new(Vec::new());
-    Image::from_layer(layer).write().to_buffered(&mut bytes).unwrap();
-    let err = load_bytes(&bytes.into_inner(), "z.exr", &LoadOptions::default()).unwrap_err();
-    assert!(matches!(err, lightrig::Error::Unsupported(_)));
-    assert!(err.to_string().contains("no colour channels") && err.to_string().contains('Z'), "{err}");
+    let refusal = |channels: AnyChannels<FlatSamples>| {
+        let layer = Layer::new((8, 4), LayerAttributes::default(), Encoding::FAST_LOSSLESS, channels);
+        let mut bytes = std::io::Cursor::new(Vec::new());
+        Image::from_layer(layer).write().to_buffered(&mut bytes).unwrap();
+        let err = load_bytes(&bytes.into_inner(), "x.exr", &LoadOptions::default()).unwrap_err();
+        assert!(matches!(err, lightrig::Error::Unsupported(_)));
+        err.to_string()
+    };
+    let channel = |name: &str| AnyChannel::new(name, FlatSamples::F32(vec![1.0; 32]));
+    let said = "OpenEXR file has no colour that lightrig reads (R, G and B together, or Y for luminance); its channels:";
+    assert_eq!(refusal(AnyChannels::sort(vec![channel("Z")].into())), format!("unsupported: {said} Z"));
+    // R and G alone are part of a colour, not one: the refusal says all three are needed.
+    assert_eq!(refusal(AnyChannels::sort(vec![channel("R"), channel("G")].into())), format!("unsupported: {said} G, R"));
 }
 
 #[test]

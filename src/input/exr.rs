@@ -165,7 +165,7 @@ fn colour_layer<'m>(headers: &'m [Header], wanted: Option<&str>) -> Result<Layer
     if layers.is_empty() {
         let found: Vec<String> = headers.iter().flat_map(|h| h.channels.list.iter().map(|c| c.name.to_string())).collect();
         return Err(Error::unsupported(format!(
-            "OpenEXR file has no colour channels (R, G, B or Y); it has: {}",
+            "OpenEXR file has no colour that lightrig reads (R, G and B together, or Y for luminance); its channels: {}",
             if found.is_empty() { "none".to_string() } else { found.join(", ") }
         )));
     }
