@@ -500,6 +500,7 @@ fn sanitize(pixels: &mut [[f32; 3]], solid_angle: impl Fn(usize) -> f64) -> Resu
     let mut brightest = [0.0f32; 3];
     let mut overflowed = Vec::new();
     for (i, p) in pixels.iter_mut().enumerate() {
+        let omega = solid_angle(i);
         let bad = p.iter().any(|c| !(c.is_finite() && *c >= 0.0));
         if bad {
             clamped.pixels += 1;
@@ -521,13 +522,13 @@ fn sanitize(pixels: &mut [[f32; 3]], solid_angle: impl Fn(usize) -> f64) -> Resu
                     p[c] = 0.0;
                 }
             }
-            removed += crate::units::luminance(negative) * solid_angle(i);
+            removed += crate::units::luminance(negative) * omega;
         }
         // Texels off the sphere (a probe's corners) hold no light, so set no brightest value.
-        if solid_angle(i) > 0.0 {
+        if omega > 0.0 {
             brightest = std::array::from_fn(|c| brightest[c].max(p[c]));
         }
-        kept += crate::units::luminance(p.map(f64::from)) * solid_angle(i);
+        kept += crate::units::luminance(p.map(f64::from)) * omega;
     }
     for (i, c) in overflowed {
         pixels[i][c] = brightest[c];
