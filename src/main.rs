@@ -47,22 +47,42 @@ fn main() -> ExitCode {
     }
 }
 
-/// Refuses, before any file is read, maps their outputs' destination cannot take (several for
-/// -o, standard input for --out-dir) and options the methods asked for do not use; the error
-/// names its subcommand.
+/// Refuses, before any file is read, maps their outputs' destination cannot take and options
+/// the methods asked for do not use; the error names its subcommand.
 fn options_fit(command: &Command) -> std::result::Result<(), (&'static str, Error)> {
     match command {
-        Command::Extract(args) if args.out_dir.is_none() && args.maps.len() > 1 => Err((
-            "extract",
-            Error::invalid("several maps need --out-dir DIR, where each map's outputs are named after it: -o is for one map"),
-        )),
-        Command::Extract(args) if args.out_dir.is_some() && args.maps.iter().any(|map| stdio::is_dash(map)) => {
-            Err(("extract", Error::invalid("batch mode reads maps from files, not - (standard input): give the map's path")))
-        }
-        Command::Extract(args) => pipeline::sis_only(&[args.method], args.epsilon.is_some(), args.lambda).map_err(|e| ("extract", e)),
+        Command::Extract(args) => destinations_fit(args)
+            .and_then(|()| pipeline::sis_only(&[args.method], args.epsilon.is_some(), args.lambda))
+            .map_err(|e| ("extract", e)),
         Command::Compare(args) => pipeline::sis_only(&args.methods, false, args.lambda).map_err(|e| ("compare", e)),
         _ => Ok(()),
     }
+}
+
+/// Refuses maps their outputs' destination cannot take: several for -o, and for --out-dir
+/// standard input, or two maps of one name, whose outputs there would be the same files.
+fn destinations_fit(args: &ExtractArgs) -> Result<()> {
+    let Some(dir) = &args.out_dir else {
+        return match args.maps.len() {
+            1 => Ok(()),
+            _ => Err(Error::invalid("several maps need --out-dir DIR, where each map's outputs are named after it: -o is for one map")),
+        };
+    };
+    if args.maps.iter().any(|map| stdio::is_dash(map)) {
+        return Err(Error::invalid("batch mode reads maps from files, not - (standard input): give the map's path"));
+    }
+    let mut seen = std::collections::HashMap::new();
+    for map in &args.maps {
+        if let Some(other) = seen.insert(map.file_stem(), map) {
+            return Err(Error::invalid(format!(
+                "{} and {} would write the same files in {}: batch mode names each map's outputs after its file",
+                other.display(),
+                map.display(),
+                dir.display()
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// What runs, on stderr: a spinner naming the stage when stderr is a terminal, else with
@@ -278,11 +298,10 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
         };
         args.formats.iter().map(named).collect()
     };
-    // Each map's outputs are resolved once, and name clashes, unknown formats and outputs over
-    // maps refused, before any work.
+    // Each map's outputs are resolved once, and unknown formats and outputs over maps refused,
+    // before any work (`destinations_fit` refused name clashes).
     let maps: Vec<&Path> = args.maps.iter().map(PathBuf::as_path).collect();
     let mut targets_of = std::collections::HashMap::new();
-    let mut seen = std::collections::BTreeMap::new();
     for map in &maps {
         // A PNG is the overlay, which is drawn here rather than by a writer.
         let (overlays, outputs): (Vec<PathBuf>, Vec<PathBuf>) =
@@ -293,14 +312,6 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
             for path in targets.iter().map(|(path, _)| path).chain(&overlays) {
                 lightrig::output::check_target(path, &maps)?;
             }
-        }
-        if let Some(other) = seen.insert(outputs_of(map), map) {
-            return Err(Error::invalid(format!(
-                "{} and {} would write the same files in {}",
-                other.display(),
-                map.display(),
-                dir.display()
-            )));
         }
         targets_of.insert(*map, (targets, overlays.into_iter().next()));
     }

@@ -897,6 +897,13 @@ fn bad_usage_exits_2() {
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(stderr(&out).starts_with("error: several maps need --out-dir DIR"), "{}", stderr(&out));
     assert!(stderr(&out).contains("Usage: lightrig extract"), "{}", stderr(&out));
+    // Two maps of one name, whose outputs in DIR would be the same files, likewise.
+    for maps in [["x.exr", "x.exr"], ["x.exr", "y/x.hdr"]] {
+        let out = lightrig(&["extract", maps[0], maps[1], "--out-dir", "d"]);
+        assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+        let said = format!("error: {} and {} would write the same files in d: batch mode names each map's", maps[0], maps[1]);
+        assert!(stderr(&out).starts_with(&said), "{}", stderr(&out));
+    }
     // A negative number is read as the option's value, refused as a bad one if it is, never as
     // an unexpected argument (with clap's tip to write "-- -1", which would make it a map).
     use clap::CommandFactory;
