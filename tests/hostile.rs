@@ -273,11 +273,19 @@ fn a_broken_rig_file_is_refused_and_nothing_is_written() {
     let dir = tempfile::tempdir().unwrap();
     let rig = dir.path().join("rig.json");
     let out = dir.path().join("out.usda");
-    for text in ["{\"schema\": \"lightrig/7\"}", "{]", "{\"schema\": \"lightrig/1\"}"] {
+    for (text, said) in [
+        (
+            "{\"schema\": \"lightrig/7\"}",
+            "unsupported: RIG: rig schema \"lightrig/7\" is not supported (this lightrig reads \"lightrig/1\")",
+        ),
+        ("{]", "RIG: not a rig file (JSON error: key must be a string at line 1 column 2)"),
+        ("{\"schema\": \"lightrig/1\"}", "RIG: invalid rig file: missing field `frame` at line 1 column 24"),
+    ] {
         std::fs::write(&rig, text).unwrap();
         let done = lightrig(&[os("export"), rig.as_os_str(), os("-o"), out.as_os_str()]);
         assert_eq!(done.status.code(), Some(1), "{text}");
-        assert!(stderr(&done).contains("rig.json"), "{}", stderr(&done));
+        let said = said.replace("RIG", &rig.display().to_string());
+        assert_eq!(stderr(&done), format!("lightrig: error: {said}\n"));
         assert!(!out.exists());
     }
 }

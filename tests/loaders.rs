@@ -397,6 +397,28 @@ fn a_pfm_longer_than_its_samples_is_refused_not_read_shifted() {
     }
 }
 
+/// A broken PFM header is refused naming the field that is wrong.
+#[test]
+fn a_broken_pfm_header_is_refused_naming_its_field() {
+    let two_texels = [0u8; 24];
+    for (header, said) in [
+        ("PFX\n2 1\n-1.0\n", "not a PFM file (expected PF or Pf)"),
+        ("PF\n2.5 1\n-1.0\n", "PFM width is not a whole number"),
+        ("PF\n2 -1\n-1.0\n", "PFM height is not a whole number"),
+        ("PF\n2 1\nabc\n", "PFM scale is not a non-zero number"),
+        ("PF\n2 1\n0\n", "PFM scale is not a non-zero number"),
+        ("PF\n2 1\nnan\n", "PFM scale is not a non-zero number"),
+        ("PF\n0 0\n-1.0\n", "image has no pixels (0x0)"),
+    ] {
+        let err = load_bytes(&[header.as_bytes(), &two_texels].concat(), "a.pfm", &LoadOptions::default()).unwrap_err();
+        assert_eq!(err.to_string(), said, "{header:?}");
+    }
+    let err = load_bytes(b"PF\n2 1", "a.pfm", &LoadOptions::default()).unwrap_err();
+    assert_eq!(err.to_string(), "truncated PFM header");
+    let err = load_bytes(&[b"PF\n2 1\n-1.0\n".as_slice(), &two_texels[..10]].concat(), "a.pfm", &LoadOptions::default()).unwrap_err();
+    assert_eq!(err.to_string(), "truncated PFM file: 10 of 24 sample bytes");
+}
+
 #[test]
 fn truncated_files_fail_cleanly_at_many_lengths() {
     let exr = std::fs::read(shared_hdri("pmndrs-assets_warehouse.exr")).unwrap();
