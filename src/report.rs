@@ -391,6 +391,9 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> crate::Result<String>
     if let Some(exposure) = loaded.exposure {
         let _ = writeln!(s, "exposure    {}", crate::input::exposure_read(exposure));
     }
+    if let Some(scale) = loaded.scale {
+        let _ = writeln!(s, "scale       {}", crate::input::scale_read(scale));
+    }
     if let Some(primaries) = &src.primaries {
         let _ = writeln!(s, "primaries   {primaries}, converted to linear Rec. 709");
     }

@@ -724,6 +724,32 @@ fn a_radiance_exposure_is_said_and_not_applied() {
     assert!(extract.status.success() && stderr(&extract).contains(&note), "{}", stderr(&extract));
 }
 
+#[test]
+fn a_pfm_scale_is_said_and_applied() {
+    let dir = tempfile::tempdir().unwrap();
+    let (one, doubled) = (dir.path().join("one.pfm"), dir.path().join("doubled.pfm"));
+    let bytes = lightrig::input::pfm::encode(64, 32, &vec![[0.5, 1.0, 2.0]; 64 * 32]);
+    std::fs::write(&one, &bytes).unwrap();
+    std::fs::write(&doubled, [b"PF\n64 32\n2.0\n".as_slice(), &big_endian(&bytes["PF\n64 32\n-1.0\n".len()..])].concat()).unwrap();
+    let said = "PFM scale 2: its samples multiplied by 2, as pbrt and Mitsuba read them";
+    let info = String::from_utf8(lightrig(&["info", path(&doubled)]).stdout).unwrap();
+    assert!(info.contains(&format!("\nscale       {said}\n")), "{info}");
+    let energy = |info: &str| info.lines().find(|l| l.starts_with("energy")).unwrap().to_owned();
+    let plain = String::from_utf8(lightrig(&["info", path(&one)]).stdout).unwrap();
+    assert!(!plain.contains("scale"), "{plain}");
+    // Σ L·Ω of a uniform map is 4π L: 2π, 4π, 8π, and twice that scaled.
+    assert!(energy(&plain).contains("R 6.2832  G 12.5664  B 25.1327"), "{plain}");
+    assert!(energy(&info).contains("R 12.5664  G 25.1327  B 50.2655"), "{info}");
+    let extract = lightrig(&["extract", path(&doubled), "-o", path(&dir.path().join("r.json")), "--lights", "4"]);
+    let note = format!("lightrig: note: {}: {said}\n", doubled.display());
+    assert!(extract.status.success() && stderr(&extract).contains(&note), "{}", stderr(&extract));
+}
+
+/// Little-endian 32-bit floats byte-swapped.
+fn big_endian(samples: &[u8]) -> Vec<u8> {
+    samples.chunks_exact(4).flat_map(|f| f.iter().rev().copied()).collect()
+}
+
 /// A writer option given for no output that reads it is said to change nothing, once and
 /// before the work, naming the files it is for; one an output reads is not mentioned.
 #[test]

@@ -382,6 +382,21 @@ fn pfm_reads_back_in_both_byte_orders_and_grey() {
     assert_eq!(loaded.map.pixels, vec![[3.5; 3], [0.25; 3]]);
 }
 
+/// A PFM's scale is its samples' unit (pbrt-v4 and Mitsuba 3 multiply by its magnitude): the
+/// map holds the samples times it, and says so; a scale of ±1 is none.
+#[test]
+fn a_pfm_scale_multiplies_its_samples() {
+    let pixels = test_pixels(16, 8);
+    let one = load_bytes(&pfm::encode(16, 8, &pixels), "one.pfm", &LoadOptions::default()).unwrap();
+    assert_eq!((one.scale, one.read_as().count()), (None, 0));
+    let samples = &pfm::encode(16, 8, &pixels)["PF\n16 8\n-1.0\n".len()..];
+    let scaled = load_bytes(&[b"PF\n16 8\n-0.25\n", samples].concat(), "quarter.pfm", &LoadOptions::default()).unwrap();
+    assert_eq!(scaled.scale, Some(-0.25));
+    assert_eq!(scaled.map.pixels, pixels.iter().map(|p| p.map(|c| c * 0.25)).collect::<Vec<_>>());
+    let said: Vec<String> = scaled.read_as().collect();
+    assert_eq!(said, ["PFM scale -0.25: its samples multiplied by 0.25, as pbrt and Mitsuba read them"]);
+}
+
 /// A PFM header whose scale line ends in more than one byte (a "\r\n", or text after the
 /// scale) leaves bytes past the samples, every sample read shifted, as noise: refused, saying
 /// how many bytes are over.

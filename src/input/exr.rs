@@ -256,7 +256,18 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Res
         EnvironmentMap::Cube => super::Projection::Cube,
     });
     let window = cropped(layer.header);
-    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name), layers, primaries, window, projection, exposure: None })
+    Ok(RawImage {
+        width,
+        height,
+        pixels,
+        layer: (!name.is_empty()).then_some(name),
+        layers,
+        primaries,
+        window,
+        projection,
+        exposure: None,
+        scale: None,
+    })
 }
 
 /// Reads `channels` of one part of a multi-part file: the exr crate reads the first part that

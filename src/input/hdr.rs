@@ -48,7 +48,18 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
     decoder.read_image(bytemuck::cast_slice_mut(&mut pixels)).map_err(from_image)?;
     let primaries = decoder_primaries(&metadata)?;
     let exposure = metadata.exposure.filter(|&e| e != 1.0);
-    Ok(RawImage { width, height, pixels, layer: None, layers: Vec::new(), primaries, window: None, projection: None, exposure })
+    Ok(RawImage {
+        width,
+        height,
+        pixels,
+        layer: None,
+        layers: Vec::new(),
+        primaries,
+        window: None,
+        projection: None,
+        exposure,
+        scale: None,
+    })
 }
 
 /// The header's `PRIMARIES= rx ry gx gy bx by wx wy` line, if it has one (Radiance's

@@ -188,6 +188,8 @@ pub struct RawImage {
     /// The product of a Radiance header's `EXPOSURE=` lines, when it is not 1: what its writer
     /// multiplied the pixels by. `pixels` are as stored.
     pub exposure: Option<f32>,
+    /// A PFM header's scale, when its magnitude is not 1; `pixels` are multiplied by it.
+    pub scale: Option<f64>,
 }
 
 /// `window` ([`Loaded::window`]) with what lightrig makes of it, as every message says it.
@@ -200,6 +202,14 @@ pub fn window_read(window: &str) -> String {
 /// (measured), and so lightrig reads them, that rig and world agree.
 pub fn exposure_read(exposure: f32) -> String {
     format!("Radiance EXPOSURE={exposure} (its pixels were multiplied by {exposure} when written), read as stored, as Blender reads it")
+}
+
+/// `scale` ([`Loaded::scale`]) with what lightrig makes of it, as every message says it. The
+/// scale's sign is the byte order; pbrt-v4 and Mitsuba 3 multiply the samples by its magnitude
+/// (pbrt-v4's `ReadPFM`; measured in Mitsuba 3.9), as Netpbm's description of the format says,
+/// and so does lightrig.
+pub fn scale_read(scale: f64) -> String {
+    format!("PFM scale {scale}: its samples multiplied by {}, as pbrt and Mitsuba read them", scale.abs())
 }
 
 /// How messages name an OpenEXR file's own R, G, B among its layers (they have no layer name).
@@ -320,12 +330,15 @@ pub struct Loaded {
     pub window: Option<String>,
     /// A Radiance header's exposure, not applied ([`RawImage::exposure`]).
     pub exposure: Option<f32>,
+    /// A PFM header's scale, applied ([`RawImage::scale`]).
+    pub scale: Option<f64>,
 }
 
 impl Loaded {
     /// How the file was read where it says it could be read otherwise, a sentence each.
     pub fn read_as(&self) -> impl Iterator<Item = String> + '_ {
-        self.window.as_deref().map(window_read).into_iter().chain(self.exposure.map(exposure_read))
+        let window = self.window.as_deref().map(window_read);
+        window.into_iter().chain(self.exposure.map(exposure_read)).chain(self.scale.map(scale_read))
     }
 }
 
@@ -373,7 +386,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
     // The file's hash needs no decoded pixel: it runs on another core, beside the decoding.
     let (sha256, raw) = rayon::join(|| hex(&Sha256::digest(bytes)), || decode(format, bytes, options));
     let mut raw = raw?;
-    let (layers, window, exposure) = (raw.layers.clone(), raw.window.clone(), raw.exposure);
+    let (layers, window, exposure, scale) = (raw.layers.clone(), raw.window.clone(), raw.exposure, raw.scale);
     // A map of the wrong shape may be a cropped OpenEXR: say which window its size is.
     let shape_error = |message: String| match &window {
         Some(window) => Error::invalid(format!("{message} ({})", window_read(window))),
@@ -461,7 +474,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
             resampled(&cube, cube.latlong_width(), raw.pixels)?
         }
     };
-    Ok(Loaded { map, source, clamped, layers, window, exposure })
+    Ok(Loaded { map, source, clamped, layers, window, exposure, scale })
 }
 
 /// A map of another projection, sanitised with its pixels' solid angles and resampled onto a

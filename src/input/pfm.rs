@@ -1,6 +1,7 @@
 //! Portable Float Map reader: `PF` (RGB) or `Pf` (grey), then width, height and a scale whose
-//! sign gives the byte order (negative = little-endian), then rows of 32-bit floats from the
-//! bottom row up (Paul Debevec's HDRShop definition of the format).
+//! sign gives the byte order (negative = little-endian) and whose magnitude the samples'
+//! unit, then rows of 32-bit floats from the bottom row up (Paul Debevec's HDRShop definition
+//! of the format, with Netpbm's reading of the scale).
 
 use super::{Limits, RawImage};
 use crate::error::{Error, Result};
@@ -47,12 +48,16 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
         )));
     }
     let little_endian = scale < 0.0;
+    // The scale's magnitude is the samples' unit (Netpbm's description; pbrt-v4 and Mitsuba 3
+    // multiply by it), 1 in nearly every file.
+    let unit = scale.abs();
     let sample = |i: usize| {
         let b = [data[4 * i], data[4 * i + 1], data[4 * i + 2], data[4 * i + 3]];
-        if little_endian {
-            f32::from_le_bytes(b)
+        let stored = if little_endian { f32::from_le_bytes(b) } else { f32::from_be_bytes(b) };
+        if unit == 1.0 {
+            stored
         } else {
-            f32::from_be_bytes(b)
+            (f64::from(stored) * unit) as f32
         }
     };
     let mut pixels = Vec::with_capacity(width * height);
@@ -63,7 +68,18 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
             pixels.push(if channels == 3 { [sample(i), sample(i + 1), sample(i + 2)] } else { [sample(i); 3] });
         }
     }
-    Ok(RawImage { width, height, pixels, layer: None, layers: Vec::new(), primaries: None, window: None, projection: None, exposure: None })
+    Ok(RawImage {
+        width,
+        height,
+        pixels,
+        layer: None,
+        layers: Vec::new(),
+        primaries: None,
+        window: None,
+        projection: None,
+        exposure: None,
+        scale: (unit != 1.0).then_some(scale),
+    })
 }
 
 /// White-space separated header fields.

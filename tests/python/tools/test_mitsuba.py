@@ -199,3 +199,35 @@ def test_two_rigs_load_in_one_scene(exported, with_residual, tmp_path):
     expected = ["sun_" + light["id"] for light in exported["rig"]["lights"]]
     expected += ["sky_" + light["id"] for light in with_residual["rig"]["lights"]] + ["sky_residual"]
     assert ids == sorted(expected)
+
+
+@pytest.mark.parametrize("scale", [-1.0, -2.5, 0.5])
+def test_a_pfm_map_holds_the_light_mitsuba_reads_in_it(scale, tmp_path):
+    """A PFM's scale is its byte order (the sign) and its samples' unit (the magnitude), as
+    Mitsuba reads it: lightrig's rig holds the light Mitsuba's bitmap of the file holds, Σ L·Ω,
+    and both put the bright top rows above the horizon."""
+    mi = variant()
+    import json
+    import struct
+
+    import numpy as np
+    from conftest import lightrig
+
+    width, height = 16, 8
+    rows = [[(3.0, 1.5, 0.75) if y < height // 2 else (0.1, 0.2, 0.3)] * width for y in range(height)]
+    order = "<" if scale < 0 else ">"
+    samples = b"".join(struct.pack(f"{order}3f", *texel) for row in reversed(rows) for texel in row)
+    pfm = tmp_path / "map.pfm"
+    pfm.write_bytes(f"PF\n{width} {height}\n{scale}\n".encode() + samples)
+
+    seen = np.array(mi.Bitmap(str(pfm)), dtype=np.float64)
+    assert np.allclose(seen[0, 0], np.array(rows[0][0]) * abs(scale)), "Mitsuba reads the top row first, scaled"
+    theta = np.linspace(0.0, math.pi, height + 1)
+    solid_angle = 2.0 * math.pi / width * (np.cos(theta[:-1]) - np.cos(theta[1:]))
+    energy = (seen * solid_angle[:, None, None]).sum(axis=(0, 1))
+
+    said = lightrig("extract", pfm, "--lights", "1", "-o", tmp_path / "rig.json").stderr
+    rig = json.loads((tmp_path / "rig.json").read_text())
+    assert np.allclose(rig["energy"]["map"], energy, rtol=1e-6), (rig["energy"]["map"], energy)
+    assert rig["lights"][0]["direction"][2] > 0.5, "the bright rows are the sky in both"
+    assert (f"PFM scale {scale:g}" in said) == (abs(scale) != 1), said
