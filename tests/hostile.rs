@@ -360,7 +360,7 @@ fn batch_mode_refuses_maps_that_would_overwrite_each_other() {
     }
     let done =
         lightrig(&[os("extract"), a.join("sky.exr").as_os_str(), b.join("sky.exr").as_os_str(), os("--out-dir"), dir.path().as_os_str()]);
-    assert_eq!(done.status.code(), Some(1));
+    assert_eq!(done.status.code(), Some(2), "a usage error: {}", stderr(&done));
     assert!(stderr(&done).contains("same files"), "{}", stderr(&done));
     assert!(!dir.path().join("sky.json").exists());
 }
