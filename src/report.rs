@@ -385,14 +385,8 @@ pub fn info(loaded: &Loaded, lambda: f64, spots: usize) -> crate::Result<String>
     } else if let Some(layer) = &src.layer {
         let _ = writeln!(s, "layer       {layer}");
     }
-    if let Some(window) = &loaded.window {
-        let _ = writeln!(s, "window      {}", crate::input::window_read(window));
-    }
-    if let Some(exposure) = loaded.exposure {
-        let _ = writeln!(s, "exposure    {}", crate::input::exposure_read(exposure));
-    }
-    if let Some(scale) = loaded.scale {
-        let _ = writeln!(s, "scale       {}", crate::input::scale_read(scale));
+    for reading in &loaded.readings {
+        let _ = writeln!(s, "{:<12}{reading}", reading.label());
     }
     if let Some(primaries) = &src.primaries {
         let _ = writeln!(s, "primaries   {primaries}, converted to linear Rec. 709");

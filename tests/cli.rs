@@ -709,18 +709,20 @@ fn a_cropped_exr_says_which_window_it_was_read_as() {
 }
 
 #[test]
-fn a_radiance_exposure_is_said_and_not_applied() {
+fn a_radiance_exposure_and_colour_correction_are_said_and_not_applied() {
     let dir = tempfile::tempdir().unwrap();
     let map = dir.path().join("exposed.hdr");
-    std::fs::write(&map, common::sunrise_hdr_with("EXPOSURE=4")).unwrap();
+    std::fs::write(&map, common::sunrise_hdr_with("EXPOSURE=4\nCOLORCORR= 2 1 0.5")).unwrap();
     let said = "Radiance EXPOSURE=4 (its pixels were multiplied by 4 when written), read as stored, as Blender reads it";
+    let corrected = "Radiance COLORCORR=2 1 0.5 (its channels were multiplied by 2, 1 and 0.5 when written), read as stored, \
+                     as Blender reads it";
     let info = String::from_utf8(lightrig(&["info", path(&map)]).stdout).unwrap();
-    assert!(info.contains(&format!("\nexposure    {said}\n")), "{info}");
+    assert!(info.contains(&format!("\nexposure    {said}\ncolorcorr   {corrected}\n")), "{info}");
     let plain = String::from_utf8(lightrig(&["info", path(&shared_hdri("blender-data_sunrise.hdr"))]).stdout).unwrap();
     let energy = |info: &str| info.lines().find(|l| l.starts_with("energy")).map(str::to_owned);
     assert!(energy(&info).is_some() && energy(&info) == energy(&plain), "{info}\n{plain}");
     let extract = lightrig(&["extract", path(&map), "-o", path(&dir.path().join("r.json")), "--lights", "4"]);
-    let note = format!("lightrig: note: {}: {said}\n", map.display());
+    let note = format!("lightrig: note: {0}: {said}\nlightrig: note: {0}: {corrected}\n", map.display());
     assert!(extract.status.success() && stderr(&extract).contains(&note), "{}", stderr(&extract));
 }
 

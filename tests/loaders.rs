@@ -5,7 +5,7 @@ mod common;
 
 use common::*;
 use glam::DVec3;
-use lightrig::input::{cube::CubeMap, load_bytes, pfm, probe::Probe, resample::Projected, Limits, LoadOptions, Projection};
+use lightrig::input::{cube::CubeMap, load_bytes, pfm, probe::Probe, resample::Projected, Limits, LoadOptions, Projection, Reading};
 use lightrig::pipeline::{extract, Budget, Params};
 
 fn test_pixels(width: usize, height: usize) -> Vec<[f32; 3]> {
@@ -349,13 +349,21 @@ fn a_radiance_primaries_line_is_converted_and_a_broken_one_refused() {
 }
 
 #[test]
-fn a_radiance_exposure_is_recorded_and_the_pixels_read_as_stored() {
+fn a_radiance_exposure_and_colour_correction_are_recorded_and_the_pixels_read_as_stored() {
     let plain = load_bytes(&std::fs::read(shared_hdri("blender-data_sunrise.hdr")).unwrap(), "s.hdr", &LoadOptions::default()).unwrap();
-    assert_eq!(plain.exposure, None);
-    // EXPOSURE= lines multiply (Radiance's file formats document), and a product of 1 is none.
-    for (lines, exposure) in [("EXPOSURE=4", Some(4.0)), ("EXPOSURE=2\nEXPOSURE= 2", Some(4.0)), ("EXPOSURE=2\nEXPOSURE=0.5", None)] {
+    assert_eq!(plain.readings, []);
+    // EXPOSURE= and COLORCORR= lines multiply (Radiance's file formats document), and a product
+    // of 1 is none.
+    for (lines, readings) in [
+        ("EXPOSURE=4", vec![Reading::Exposure(4.0)]),
+        ("EXPOSURE=2\nEXPOSURE= 2", vec![Reading::Exposure(4.0)]),
+        ("EXPOSURE=2\nEXPOSURE=0.5", vec![]),
+        ("COLORCORR= 2 1 0.5\nCOLORCORR= 1 3 1", vec![Reading::ColorCorrection([2.0, 3.0, 0.5])]),
+        ("COLORCORR= 2 1 0.5\nCOLORCORR= 0.5 1 2", vec![]),
+        ("EXPOSURE=4\nCOLORCORR= 1 1 2", vec![Reading::Exposure(4.0), Reading::ColorCorrection([1.0, 1.0, 2.0])]),
+    ] {
         let loaded = load_bytes(&sunrise_hdr_with(lines), "e.hdr", &LoadOptions::default()).unwrap();
-        assert_eq!(loaded.exposure, exposure, "{lines}");
+        assert_eq!(loaded.readings, readings, "{lines}");
         assert_eq!(loaded.map.pixels, plain.map.pixels, "{lines}");
     }
 }
@@ -388,10 +396,10 @@ fn pfm_reads_back_in_both_byte_orders_and_grey() {
 fn a_pfm_scale_multiplies_its_samples() {
     let pixels = test_pixels(16, 8);
     let one = load_bytes(&pfm::encode(16, 8, &pixels), "one.pfm", &LoadOptions::default()).unwrap();
-    assert_eq!((one.scale, one.read_as().count()), (None, 0));
+    assert_eq!(one.readings, []);
     let samples = &pfm::encode(16, 8, &pixels)["PF\n16 8\n-1.0\n".len()..];
     let scaled = load_bytes(&[b"PF\n16 8\n-0.25\n", samples].concat(), "quarter.pfm", &LoadOptions::default()).unwrap();
-    assert_eq!(scaled.scale, Some(-0.25));
+    assert_eq!(scaled.readings, [Reading::Scale(-0.25)]);
     assert_eq!(scaled.map.pixels, pixels.iter().map(|p| p.map(|c| c * 0.25)).collect::<Vec<_>>());
     let said: Vec<String> = scaled.read_as().collect();
     assert_eq!(said, ["PFM scale -0.25: its samples multiplied by 0.25, as pbrt and Mitsuba read them"]);
@@ -515,9 +523,9 @@ fn a_cropped_exr_is_read_as_its_data_window_and_says_so() {
     // so does lightrig, that the rig and the world agree, and it says so.
     let pixels = test_pixels(32, 16);
     let cropped = load_bytes(&cropped_exr(32, 16, (8, 4), &pixels), "cropped.exr", &LoadOptions::default()).unwrap();
-    assert_eq!(cropped.window.as_deref(), Some("OpenEXR data window 32x16 at (8, 4) in a 64x32 display window"));
+    assert_eq!(cropped.readings, [Reading::Window("OpenEXR data window 32x16 at (8, 4) in a 64x32 display window".into())]);
     let whole = load_bytes(&write_exr(32, 16, exr::prelude::Compression::ZIP1, false), "whole.exr", &LoadOptions::default()).unwrap();
-    assert!(whole.window.is_none());
+    assert_eq!(whole.readings, []);
     assert_eq!(cropped.map.pixels, whole.map.pixels);
     // A data window not 2:1 is refused with both windows named, not as a map of the wrong shape.
     let err = load_bytes(&cropped_exr(40, 16, (8, 4), &test_pixels(40, 16)), "odd.exr", &LoadOptions::default()).unwrap_err();

@@ -8,7 +8,7 @@
 //! The header is read first so that the size limit is checked before any pixel is allocated, and
 //! the samples are collected straight into the interleaved buffer (no per-channel copies).
 
-use super::{primaries, primaries::Chromaticities, Limits, RawImage};
+use super::{primaries, primaries::Chromaticities, Limits, RawImage, Reading};
 use crate::error::{Error, Result};
 use exr::block::{chunk::TileCoordinates, BlockIndex, UncompressedBlock};
 use exr::image::read::image::{LayersReader, ReadLayers};
@@ -255,19 +255,8 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Res
         EnvironmentMap::LatitudeLongitude => super::Projection::Latlong,
         EnvironmentMap::Cube => super::Projection::Cube,
     });
-    let window = cropped(layer.header);
-    Ok(RawImage {
-        width,
-        height,
-        pixels,
-        layer: (!name.is_empty()).then_some(name),
-        layers,
-        primaries,
-        window,
-        projection,
-        exposure: None,
-        scale: None,
-    })
+    let readings = cropped(layer.header).map(Reading::Window).into_iter().collect();
+    Ok(RawImage { width, height, pixels, layer: (!name.is_empty()).then_some(name), layers, primaries, projection, readings })
 }
 
 /// Reads `channels` of one part of a multi-part file: the exr crate reads the first part that

@@ -3,7 +3,7 @@
 //! whatever an `EXPOSURE=` line says. RGBE decodes as (R, G, B)·2^(E − 136) (Greg Ward, "Real
 //! Pixels", Graphics Gems II).
 
-use super::{primaries::Chromaticities, Limits, RawImage};
+use super::{primaries::Chromaticities, Limits, RawImage, Reading};
 use crate::error::{Error, Result};
 use image::codecs::hdr::{HdrDecoder, HdrMetadata};
 use image::ImageDecoder;
@@ -47,19 +47,11 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
     debug_assert_eq!(decoder.total_bytes(), std::mem::size_of_val(pixels.as_slice()) as u64);
     decoder.read_image(bytemuck::cast_slice_mut(&mut pixels)).map_err(from_image)?;
     let primaries = decoder_primaries(&metadata)?;
-    let exposure = metadata.exposure.filter(|&e| e != 1.0);
-    Ok(RawImage {
-        width,
-        height,
-        pixels,
-        layer: None,
-        layers: Vec::new(),
-        primaries,
-        window: None,
-        projection: None,
-        exposure,
-        scale: None,
-    })
+    // The multipliers its writer applied; a product of 1 is none.
+    let exposure = metadata.exposure.filter(|&e| e != 1.0).map(Reading::Exposure);
+    let correction = metadata.color_correction.map(|(r, g, b)| [r, g, b]).filter(|&c| c != [1.0; 3]).map(Reading::ColorCorrection);
+    let readings = exposure.into_iter().chain(correction).collect();
+    Ok(RawImage { width, height, pixels, layer: None, layers: Vec::new(), primaries, projection: None, readings })
 }
 
 /// The header's `PRIMARIES= rx ry gx gy bx by wx wy` line, if it has one (Radiance's

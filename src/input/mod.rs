@@ -180,36 +180,62 @@ pub struct RawImage {
     pub layers: Vec<String>,
     /// The RGB primaries the file names, if it names any (`pixels` are in them).
     pub primaries: Option<Chromaticities>,
-    /// An OpenEXR data window that is not its display window, described; `pixels` are the data
-    /// window's.
-    pub window: Option<String>,
     /// The projection the file declares (OpenEXR's `envmap` attribute), if it declares one.
     pub projection: Option<Projection>,
+    /// What the header says that could be read otherwise, and was read as [`Reading`] says.
+    pub readings: Vec<Reading>,
+}
+
+/// Something a file's header says that tools read one way or another, and how lightrig read it;
+/// `info`, `extract` and batch mode say each, in these words.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Reading {
+    /// An OpenEXR data window that is not its display window, described: the pixels are the
+    /// data window's, stretched over the sphere, as Blender 5.0 shows them.
+    Window(String),
     /// The product of a Radiance header's `EXPOSURE=` lines, when it is not 1: what its writer
-    /// multiplied the pixels by. `pixels` are as stored.
-    pub exposure: Option<f32>,
-    /// A PFM header's scale, when its magnitude is not 1; `pixels` are multiplied by it.
-    pub scale: Option<f64>,
+    /// multiplied the pixels by. Blender 5.0 shows the pixels as stored (measured), and so
+    /// lightrig reads them, that rig and world agree.
+    Exposure(f32),
+    /// The product of a Radiance header's `COLORCORR=` lines, when it is not 1 1 1: what its
+    /// writer multiplied each channel by. Read as stored, as Blender 5.0 does (measured), for the
+    /// same reason.
+    ColorCorrection([f32; 3]),
+    /// A PFM header's scale, when its magnitude is not 1. Its sign is the byte order; pbrt-v4
+    /// and Mitsuba 3 multiply the samples by its magnitude (pbrt-v4's `ReadPFM`; measured in
+    /// Mitsuba 3.9), as Netpbm's description of the format says, and so does lightrig.
+    Scale(f64),
 }
 
-/// `window` ([`Loaded::window`]) with what lightrig makes of it, as every message says it.
-pub fn window_read(window: &str) -> String {
-    format!("{window}, read as the data window alone, as Blender reads it")
+impl Reading {
+    /// The name of its line in `info`.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Reading::Window(_) => "window",
+            Reading::Exposure(_) => "exposure",
+            Reading::ColorCorrection(_) => "colorcorr",
+            Reading::Scale(_) => "scale",
+        }
+    }
 }
 
-/// `exposure` ([`Loaded::exposure`]) with what lightrig makes of it, as every message says it.
-/// Blender 5.0 shows a Radiance file's pixels as stored, whatever its `EXPOSURE=` says
-/// (measured), and so lightrig reads them, that rig and world agree.
-pub fn exposure_read(exposure: f32) -> String {
-    format!("Radiance EXPOSURE={exposure} (its pixels were multiplied by {exposure} when written), read as stored, as Blender reads it")
-}
-
-/// `scale` ([`Loaded::scale`]) with what lightrig makes of it, as every message says it. The
-/// scale's sign is the byte order; pbrt-v4 and Mitsuba 3 multiply the samples by its magnitude
-/// (pbrt-v4's `ReadPFM`; measured in Mitsuba 3.9), as Netpbm's description of the format says,
-/// and so does lightrig.
-pub fn scale_read(scale: f64) -> String {
-    format!("PFM scale {scale}: its samples multiplied by {}, as pbrt and Mitsuba read them", scale.abs())
+impl std::fmt::Display for Reading {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Reading::Window(window) => write!(f, "{window}, read as the data window alone, as Blender reads it"),
+            Reading::Exposure(e) => {
+                write!(f, "Radiance EXPOSURE={e} (its pixels were multiplied by {e} when written), read as stored, as Blender reads it")
+            }
+            Reading::ColorCorrection([r, g, b]) => write!(
+                f,
+                "Radiance COLORCORR={r} {g} {b} (its channels were multiplied by {r}, {g} and {b} when written), read as stored, \
+                 as Blender reads it"
+            ),
+            Reading::Scale(scale) => {
+                write!(f, "PFM scale {scale}: its samples multiplied by {}, as pbrt and Mitsuba read them", scale.abs())
+            }
+        }
+    }
 }
 
 /// How messages name an OpenEXR file's own R, G, B among its layers (they have no layer name).
@@ -326,19 +352,14 @@ pub struct Loaded {
     /// Every colour layer the file holds (OpenEXR; empty for other formats), the one read among
     /// them.
     pub layers: Vec<String>,
-    /// An OpenEXR data window read that is not the file's display window ([`RawImage::window`]).
-    pub window: Option<String>,
-    /// A Radiance header's exposure, not applied ([`RawImage::exposure`]).
-    pub exposure: Option<f32>,
-    /// A PFM header's scale, applied ([`RawImage::scale`]).
-    pub scale: Option<f64>,
+    /// What the header says that could be read otherwise ([`RawImage::readings`]).
+    pub readings: Vec<Reading>,
 }
 
 impl Loaded {
     /// How the file was read where it says it could be read otherwise, a sentence each.
     pub fn read_as(&self) -> impl Iterator<Item = String> + '_ {
-        let window = self.window.as_deref().map(window_read);
-        window.into_iter().chain(self.exposure.map(exposure_read)).chain(self.scale.map(scale_read))
+        self.readings.iter().map(Reading::to_string)
     }
 }
 
@@ -386,10 +407,10 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
     // The file's hash needs no decoded pixel: it runs on another core, beside the decoding.
     let (sha256, raw) = rayon::join(|| hex(&Sha256::digest(bytes)), || decode(format, bytes, options));
     let mut raw = raw?;
-    let (layers, window, exposure, scale) = (raw.layers.clone(), raw.window.clone(), raw.exposure, raw.scale);
+    let (layers, readings) = (raw.layers.clone(), raw.readings.clone());
     // A map of the wrong shape may be a cropped OpenEXR: say which window its size is.
-    let shape_error = |message: String| match &window {
-        Some(window) => Error::invalid(format!("{message} ({})", window_read(window))),
+    let shape_error = |message: String| match readings.iter().find(|r| matches!(r, Reading::Window(_))) {
+        Some(window) => Error::invalid(format!("{message} ({window})")),
         None => Error::invalid(message),
     };
     let projection = match options.projection.or(raw.projection) {
@@ -474,7 +495,7 @@ pub fn load_bytes(bytes: &[u8], path: &str, options: &LoadOptions) -> Result<Loa
             resampled(&cube, cube.latlong_width(), raw.pixels)?
         }
     };
-    Ok(Loaded { map, source, clamped, layers, window, exposure, scale })
+    Ok(Loaded { map, source, clamped, layers, readings })
 }
 
 /// A map of another projection, sanitised with its pixels' solid angles and resampled onto a

@@ -3,7 +3,7 @@
 //! unit, then rows of 32-bit floats from the bottom row up (Paul Debevec's HDRShop definition
 //! of the format, with Netpbm's reading of the scale).
 
-use super::{Limits, RawImage};
+use super::{Limits, RawImage, Reading};
 use crate::error::{Error, Result};
 
 /// The header: channels, width, height, and the fields left to read.
@@ -68,18 +68,8 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits) -> Result<RawImage> {
             pixels.push(if channels == 3 { [sample(i), sample(i + 1), sample(i + 2)] } else { [sample(i); 3] });
         }
     }
-    Ok(RawImage {
-        width,
-        height,
-        pixels,
-        layer: None,
-        layers: Vec::new(),
-        primaries: None,
-        window: None,
-        projection: None,
-        exposure: None,
-        scale: (unit != 1.0).then_some(scale),
-    })
+    let readings = if unit == 1.0 { Vec::new() } else { vec![Reading::Scale(scale)] };
+    Ok(RawImage { width, height, pixels, layer: None, layers: Vec::new(), primaries: None, projection: None, readings })
 }
 
 /// White-space separated header fields.

@@ -1106,12 +1106,13 @@ def test_a_packed_hdri_works_too(addon, tmp_path):
 @pytest.mark.parametrize("line", [
     b"PRIMARIES= 0.713 0.293 0.165 0.830 0.128 0.044 0.32168 0.33767",  # ACEScg's
     b"EXPOSURE=4",  # its writer multiplied the pixels by 4
-], ids=["primaries", "exposure"])
+    b"COLORCORR= 2 1 0.5",  # and each channel by these
+], ids=["primaries", "exposure", "colorcorr"])
 def test_a_radiance_header_line_blender_ignores_leaves_the_rig_as_blender_reads_it(addon, tmp_path, line):
-    """Blender shows a Radiance file's values as they are, PRIMARIES= or EXPOSURE= line or not
-    (measured: the same pixels, "Linear Rec.709"), so the rig is the one the file without the
-    line gives; lightrig on its own would convert the first from ACEScg (it reads the second as
-    stored too)."""
+    """Blender shows a Radiance file's values as they are, PRIMARIES=, EXPOSURE= or COLORCORR=
+    line or not (measured: the same pixels, "Linear Rec.709"), so the rig is the one the file
+    without the line gives; lightrig on its own would convert the first from ACEScg (it reads
+    the other two as stored too)."""
     from conftest import SHARED
 
     plain = (SHARED / "blender-data_sunrise.hdr").read_bytes()
