@@ -116,6 +116,22 @@ fn an_exr_without_colour_channels_is_refused_by_name() {
     assert_eq!(refusal(AnyChannels::sort(vec![channel("R"), channel("G")].into())), format!("unsupported: {said} G, R"));
 }
 
+/// Blender 5.0 reads a file's r, g, b as its R, G, B (measured), and so does lightrig, the
+/// exact spelling first; a lower-case y is a vector's, not luminance.
+#[test]
+fn an_exr_of_lower_case_colour_channels_reads_as_r_g_b() {
+    let read = |channels: &[(&str, f32)]| {
+        let channels: Vec<(String, f32)> = channels.iter().map(|&(name, value)| (name.to_string(), value)).collect();
+        load_bytes(&exr_of_channels(&channels), "x.exr", &LoadOptions::default()).map(|loaded| loaded.map.pixels[0])
+    };
+    assert_eq!(read(&[("r", 1.0), ("g", 2.0), ("b", 3.0)]).unwrap(), [1.0, 2.0, 3.0]);
+    assert_eq!(read(&[("R", 1.0), ("g", 2.0), ("B", 3.0)]).unwrap(), [1.0, 2.0, 3.0]);
+    assert_eq!(read(&[("R", 1.0), ("r", 5.0), ("G", 2.0), ("B", 3.0)]).unwrap(), [1.0, 2.0, 3.0]);
+    assert_eq!(read(&[("diffuse.r", 1.0), ("diffuse.g", 2.0), ("diffuse.b", 3.0)]).unwrap(), [1.0, 2.0, 3.0]);
+    let err = read(&[("x", 1.0), ("y", 2.0), ("z", 3.0)]).unwrap_err().to_string();
+    assert!(err.contains("no colour that lightrig reads"), "{err}");
+}
+
 #[test]
 fn a_multilayer_exr_is_read_from_its_combined_or_only_colour_layer() {
     let read = |channels: Vec<Vec<(String, f32)>>| load_bytes(&exr_of_channels(&channels.concat()), "m.exr", &LoadOptions::default());

@@ -37,8 +37,10 @@ struct Layer<'m> {
 }
 
 impl Layer<'_> {
+    /// The layer's channel `name` (R, G, B or Y) as the file spells it.
     fn channel(&self, name: &str) -> String {
-        format!("{}{name}", self.prefix)
+        let names = self.header.channels.list.iter().map(|c| c.name.to_string());
+        spelled(names, &self.prefix, name).unwrap_or_else(|| format!("{}{name}", self.prefix))
     }
 
     /// Its name as `--layer` takes it: the part's name (in a multi-part file) and the prefix
@@ -124,23 +126,34 @@ pub(super) fn dimensions(head: &[u8], wanted: Option<&str>) -> Result<(usize, us
     Ok((header.layer_size.width(), header.layer_size.height()))
 }
 
-/// Every layer with colour: R, G, B or Y, unprefixed or after a prefix ending in a dot.
+/// The channel `prefix` + `name` among `names`, spelled as there: exactly, else for R, G and B
+/// in lower case too ("r" for R), as Blender 5.0 reads a file's own channels (measured). Y stays
+/// upper case: a lower-case y is a vector's component (a motion or normal pass), not luminance.
+fn spelled(names: impl Iterator<Item = String> + Clone, prefix: &str, name: &str) -> Option<String> {
+    let wanted = format!("{prefix}{name}");
+    let loosely =
+        |n: &String| ["R", "G", "B"].contains(&name) && n.strip_prefix(prefix).is_some_and(|rest| rest.eq_ignore_ascii_case(name));
+    names.clone().find(|n| *n == wanted).or_else(|| names.into_iter().find(loosely))
+}
+
+/// Every layer with colour: R, G, B (or r, g, b) or Y, unprefixed or after a prefix ending in a
+/// dot.
 fn colour_layers(headers: &[Header]) -> Vec<Layer<'_>> {
     let mut layers = Vec::new();
     for header in headers.iter().filter(|h| !h.deep) {
         let names: Vec<String> = header.channels.list.iter().map(|c| c.name.to_string()).collect();
-        let has = |name: String| names.contains(&name);
+        let has = |prefix: &str, name: &str| spelled(names.iter().cloned(), prefix, name).is_some();
         let mut prefixes: Vec<&str> = Vec::new();
-        for prefix in names.iter().filter_map(|n| n.strip_suffix(['R', 'G', 'B', 'Y'])) {
+        for prefix in names.iter().filter_map(|n| n.strip_suffix(['R', 'G', 'B', 'Y', 'r', 'g', 'b'])) {
             if (prefix.is_empty() || prefix.ends_with('.')) && !prefixes.contains(&prefix) {
                 prefixes.push(prefix);
             }
         }
         for prefix in prefixes {
-            let layout = if ["R", "G", "B"].iter().all(|c| has(format!("{prefix}{c}"))) {
+            let layout = if ["R", "G", "B"].iter().all(|c| has(prefix, c)) {
                 Layout::Rgb
-            } else if has(format!("{prefix}Y")) {
-                if has(format!("{prefix}RY")) && has(format!("{prefix}BY")) {
+            } else if has(prefix, "Y") {
+                if has(prefix, "RY") && has(prefix, "BY") {
                     Layout::LuminanceChroma
                 } else {
                     Layout::Luminance

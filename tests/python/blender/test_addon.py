@@ -1129,6 +1129,26 @@ def test_a_radiance_header_line_blender_ignores_leaves_the_rig_as_blender_reads_
     assert totals[1] == pytest.approx(totals[0], rel=1e-6)
 
 
+def test_an_exr_of_lower_case_channels_is_read_as_blender_reads_it(addon, tmp_path):
+    """Blender shows an OpenEXR's r, g, b as its R, G, B (measured), and lightrig reads them so:
+    the file renamed so gives the rig the file as written gives."""
+    import OpenEXR
+
+    with OpenEXR.File(str(SUNRISE), separate_channels=True) as plain:
+        channels = {name.lower(): plain.channels()[name].pixels for name in "RGB"}
+    lower = tmp_path / "lower.exr"
+    with OpenEXR.File({"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}, channels) as f:
+        f.write(str(lower))
+    pixels, totals = [], []
+    for image in (SUNRISE, lower):
+        scene = world_with_hdri(image=image)
+        pixels.append(nodes_of(scene, "TEX_ENVIRONMENT")[0].image.pixels[:4096])
+        assert bpy.ops.lightrig.extract_lights(lights=8, source="IMAGE") == {"FINISHED"}
+        totals.append([sum(o.data.energy * o.data.color[c] for o in rig_suns()) for c in range(3)])
+    assert pixels[1] == pixels[0] and max(pixels[0]) > 0
+    assert totals[1] == pytest.approx(totals[0], rel=1e-6)
+
+
 def test_a_file_working_in_acescg_gets_the_light_the_map_holds(addon, tmp_path):
     """In an ACEScg working space the world's image is converted by Blender, so the button
     bakes it; the bake's values are ACEScg, which lightrig converts to the rig's Rec. 709 and
