@@ -1103,6 +1103,19 @@ def test_a_packed_hdri_works_too(addon, tmp_path):
     assert len(rig_suns()) == 8
 
 
+def assert_read_alike(plain, other):
+    """Blender shows the two files' pixels alike, and the button (reading the file) makes the
+    same rig of each."""
+    pixels, totals = [], []
+    for image in (plain, other):
+        scene = world_with_hdri(image=image)
+        pixels.append(nodes_of(scene, "TEX_ENVIRONMENT")[0].image.pixels[:4096])
+        assert bpy.ops.lightrig.extract_lights(lights=8, source="IMAGE") == {"FINISHED"}
+        totals.append([sum(o.data.energy * o.data.color[c] for o in rig_suns()) for c in range(3)])
+    assert pixels[1] == pixels[0] and max(pixels[0]) > 0
+    assert totals[1] == pytest.approx(totals[0], rel=1e-6)
+
+
 @pytest.mark.parametrize("line", [
     b"PRIMARIES= 0.713 0.293 0.165 0.830 0.128 0.044 0.32168 0.33767",  # ACEScg's
     b"EXPOSURE=4",  # its writer multiplied the pixels by 4
@@ -1119,14 +1132,7 @@ def test_a_radiance_header_line_blender_ignores_leaves_the_rig_as_blender_reads_
     first = plain.index(b"\n") + 1
     lined = tmp_path / "lined.hdr"
     lined.write_bytes(plain[:first] + line + b"\n" + plain[first:])
-    pixels, totals = [], []
-    for image in (SHARED / "blender-data_sunrise.hdr", lined):
-        scene = world_with_hdri(image=image)
-        pixels.append(nodes_of(scene, "TEX_ENVIRONMENT")[0].image.pixels[:4096])
-        assert bpy.ops.lightrig.extract_lights(lights=8, source="IMAGE") == {"FINISHED"}
-        totals.append([sum(o.data.energy * o.data.color[c] for o in rig_suns()) for c in range(3)])
-    assert pixels[1] == pixels[0] and max(pixels[0]) > 0
-    assert totals[1] == pytest.approx(totals[0], rel=1e-6)
+    assert_read_alike(SHARED / "blender-data_sunrise.hdr", lined)
 
 
 def test_an_exr_of_lower_case_channels_is_read_as_blender_reads_it(addon, tmp_path):
@@ -1139,14 +1145,7 @@ def test_an_exr_of_lower_case_channels_is_read_as_blender_reads_it(addon, tmp_pa
     lower = tmp_path / "lower.exr"
     with OpenEXR.File({"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}, channels) as f:
         f.write(str(lower))
-    pixels, totals = [], []
-    for image in (SUNRISE, lower):
-        scene = world_with_hdri(image=image)
-        pixels.append(nodes_of(scene, "TEX_ENVIRONMENT")[0].image.pixels[:4096])
-        assert bpy.ops.lightrig.extract_lights(lights=8, source="IMAGE") == {"FINISHED"}
-        totals.append([sum(o.data.energy * o.data.color[c] for o in rig_suns()) for c in range(3)])
-    assert pixels[1] == pixels[0] and max(pixels[0]) > 0
-    assert totals[1] == pytest.approx(totals[0], rel=1e-6)
+    assert_read_alike(SUNRISE, lower)
 
 
 def test_a_file_working_in_acescg_gets_the_light_the_map_holds(addon, tmp_path):
