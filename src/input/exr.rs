@@ -29,20 +29,16 @@ enum Layout {
 }
 
 /// A layer whose colour can be read: its part, the prefix of its channels' names ("" for the
-/// file's own R, G, B; "ViewLayer.Combined." in Blender's multilayer renders) and its layout.
+/// file's own R, G, B; "ViewLayer.Combined." in Blender's multilayer renders), its layout and
+/// the channels its colour is read from, as the file spells them (R, G, B, or Y).
 struct Layer<'m> {
     header: &'m Header,
     prefix: String,
     layout: Layout,
+    channels: Vec<String>,
 }
 
 impl Layer<'_> {
-    /// The layer's channel `name` (R, G, B or Y) as the file spells it.
-    fn channel(&self, name: &str) -> String {
-        let names = self.header.channels.list.iter().map(|c| c.name.to_string());
-        spelled(names, &self.prefix, name).unwrap_or_else(|| format!("{}{name}", self.prefix))
-    }
-
     /// Its name as `--layer` takes it: the part's name (in a multi-part file) and the prefix
     /// without its final dot, joined by a dot, as OpenEXR names a part's layers; "" for a
     /// single-part file's own R, G, B.
@@ -129,11 +125,11 @@ pub(super) fn dimensions(head: &[u8], wanted: Option<&str>) -> Result<(usize, us
 /// The channel `prefix` + `name` among `names`, spelled as there: exactly, else for R, G and B
 /// in lower case too ("r" for R), as Blender 5.0 reads a file's own channels (measured). Y stays
 /// upper case: a lower-case y is a vector's component (a motion or normal pass), not luminance.
-fn spelled(names: impl Iterator<Item = String> + Clone, prefix: &str, name: &str) -> Option<String> {
+fn spelled(names: &[String], prefix: &str, name: &str) -> Option<String> {
     let wanted = format!("{prefix}{name}");
     let loosely =
-        |n: &String| ["R", "G", "B"].contains(&name) && n.strip_prefix(prefix).is_some_and(|rest| rest.eq_ignore_ascii_case(name));
-    names.clone().find(|n| *n == wanted).or_else(|| names.into_iter().find(loosely))
+        |n: &&String| ["R", "G", "B"].contains(&name) && n.strip_prefix(prefix).is_some_and(|rest| rest.eq_ignore_ascii_case(name));
+    names.iter().find(|n| **n == wanted).or_else(|| names.iter().find(loosely)).cloned()
 }
 
 /// Every layer with colour: R, G, B (or r, g, b) or Y, unprefixed or after a prefix ending in a
@@ -142,7 +138,7 @@ fn colour_layers(headers: &[Header]) -> Vec<Layer<'_>> {
     let mut layers = Vec::new();
     for header in headers.iter().filter(|h| !h.deep) {
         let names: Vec<String> = header.channels.list.iter().map(|c| c.name.to_string()).collect();
-        let has = |prefix: &str, name: &str| spelled(names.iter().cloned(), prefix, name).is_some();
+        let has = |prefix: &str, name: &str| spelled(&names, prefix, name).is_some();
         let mut prefixes: Vec<&str> = Vec::new();
         for prefix in names.iter().filter_map(|n| n.strip_suffix(['R', 'G', 'B', 'Y', 'r', 'g', 'b'])) {
             if (prefix.is_empty() || prefix.ends_with('.')) && !prefixes.contains(&prefix) {
@@ -150,18 +146,14 @@ fn colour_layers(headers: &[Header]) -> Vec<Layer<'_>> {
             }
         }
         for prefix in prefixes {
-            let layout = if ["R", "G", "B"].iter().all(|c| has(prefix, c)) {
-                Layout::Rgb
-            } else if has(prefix, "Y") {
-                if has(prefix, "RY") && has(prefix, "BY") {
-                    Layout::LuminanceChroma
-                } else {
-                    Layout::Luminance
-                }
-            } else {
-                continue;
+            let rgb: Option<Vec<String>> = ["R", "G", "B"].iter().map(|c| spelled(&names, prefix, c)).collect();
+            let (layout, channels) = match (rgb, spelled(&names, prefix, "Y")) {
+                (Some(rgb), _) => (Layout::Rgb, rgb),
+                (None, Some(_)) if has(prefix, "RY") && has(prefix, "BY") => (Layout::LuminanceChroma, Vec::new()),
+                (None, Some(y)) => (Layout::Luminance, vec![y]),
+                (None, None) => continue,
             };
-            layers.push(Layer { header, prefix: prefix.to_string(), layout });
+            layers.push(Layer { header, prefix: prefix.to_string(), layout, channels });
         }
     }
     layers
@@ -227,9 +219,9 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Res
         Layout::Rgb => {
             let channels = reader
                 .specific_channels()
-                .required(layer.channel("R").as_str())
-                .required(layer.channel("G").as_str())
-                .required(layer.channel("B").as_str())
+                .required(layer.channels[0].as_str())
+                .required(layer.channels[1].as_str())
+                .required(layer.channels[2].as_str())
                 .collect_pixels(
                     |size, _| (size.width(), create(size)),
                     |(w, buf): &mut (usize, Vec<[f32; 3]>), pos, (r, g, b): (f32, f32, f32)| {
@@ -240,7 +232,7 @@ pub(super) fn decode(bytes: &[u8], limits: &Limits, wanted: Option<&str>) -> Res
             image.layer_data.pixels.1
         }
         Layout::Luminance => {
-            let channels = reader.specific_channels().required(layer.channel("Y").as_str()).collect_pixels(
+            let channels = reader.specific_channels().required(layer.channels[0].as_str()).collect_pixels(
                 |size, _| (size.width(), create(size)),
                 |(w, buf): &mut (usize, Vec<[f32; 3]>), pos, (y,): (f32,)| {
                     buf[pos.y() * *w + pos.x()] = [y, y, y];
