@@ -313,18 +313,18 @@ pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter
     // `rig`, the JSON rig file, is no writer's, but is a format --format takes (cli::WriterArgs).
     let names = || std::iter::once("rig").chain(REGISTRY.iter().map(|e| e.name())).collect::<Vec<_>>().join(", ");
     match format {
-        Some(f) => by_name(f).ok_or_else(|| Error::invalid(format!("unknown format {f:?}; known: {}", names()))),
+        Some(f) => by_name(f).ok_or_else(|| Error::usage(format!("unknown format {f:?}; known: {}", names()))),
         None => by_extension(path).ok_or_else(|| {
             if crate::output::is_png(path) {
-                Error::invalid(format!(
+                Error::usage(format!(
                     "{}: a PNG of a rig is the rig drawn on its map, which `extract MAP --overlay FILE.png` writes \
                      (`--formats png` in batch mode)",
                     path.display()
                 ))
             } else if let Some(hint) = near_miss(path) {
-                Error::invalid(format!("{}: {hint}", path.display()))
+                Error::usage(format!("{}: {hint}", path.display()))
             } else {
-                Error::invalid(format!("{}: cannot tell the format from the extension; use --format ({})", path.display(), names()))
+                Error::usage(format!("{}: cannot tell the format from the extension; use --format ({})", path.display(), names()))
             }
         }),
     }

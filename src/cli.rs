@@ -368,7 +368,7 @@ impl WriterArgs {
         };
         let named = if is_rig_name(path) { Some("rig") } else { crate::exporters::by_extension(path).map(|w| w.name()) };
         match named {
-            Some(named) if named != format => Err(crate::Error::invalid(format!(
+            Some(named) if named != format => Err(crate::Error::usage(format!(
                 "-o {}: its extension says {named} and --format says {format}; --format is for outputs whose name does not \
                  say (-o -): name the file for its format",
                 path.display()

@@ -1,6 +1,6 @@
 //! One error type for the whole pipeline, in the shape of the `exr` crate's: a few kinds, each
 //! with a message that names the file and the problem, so the CLI can print one line and pick an
-//! exit code (1 for bad input, never a panic).
+//! exit code (1 for bad input, 2 for bad usage, never a panic).
 
 use std::borrow::Cow;
 use std::fmt;
@@ -15,6 +15,9 @@ pub enum Error {
     Invalid(Cow<'static, str>),
     /// Reading or writing a file failed.
     Io(std::io::Error),
+    /// The command's arguments alone ask for what cannot be, whatever its files hold: an option
+    /// of one method with another, an output named for no format lightrig writes.
+    Usage(Cow<'static, str>),
 }
 
 /// Result of the pipeline's fallible steps.
@@ -34,6 +37,11 @@ impl Error {
         Error::Unsupported(message.into())
     }
 
+    /// A request that cannot be met, however good the input.
+    pub fn usage(message: impl Into<Cow<'static, str>>) -> Self {
+        Error::Usage(message.into())
+    }
+
     /// The same error with the offending file's path in front, as `path: problem`.
     pub fn in_file(self, path: &Path) -> Self {
         let name = path.display();
@@ -41,6 +49,7 @@ impl Error {
             Error::Unsupported(m) => Error::Unsupported(format!("{name}: {m}").into()),
             Error::Invalid(m) => Error::Invalid(format!("{name}: {m}").into()),
             Error::Io(e) => Error::Io(std::io::Error::new(e.kind(), format!("{name}: {e}"))),
+            Error::Usage(m) => Error::Usage(format!("{name}: {m}").into()),
         }
     }
 }
@@ -49,7 +58,7 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::Unsupported(m) => write!(f, "unsupported: {m}"),
-            Error::Invalid(m) => write!(f, "{m}"),
+            Error::Invalid(m) | Error::Usage(m) => write!(f, "{m}"),
             Error::Io(e) => write!(f, "{e}"),
         }
     }

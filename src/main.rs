@@ -1,7 +1,7 @@
 //! The `lightrig` binary: parse, run, map the outcome to an exit code (0 success, 1 bad input,
-//! 2 bad usage — clap's own).
+//! 2 bad usage: clap's own, and the pipeline's `Error::Usage`, said as clap says them).
 
-use clap::Parser;
+use clap::{CommandFactory, FromArgMatches};
 use indicatif::{ProgressBar, ProgressStyle};
 use lightrig::batch::{self, MemoryBudget};
 use lightrig::cli::{Cli, Command, CompareArgs, ExportArgs, ExtractArgs, InfoArgs, MapArgs, Target, WriterArgs};
@@ -18,15 +18,9 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    if let Err((command, e)) = options_fit(&cli.command) {
-        // A usage error as clap's own are, with the command's usage line and exit code 2.
-        let mut cli = <Cli as clap::CommandFactory>::command();
-        cli.build();
-        let command = cli.find_subcommand_mut(command).expect("a subcommand of lightrig");
-        command.error(clap::error::ErrorKind::ArgumentConflict, e).exit();
-    }
-    let outcome = match &cli.command {
+    let matches = <Cli as CommandFactory>::command().get_matches();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.format(&mut <Cli as CommandFactory>::command()).exit());
+    let outcome = options_fit(&cli.command).and_then(|()| match &cli.command {
         Command::Extract(args) if args.out_dir.is_some() => extract_batch(&cli, args),
         Command::Extract(args) => extract(&cli, args),
         Command::Export(args) => export(&cli, args),
@@ -34,12 +28,20 @@ fn main() -> ExitCode {
         Command::Info(args) => info(args),
         Command::Completions(args) => {
             let mut script = Vec::new();
-            clap_complete::generate(args.shell, &mut <Cli as clap::CommandFactory>::command(), "lightrig", &mut script);
+            clap_complete::generate(args.shell, &mut <Cli as CommandFactory>::command(), "lightrig", &mut script);
             stdio::print(&script)
         }
-    };
+    });
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
+        // Said as clap says its own usage errors: with the command's usage line, exit code 2.
+        Err(Error::Usage(message)) => {
+            let mut lightrig = <Cli as CommandFactory>::command();
+            lightrig.build();
+            let name = matches.subcommand_name().expect("clap requires a subcommand");
+            let command = lightrig.find_subcommand_mut(name).expect("a subcommand of lightrig");
+            command.error(clap::error::ErrorKind::ArgumentConflict, message).exit()
+        }
         Err(e) => {
             eprintln!("lightrig: error: {e}");
             ExitCode::from(1)
@@ -48,13 +50,13 @@ fn main() -> ExitCode {
 }
 
 /// Refuses, before any file is read, maps their outputs' destination cannot take and options
-/// the methods asked for do not use; the error names its subcommand.
-fn options_fit(command: &Command) -> std::result::Result<(), (&'static str, Error)> {
+/// the methods asked for do not use.
+fn options_fit(command: &Command) -> Result<()> {
     match command {
-        Command::Extract(args) => destinations_fit(args)
-            .and_then(|()| pipeline::sis_only(&[args.method], args.epsilon.is_some(), args.lambda))
-            .map_err(|e| ("extract", e)),
-        Command::Compare(args) => pipeline::sis_only(&args.methods, false, args.lambda).map_err(|e| ("compare", e)),
+        Command::Extract(args) => {
+            destinations_fit(args).and_then(|()| pipeline::sis_only(&[args.method], args.epsilon.is_some(), args.lambda))
+        }
+        Command::Compare(args) => pipeline::sis_only(&args.methods, false, args.lambda),
         _ => Ok(()),
     }
 }
@@ -65,16 +67,16 @@ fn destinations_fit(args: &ExtractArgs) -> Result<()> {
     let Some(dir) = &args.out_dir else {
         return match args.maps.len() {
             1 => Ok(()),
-            _ => Err(Error::invalid("several maps need --out-dir DIR, where each map's outputs are named after it: -o is for one map")),
+            _ => Err(Error::usage("several maps need --out-dir DIR, where each map's outputs are named after it: -o is for one map")),
         };
     };
     if args.maps.iter().any(|map| stdio::is_dash(map)) {
-        return Err(Error::invalid("batch mode reads maps from files, not - (standard input): give the map's path"));
+        return Err(Error::usage("batch mode reads maps from files, not - (standard input): give the map's path"));
     }
     let mut seen = std::collections::HashMap::new();
     for map in &args.maps {
         if let Some(other) = seen.insert(map.file_stem(), map) {
-            return Err(Error::invalid(format!(
+            return Err(Error::usage(format!(
                 "{} and {} would write the same files in {}: batch mode names each map's outputs after its file",
                 other.display(),
                 map.display(),
@@ -161,11 +163,11 @@ fn errors_of(loaded: &Loaded, rig: &Rig) -> (lightrig::metrics::Metrics, f64) {
 /// Refuses a picture's `path` (given with `option`) that does not end in .png, or is a stream.
 fn png_named(option: &str, path: &Path) -> Result<()> {
     if stdio::is_stream(path) {
-        Err(Error::invalid(format!("{option} {}: the picture is written to a file (FILE.png), not to a stream", path.display())))
+        Err(Error::usage(format!("{option} {}: the picture is written to a file (FILE.png), not to a stream", path.display())))
     } else if lightrig::output::is_png(path) {
         Ok(())
     } else {
-        Err(Error::invalid(format!("{option} {}: the picture is a PNG (FILE.png)", path.display())))
+        Err(Error::usage(format!("{option} {}: the picture is a PNG (FILE.png)", path.display())))
     }
 }
 
@@ -365,9 +367,9 @@ fn extract_batch(cli: &Cli, args: &ExtractArgs) -> Result<()> {
 }
 
 fn export(cli: &Cli, args: &ExportArgs) -> Result<()> {
+    let targets = args.export.targets(&args.output)?;
     let bytes = stdio::read(&args.rig)?;
     let rig = not_written(&bytes).and_then(|()| Rig::from_json(&bytes)).map_err(|e| e.in_file(stdio::input_name(&args.rig)))?;
-    let targets = args.export.targets(&args.output)?;
     if !cli.quiet {
         report_notes(&args.export.unread(&targets));
     }

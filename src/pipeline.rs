@@ -71,7 +71,7 @@ pub fn sis_only(methods: &[Method], epsilon: bool, lambda: f64) -> Result<()> {
         _ => return Ok(()),
     };
     let names: Vec<&str> = methods.iter().map(|m| m.name()).collect();
-    Err(Error::invalid(format!(
+    Err(Error::usage(format!(
         "{option} is for the sis method, not {}: the published methods make --lights N lights of the whole map, whatever τ",
         names.join(", ")
     )))

@@ -878,6 +878,33 @@ fn the_sis_methods_own_options_are_refused_for_the_other_methods() {
     assert!(out.status.success() && out_dir.join("report.json").exists(), "{}", stderr(&out));
 }
 
+/// An output named for no format lightrig writes is the command's mistake, not a map's: a usage
+/// error (exit 2, clap's usage line) before any file is read (x.exr and x.json do not exist;
+/// info reads its rig but not the map), and nothing is written.
+#[test]
+fn outputs_named_for_no_format_are_usage_errors_before_any_file_is_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let rig = std::fs::canonicalize("samples/sunrise.rig.json").unwrap();
+    for (args, said) in [
+        (vec!["extract", "x.exr", "-o", "y.xyz"], "y.xyz: cannot tell the format from the extension; use --format (rig, gltf,"),
+        (vec!["extract", "x.exr", "-o", "y.pov"], "y.pov: lightrig writes POV-Ray include files: name it .inc"),
+        (vec!["extract", "x.exr", "-o", "y.png"], "y.png: a PNG of a rig is the rig drawn on its map"),
+        (vec!["extract", "x.exr", "-o", "y", "--format", "maya"], "unknown format \"maya\"; known: rig, gltf,"),
+        (vec!["extract", "x.exr", "-o", "y.json", "--format", "usda"], "-o y.json: its extension says rig and --format says usda"),
+        (vec!["extract", "x.exr", "-o", "y.json", "--overlay", "y.jpg"], "--overlay y.jpg: the picture is a PNG (FILE.png)"),
+        (vec!["extract", "x.exr", "-o", "y.json", "--overlay", "-"], "--overlay -: the picture is written to a file (FILE.png)"),
+        (vec!["export", "x.json", "-o", "y.blend"], "y.blend: lightrig writes a Blender script: name it .py"),
+        (vec!["info", path(&rig), "--map", "x.exr", "--preview", "p.jpg"], "--preview p.jpg: the picture is a PNG (FILE.png)"),
+    ] {
+        let out = lightrig_in(dir.path(), &args, b"");
+        let message = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {message}");
+        assert!(message.starts_with(&format!("error: {said}")) && message.matches("error").count() == 1, "{args:?}: {message}");
+        assert!(message.contains(&format!("Usage: lightrig {} [OPTIONS]", args[0])), "{args:?}: {message}");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "{args:?}: nothing written");
+    }
+}
+
 #[test]
 fn bad_usage_exits_2() {
     assert_eq!(lightrig(&["extract"]).status.code(), Some(2));
@@ -1250,7 +1277,7 @@ fn overlay_draws_the_rig_on_its_map_and_refuses_other_formats_before_writing() {
     let map = shared_hdri("pmndrs-assets_sky.exr");
     let args = |overlay| ["extract", path(&map), "-o", path(&rig_path), "--lights", "8", "--overlay", overlay];
     let refused = lightrig(&args(path(&jpg)));
-    assert_eq!(refused.status.code(), Some(1), "{}", stderr(&refused));
+    assert_eq!(refused.status.code(), Some(2), "{}", stderr(&refused));
     assert!(stderr(&refused).contains("PNG"), "{}", stderr(&refused));
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
     // Standard output is no place for it, and says so (it said "the picture is a PNG").
@@ -1438,7 +1465,7 @@ fn what_standard_streams_cannot_carry_is_refused_and_nothing_is_written() {
     let args = ["extract", path(&map), "--lights", "4", "-o", "r.json", "-o", "-", "--format", "usda"];
     let out = lightrig_in(dir.path(), &args, b"");
     let said = "-o r.json: its extension says rig and --format says usda; --format is for outputs whose name does not say (-o -)";
-    assert!(out.status.code() == Some(1) && stderr(&out).contains(said), "{}", stderr(&out));
+    assert!(out.status.code() == Some(2) && stderr(&out).contains(said), "{}", stderr(&out));
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "nothing written");
     let out = lightrig_in(dir.path(), &["-q", "extract", path(&map), "--lights", "4", "-o", "r", "--format", "usda"], b"");
     assert!(out.status.success() && std::fs::read(dir.path().join("r")).unwrap().starts_with(b"#usda 1.0"), "{}", stderr(&out));
