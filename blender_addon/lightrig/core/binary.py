@@ -94,7 +94,10 @@ class Run:
         self._reader.join()
         if self._process.returncode != 0:
             message = [line for line in self._lines if line.strip()]
-            raise BinaryError("%s failed: %s" % (self.what, message[-1] if message else "exit code %d" % self._process.returncode))
+            # A usage error (clap's, exit 2) ends in "For more information, try '--help'."; its
+            # "error:" line says what was wrong (an older binary refusing an option it lacks).
+            said = [line for line in message if line.startswith(("error:", "lightrig: error:"))] or message
+            raise BinaryError("%s failed: %s" % (self.what, said[-1] if said else "exit code %d" % self._process.returncode))
 
     def wait(self, timeout=600):
         """Blocks until it ends; raises BinaryError if it failed or took over `timeout` s."""

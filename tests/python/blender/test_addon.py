@@ -1701,6 +1701,20 @@ def test_a_failure_in_the_background_shows_its_message(addon, tmp_path):
     assert op.reports == [({"ERROR"}, "lightrig failed: lightrig: error: bad map")]
 
 
+def test_a_usage_error_shows_what_was_wrong(addon, tmp_path):
+    """A binary that refuses the add-on's command line (one older than the add-on, without an
+    option it passes) says so as clap does, ending in a hint to try --help; the button shows the
+    line that says what was wrong."""
+    world_with_hdri()
+    older = tmp_path / "lightrig"
+    older.write_text('#!/bin/sh\nexec "%s" "$@" --an-option-it-lacks\n' % LIGHTRIG)
+    older.chmod(0o755)
+    with binary_preference(addon, older):
+        op = driven(addon, 8)
+    assert until_done(op) == {"CANCELLED"}
+    assert op.reports == [({"ERROR"}, "lightrig failed: error: unexpected argument '--an-option-it-lacks' found")]
+
+
 def test_invoked_without_a_window_the_button_runs_at_once(addon):
     world_with_hdri()
     assert bpy.ops.lightrig.extract_lights("INVOKE_DEFAULT", lights=8) == {"FINISHED"}
