@@ -243,6 +243,12 @@ pub fn by_name(name: &str) -> Option<&'static dyn Exporter> {
     REGISTRY.iter().copied().find(|e| e.name() == name)
 }
 
+/// The formats `--format` takes, as it lists them: `rig`, the JSON rig file (no writer's), then
+/// each writer's name.
+pub fn format_names() -> String {
+    std::iter::once("rig").chain(REGISTRY.iter().map(|e| e.name())).collect::<Vec<_>>().join(", ")
+}
+
 /// A file in a format lightrig writes, handed to `export`, `info` or `extract` in place of a rig
 /// file or a map: the error says what it is, and what to give instead.
 pub struct Recognised {
@@ -310,10 +316,8 @@ pub fn by_extension(path: &Path) -> Option<&'static dyn Exporter> {
 
 /// Picks the writer for `path` (by `format` if given, else by extension).
 pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter> {
-    // `rig`, the JSON rig file, is no writer's, but is a format --format takes (cli::WriterArgs).
-    let names = || std::iter::once("rig").chain(REGISTRY.iter().map(|e| e.name())).collect::<Vec<_>>().join(", ");
     match format {
-        Some(f) => by_name(f).ok_or_else(|| Error::usage(format!("unknown format {f:?}; known: {}", names()))),
+        Some(f) => by_name(f).ok_or_else(|| Error::usage(format!("unknown format {f:?}; known: {}", format_names()))),
         None => by_extension(path).ok_or_else(|| {
             if crate::output::is_png(path) {
                 Error::usage(format!(
@@ -324,7 +328,7 @@ pub fn choose(path: &Path, format: Option<&str>) -> Result<&'static dyn Exporter
             } else if let Some(hint) = near_miss(path) {
                 Error::usage(format!("{}: {hint}", path.display()))
             } else {
-                Error::usage(format!("{}: cannot tell the format from the extension; use --format ({})", path.display(), names()))
+                Error::usage(format!("{}: cannot tell the format from the extension; use --format ({})", path.display(), format_names()))
             }
         }),
     }

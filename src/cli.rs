@@ -256,7 +256,7 @@ pub struct ExportArgs {
 pub struct WriterArgs {
     /// The output format, when the extension does not tell: gltf, glb, usda, povray, blender,
     /// mitsuba (or rig for the JSON rig file).
-    #[arg(long, value_name = "F")]
+    #[arg(long, value_name = "F", value_parser = format_name)]
     pub format: Option<String>,
     /// glTF light units: standard (lux = 683 × E, what Blender's importer expects) or unitless
     /// (E as-is, the three.js convention).
@@ -363,7 +363,7 @@ impl WriterArgs {
     /// a file a name its contents belie (USDA in a .gltf); it is for outputs whose name does not
     /// say (`-`, no extension or another).
     fn format_fits_extension(&self, path: &std::path::Path) -> crate::Result<()> {
-        let Some(format) = self.format.as_deref().filter(|f| *f == "rig" || crate::exporters::by_name(f).is_some()) else {
+        let Some(format) = self.format.as_deref() else {
             return Ok(());
         };
         let named = if is_rig_name(path) { Some("rig") } else { crate::exporters::by_extension(path).map(|w| w.name()) };
@@ -467,6 +467,19 @@ fn batch_format(s: &str) -> Result<String, String> {
     let named = if ext == "rig" { Some("json") } else { by_name(&ext).map(|w| w.info().extensions[0]) };
     let hint = named.map(|e| format!("; {ext} files end in .{e}: --formats {e}")).unwrap_or_default();
     Err(format!("not an extension batch mode writes ({}){hint}", known.join(", ")))
+}
+
+/// `--format`: a format's name in any case; an extension given for one is pointed to its name.
+fn format_name(s: &str) -> Result<String, String> {
+    use crate::exporters::{by_name, format_names, REGISTRY};
+    let name = s.trim().to_ascii_lowercase();
+    if name == "rig" || by_name(&name).is_some() {
+        return Ok(name);
+    }
+    let named =
+        if name == "json" { Some("rig") } else { REGISTRY.iter().find(|w| w.info().extensions.contains(&name.as_str())).map(|w| w.name()) };
+    let hint = named.map(|n| format!("; .{name} is {n}'s extension: --format {n}")).unwrap_or_default();
+    Err(format!("not a format lightrig writes ({}){hint}", format_names()))
 }
 
 /// A finite number (`--lambda`).

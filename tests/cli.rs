@@ -889,7 +889,9 @@ fn outputs_named_for_no_format_are_usage_errors_before_any_file_is_read() {
         (vec!["extract", "x.exr", "-o", "y.xyz"], "y.xyz: cannot tell the format from the extension; use --format (rig, gltf,"),
         (vec!["extract", "x.exr", "-o", "y.pov"], "y.pov: lightrig writes POV-Ray include files: name it .inc"),
         (vec!["extract", "x.exr", "-o", "y.png"], "y.png: a PNG of a rig is the rig drawn on its map"),
-        (vec!["extract", "x.exr", "-o", "y", "--format", "maya"], "unknown format \"maya\"; known: rig, gltf,"),
+        (vec!["extract", "x.exr", "-o", "y", "--format", "maya"], "invalid value 'maya' for '--format <F>': not a format lightrig writes (rig, gltf,"),
+        (vec!["export", "x.json", "-o", "y", "--format", "inc"], "invalid value 'inc' for '--format <F>': not a format lightrig writes (rig, gltf, glb, usda, povray, blender, mitsuba); .inc is povray's extension: --format povray"),
+        (vec!["extract", "x.exr", "-o", "y", "--format", "JSON"], "invalid value 'JSON' for '--format <F>': not a format lightrig writes (rig, gltf, glb, usda, povray, blender, mitsuba); .json is rig's extension: --format rig"),
         (vec!["extract", "x.exr", "-o", "y.json", "--format", "usda"], "-o y.json: its extension says rig and --format says usda"),
         (vec!["extract", "x.exr", "-o", "y.json", "--overlay", "y.jpg"], "--overlay y.jpg: the picture is a PNG (FILE.png)"),
         (vec!["extract", "x.exr", "-o", "y.json", "--overlay", "-"], "--overlay -: the picture is written to a file (FILE.png)"),
@@ -900,9 +902,19 @@ fn outputs_named_for_no_format_are_usage_errors_before_any_file_is_read() {
         let message = stderr(&out);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {message}");
         assert!(message.starts_with(&format!("error: {said}")) && message.matches("error").count() == 1, "{args:?}: {message}");
-        assert!(message.contains(&format!("Usage: lightrig {} [OPTIONS]", args[0])), "{args:?}: {message}");
+        // clap's own for a value (--format's) names the option where lightrig's give the usage.
+        let usage = format!("Usage: lightrig {} [OPTIONS]", args[0]);
+        assert!(said.starts_with("invalid value '") || message.contains(&usage), "{args:?}: {message}");
+        assert!(message.ends_with("For more information, try '--help'.\n"), "{args:?}: {message}");
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "{args:?}: nothing written");
     }
+    // A format's name is taken in any case, as --formats takes extensions.
+    let out = lightrig_in(dir.path(), &["-q", "export", path(&rig), "-o", "y", "--format", "GLTF"], b"");
+    assert!(
+        out.status.success() && std::fs::read_to_string(dir.path().join("y")).unwrap().contains("KHR_lights_punctual"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
