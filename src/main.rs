@@ -18,8 +18,9 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 fn main() -> ExitCode {
-    let matches = <Cli as CommandFactory>::command().get_matches();
-    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.format(&mut <Cli as CommandFactory>::command()).exit());
+    let mut lightrig = <Cli as CommandFactory>::command();
+    let matches = lightrig.get_matches_mut();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.format(&mut lightrig).exit());
     let outcome = options_fit(&cli.command).and_then(|()| match &cli.command {
         Command::Extract(args) if args.out_dir.is_some() => extract_batch(&cli, args),
         Command::Extract(args) => extract(&cli, args),
@@ -36,8 +37,6 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         // Said as clap says its own usage errors: with the command's usage line, exit code 2.
         Err(Error::Usage(message)) => {
-            let mut lightrig = <Cli as CommandFactory>::command();
-            lightrig.build();
             let name = matches.subcommand_name().expect("clap requires a subcommand");
             let command = lightrig.find_subcommand_mut(name).expect("a subcommand of lightrig");
             command.error(clap::error::ErrorKind::ArgumentConflict, message).exit()
