@@ -219,7 +219,7 @@ impl Rig {
                 if format == Format::Exr { "an" } else { "a" },
                 format.name()
             )),
-            Err(_) => Error::invalid(format!("not a rig file (JSON error: {e})")),
+            Err(_) => Error::invalid(not_json(bytes, &e)),
         })?;
         match tag.schema {
             Some(serde_json::Value::String(s)) if s == SCHEMA => {}
@@ -328,5 +328,22 @@ impl Rig {
             return bad("residual.energy must be finite and >= 0".into());
         }
         Ok(())
+    }
+}
+
+/// Why `bytes` is no rig, from serde's error; a NaN or an infinity, which Python's `json.dump`
+/// writes as `NaN` and `Infinity` unless told `allow_nan=False`, is named, where serde says
+/// "expected value". serde's column is 1-based, in bytes.
+fn not_json(bytes: &[u8], e: &serde_json::Error) -> String {
+    let line = bytes.split(|&b| b == b'\n').nth(e.line().saturating_sub(1)).unwrap_or_default();
+    let at = line.get(e.column().saturating_sub(1)..).unwrap_or_default();
+    match ["NaN", "Infinity"].into_iter().find(|word| at.starts_with(word.as_bytes())) {
+        Some(word) => format!(
+            "invalid rig file: {word} at line {} column {} is not JSON, and a rig's numbers are finite (Python's json.dump \
+             writes NaN and Infinity unless allow_nan=False)",
+            e.line(),
+            e.column()
+        ),
+        None => format!("not a rig file (JSON error: {e})"),
     }
 }

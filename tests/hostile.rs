@@ -279,6 +279,18 @@ fn a_broken_rig_file_is_refused_and_nothing_is_written() {
             "unsupported: RIG: rig schema \"lightrig/7\" is not supported (this lightrig reads \"lightrig/1\")",
         ),
         ("{]", "RIG: not a rig file (JSON error: key must be a string at line 1 column 2)"),
+        // What Python's json.dump writes for a NaN or an infinity, unless allow_nan=False.
+        (
+            "{\"schema\": \"lightrig/1\",\n \"lights\": [NaN]}",
+            "RIG: invalid rig file: NaN at line 2 column 13 is not JSON, and a rig's numbers are finite (Python's json.dump writes NaN \
+             and Infinity unless allow_nan=False)",
+        ),
+        (
+            "{\"energy\": [-Infinity]}",
+            "RIG: invalid rig file: Infinity at line 1 column 14 is not JSON, and a rig's numbers are finite (Python's json.dump writes \
+             NaN and Infinity unless allow_nan=False)",
+        ),
+        ("{\"energy\": Infinite}", "RIG: not a rig file (JSON error: expected value at line 1 column 12)"),
         ("{\"schema\": \"lightrig/1\"}", "RIG: invalid rig file: missing field `frame` at line 1 column 24"),
     ] {
         std::fs::write(&rig, text).unwrap();
