@@ -310,8 +310,12 @@ pub fn recognise(bytes: &[u8]) -> Option<Recognised> {
 
 /// The writer for `path`'s extension.
 pub fn by_extension(path: &Path) -> Option<&'static dyn Exporter> {
-    let ext = path.extension()?.to_str()?.to_ascii_lowercase();
-    REGISTRY.iter().copied().find(|e| e.info().extensions.contains(&ext.as_str()))
+    by_extension_name(&path.extension()?.to_str()?.to_ascii_lowercase())
+}
+
+/// The writer whose files end in `.ext` (lower case, without the dot).
+pub fn by_extension_name(ext: &str) -> Option<&'static dyn Exporter> {
+    REGISTRY.iter().copied().find(|e| e.info().extensions.contains(&ext))
 }
 
 /// Picks the writer for `path` (by `format` if given, else by extension).

@@ -471,13 +471,12 @@ fn batch_format(s: &str) -> Result<String, String> {
 
 /// `--format`: a format's name in any case; an extension given for one is pointed to its name.
 fn format_name(s: &str) -> Result<String, String> {
-    use crate::exporters::{by_name, format_names, REGISTRY};
+    use crate::exporters::{by_extension_name, by_name, format_names};
     let name = s.trim().to_ascii_lowercase();
     if name == "rig" || by_name(&name).is_some() {
         return Ok(name);
     }
-    let named =
-        if name == "json" { Some("rig") } else { REGISTRY.iter().find(|w| w.info().extensions.contains(&name.as_str())).map(|w| w.name()) };
+    let named = if name == "json" { Some("rig") } else { by_extension_name(&name).map(|w| w.name()) };
     let hint = named.map(|n| format!("; .{name} is {n}'s extension: --format {n}")).unwrap_or_default();
     Err(format!("not a format lightrig writes ({}){hint}", format_names()))
 }
