@@ -459,15 +459,21 @@ fn a_broken_pfm_header_is_refused_naming_its_field() {
 }
 
 #[test]
-fn truncated_files_fail_cleanly_at_many_lengths() {
+fn truncated_files_fail_cleanly_at_many_lengths_and_say_so() {
+    // A download cut short: once the magic bytes are whole, the error says "truncated" (not the
+    // exr crate's "reference to missing bytes", nor what a header line cut in two seems to say).
     let exr = std::fs::read(shared_hdri("pmndrs-assets_warehouse.exr")).unwrap();
     let hdr = std::fs::read(shared_hdri("blender-data_sunrise.hdr")).unwrap();
     let pfm = pfm::encode(32, 16, &test_pixels(32, 16));
-    for (name, bytes) in [("exr", &exr), ("hdr", &hdr), ("pfm", &pfm)] {
+    for (name, bytes, magic) in [("exr", &exr, 4), ("hdr", &hdr, "#?RADIANCE".len()), ("pfm", &pfm, 2)] {
         let step = (bytes.len() / 97).max(1);
-        for len in (0..bytes.len()).step_by(step).chain([bytes.len() - 1]) {
-            let result = load_bytes(&bytes[..len], name, &LoadOptions::default());
-            assert!(result.is_err(), "{name} truncated to {len} bytes was accepted");
+        for len in (0..bytes.len()).step_by(step).chain(0..200).chain([bytes.len() - 1]) {
+            let Err(e) = load_bytes(&bytes[..len], name, &LoadOptions::default()) else {
+                panic!("{name} truncated to {len} bytes was accepted")
+            };
+            if len >= magic {
+                assert!(e.to_string().starts_with("truncated "), "{name} truncated to {len} bytes: {e}");
+            }
         }
     }
 }

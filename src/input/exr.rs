@@ -342,11 +342,17 @@ fn check_dwa_chunks(bytes: &[u8]) -> Result<()> {
     Ok(())
 }
 
+/// What the exr crate says of any read past the end (its `From<io::Error>` for UnexpectedEof):
+/// a file cut short, a download stopped, or an offset past its end.
+const READ_PAST_THE_END: &str = "reference to missing bytes";
+
 fn from_exr(e: exr::error::Error) -> Error {
     match e {
         exr::error::Error::NotSupported(m) => Error::unsupported(format!("OpenEXR: {m}")),
+        exr::error::Error::Invalid(m) if m == READ_PAST_THE_END => {
+            Error::invalid("truncated OpenEXR file: it ends before the data its header refers to")
+        }
         exr::error::Error::Invalid(m) => Error::invalid(format!("broken OpenEXR file: {m}")),
-        exr::error::Error::Io(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => Error::invalid("truncated OpenEXR file"),
         exr::error::Error::Io(io) => Error::invalid(format!("broken OpenEXR file: {io}")),
         exr::error::Error::Aborted => Error::invalid("OpenEXR reading was aborted"),
     }

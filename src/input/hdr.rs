@@ -23,7 +23,21 @@ fn decoder(bytes: &[u8]) -> Result<HdrDecoder<impl Read + '_>> {
         Some(rest) => (RADIANCE, rest),
         None => (&[], bytes),
     };
-    HdrDecoder::new(signature.chain(rest)).map_err(from_image)
+    HdrDecoder::new(signature.chain(rest)).map_err(|e| {
+        if header_is_whole(bytes) {
+            from_image(e)
+        } else {
+            Error::invalid("truncated Radiance HDR header")
+        }
+    })
+}
+
+/// Whether `bytes` hold a whole header: its lines, a blank line, then the resolution line
+/// ("-Y 512 +X 1024"). Cut before its end, the decoder reads the last line as whole and refuses
+/// what it says ("FORMAT=32" of "FORMAT=32-bit_rle_rgbe", "-Y 5").
+fn header_is_whole(bytes: &[u8]) -> bool {
+    let blank = bytes.windows(2).position(|w| w == b"\n\n");
+    blank.is_some_and(|at| bytes[at + 2..].contains(&b'\n'))
 }
 
 /// The signatures a Radiance file begins with: Radiance's own, and the one some writers use.
