@@ -111,7 +111,7 @@ class Extraction:
             return False
         if self.baking:
             if self.run is None and not self.bake_here:
-                self.run = binary.Run(self._bake_command(), what="the Cycles bake")
+                self.run = binary.Run(self._bake_command(), what="the Cycles bake", lightrig=False)
                 return False
             if self.run is None:
                 bake.bake(self.original, self.map_path, self.bake_width, self.frame)

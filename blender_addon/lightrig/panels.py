@@ -1,10 +1,12 @@
 """The Light Rig panel in World properties: the button and its options, what the world's HDRI
-will give (or why it cannot), and a picture of the last rig made."""
+will give (or why it cannot, or why the binary may not), and a picture of the last rig made."""
 
 import bpy
 
 from . import rig_builder, world
+from .core import binary
 from .operators import ERRORS, PICTURE, SUMMARY, LIGHTRIG_OT_extract
+from .preferences import binary_preference
 
 
 class LIGHTRIG_PT_world(bpy.types.Panel):
@@ -40,6 +42,9 @@ class LIGHTRIG_PT_world(bpy.types.Panel):
         except ValueError as e:
             reading = None
             layout.label(text=str(e), icon="ERROR")
+        program = binary.problem(binary_preference(context))
+        if program:
+            layout.label(text=program, icon="ERROR")
         row = layout.row()
         row.enabled = reading is not None
         op = row.operator(LIGHTRIG_OT_extract.bl_idname, icon="LIGHT_SUN")

@@ -2,6 +2,8 @@
 
 import bpy
 
+from .core import binary
+
 
 class LIGHTRIG_AP_preferences(bpy.types.AddonPreferences):
     bl_idname = __package__
@@ -15,6 +17,13 @@ class LIGHTRIG_AP_preferences(bpy.types.AddonPreferences):
 
     def draw(self, context):
         self.layout.prop(self, "binary")
+        # The binary the button runs, and whether it is of the add-on's version, before a click.
+        problem = binary.problem(self.binary)
+        if problem:
+            self.layout.label(text=problem, icon="ERROR")
+        else:
+            path = binary.find(self.binary)
+            self.layout.label(text="Runs %s, lightrig %s" % (path, binary.version(path)), icon="CHECKMARK")
 
 
 def binary_preference(context):

@@ -19,7 +19,7 @@ import time
 import pytest
 
 import scene as canon  # tests/python/scene.py, beside conftest
-from conftest import HAND_WRITTEN, LIGHTRIG, SAMPLE, angle_deg, lightrig, luminance, with_nodes
+from conftest import HAND_WRITTEN, LIGHTRIG, ROOT, SAMPLE, angle_deg, lightrig, luminance, with_nodes
 
 try:
     import bpy
@@ -108,13 +108,16 @@ def test_button_builds_the_rig_the_binary_finds(addon, tmp_path):
 class Layout:
     """Stands in for a panel's UILayout, which only a window has: records what is drawn (its
     keyword arguments, the positional ones under "args"), each call's result (a row, a box, an
-    operator's properties) a Layout of its own."""
+    operator's properties) a Layout of its own. An icon must be one of Blender's, as the real
+    layout would refuse it."""
 
     def __init__(self):
         self.calls = []
 
     def __getattr__(self, name):
         def draw(*args, **kwargs):
+            if "icon" in kwargs:
+                assert kwargs["icon"] in bpy.types.UILayout.bl_rna.functions["label"].parameters["icon"].enum_items
             child = Layout()
             self.calls.append((name, {**kwargs, "args": args}, child))
             return child
@@ -938,10 +941,15 @@ def binary_preference(addon, path):
         prefs.binary = ""
 
 
-def test_a_wrong_binary_path_is_reported_and_makes_no_lights(addon):
+@pytest.mark.oldest_blender
+def test_a_wrong_binary_path_is_reported_before_the_click_and_makes_no_lights(addon):
     world_with_hdri()
-    with binary_preference(addon, "/nonexistent/lightrig"), pytest.raises(RuntimeError, match="not found"):
-        bpy.ops.lightrig.extract_lights(lights=8)
+    missing = "lightrig binary not found at /nonexistent/lightrig (see the add-on's preferences)"
+    assert labels(draw_preferences(addon, "/nonexistent/lightrig")) == [missing]
+    with binary_preference(addon, "/nonexistent/lightrig"):
+        assert missing in labels(draw_panel(addon))
+        with pytest.raises(RuntimeError, match="not found"):
+            bpy.ops.lightrig.extract_lights(lights=8)
     assert rig_suns() == []
 
 
@@ -1713,6 +1721,52 @@ def test_a_usage_error_shows_what_was_wrong(addon, tmp_path):
         op = driven(addon, 8)
     assert until_done(op) == {"CANCELLED"}
     assert op.reports == [({"ERROR"}, "lightrig failed: error: unexpected argument '--an-option-it-lacks' found")]
+
+
+def manifest_version():
+    import tomllib
+
+    with open(ROOT / "blender_addon" / "lightrig" / "blender_manifest.toml", "rb") as f:
+        return tomllib.load(f)["version"]
+
+
+def test_the_addon_and_its_binary_are_of_one_version():
+    """The add-on passes its own version's options, and names a binary of another version
+    (below): the two are released together."""
+    said = subprocess.run([str(LIGHTRIG), "--version"], capture_output=True, text=True, check=True).stdout
+    assert said == "lightrig %s\n" % manifest_version()
+
+
+def draw_preferences(addon, path):
+    layout = Layout()
+    preferences = importlib.import_module(addon + ".preferences").LIGHTRIG_AP_preferences
+    preferences.draw(type("Preferences", (), {"layout": layout, "binary": str(path)})(), bpy.context)
+    return layout
+
+
+@pytest.mark.oldest_blender
+@pytest.mark.parametrize("version", ["0.0.9", None])
+def test_a_binary_of_another_version_is_named_before_the_click_and_in_its_usage_error(addon, tmp_path, version):
+    """A binary on PATH or in the preferences older than the add-on (or one that does not say
+    its version) refuses an option the add-on passes: the preferences and the panel say so before
+    the click, and the button's error says why the option was refused."""
+    world_with_hdri()
+    older = tmp_path / "lightrig"
+    answer = 'echo "lightrig %s"' % version if version else "exit 2"
+    older.write_text('#!/bin/sh\n[ "$1" = --version ] && { %s; exit; }\nexec "%s" "$@" --an-option-it-lacks\n' % (answer, LIGHTRIG))
+    older.chmod(0o755)
+    ours = manifest_version()
+    why = ("%s is lightrig %s, this add-on %s: use the binary of the add-on's version" % (older, version, ours) if version
+           else "%s does not say its version as lightrig %s does" % (older, ours))
+    assert labels(draw_preferences(addon, older)) == [why]
+    bundled = importlib.import_module(addon + ".core.binary").BUNDLED
+    assert labels(draw_preferences(addon, "")) == ["Runs %s, lightrig %s" % (bundled, ours)]
+    with binary_preference(addon, older):
+        assert why in labels(draw_panel(addon))
+        op = driven(addon, 8)
+    assert why not in labels(draw_panel(addon))
+    assert until_done(op) == {"CANCELLED"}
+    assert op.reports == [({"ERROR"}, "lightrig failed: error: unexpected argument '--an-option-it-lacks' found (%s)" % why)]
 
 
 def test_invoked_without_a_window_the_button_runs_at_once(addon):
